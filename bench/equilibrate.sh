@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Equilibrate one chute scene in resumable chunks, in the background if you like:
+#   nohup bench/equilibrate.sh NAME THETA N BAGNOLD [TOTAL_STEPS] [NP] > /dev/null &
+# NAME e.g. t25h20; N flowing grains (9089 for h=20, 17889 for h=40); BAGNOLD the surface speed
+# of the start profile. Restart files and logs go to $CHUTECORR_RUNS/NAME (outside git); after each
+# chunk the state is written as inputs/states/NAME.data.gz, which later runs and tests start from.
+# Rerunning the same command resumes after the last finished chunk.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+name=$1 theta=$2 n=$3 bagnold=$4 total=${5:-10000000} np=${6:-1}
+chunk=${CHUNK:-500000}
+h=$(( n > 12000 ? 40 : (n > 6000 ? 20 : 10) ))
+runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$name
+mkdir -p "$runs" "$here/inputs/states"
+[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+lmp=("$here/build/lmp")
+[ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
+cd "$runs"
+while :; do
+  done_steps=$(cat steps 2>/dev/null || echo 0)
+  [ "$done_steps" -ge "$total" ] && break
+  k=$(( done_steps / chunk ))
+  if [ -f last.restart ]; then from=(-var restart last.restart); else from=(); fi
+  "${lmp[@]}" -in "$here/inputs/chute.in" -var theta "$theta" -var n "$n" -var h "$h" \
+    -var bagnold "$bagnold" -var run "$chunk" -var thermo 10000 -var out "chunk$k" \
+    -var plugin "$here/build/chuteplugin.so" "${from[@]}" -log "log.chunk$k" -screen none \
+    -var restartevery "$chunk"
+  # chute.in wrote chunk$k.data and chunk$k.restart (the end state, contact history included)
+  mv "chunk$k.restart" last.restart
+  gzip -c "chunk$k.data" > "$here/inputs/states/$name.data.gz"
+  rm -f "chunk$k.data" chunk$k.restart.*
+  echo $(( done_steps + chunk )) > steps
+done

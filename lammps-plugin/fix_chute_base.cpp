@@ -1,0 +1,397 @@
+#include "fix_chute_base.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "core/packing.h"
+#include "core/steady_state.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "math_const.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr int kVectorSize = 8;
+}
+
+FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
+  if (narg < 4) error->all(FLERR, "Illegal fix chute/base command: expected the angle theta");
+  if (domain->dimension != 3) error->all(FLERR, "Fix chute/base requires a 3d simulation");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Fix chute/base requires atom_style sphere");
+  if (!domain->xperiodic || !domain->yperiodic)
+    error->all(FLERR, "Fix chute/base requires periodic boundaries in x and y");
+  if (domain->zperiodic)
+    error->all(FLERR, "Fix chute/base requires a non-periodic z boundary (z is normal to the base)");
+  if (domain->triclinic) error->all(FLERR, "Fix chute/base does not support triclinic boxes");
+
+  density_ = 6.0 / MathConst::MY_PI;  // m = 1 for d = 1
+  parse(narg, arg);
+
+  const double rad = theta_deg_ * MathConst::MY_PI / 180.0;
+  gvec_[0] = g_ * std::sin(rad);
+  gvec_[1] = 0.0;
+  gvec_[2] = -g_ * std::cos(rad);
+
+  base_groupbit_ = group->bitmask[group->find_or_create(base_group_.c_str())];
+  freeze_id_ = std::string(id) + "_freeze";
+  monitor_ = std::make_unique<chutecorr::SteadyStateMonitor>(window_, tolerance_, stop_speed_);
+
+  vector_flag = 1;
+  size_vector = kVectorSize;
+  global_freq = 1;
+  extvector = 0;
+  nevery = nevery > 0 ? nevery : 1000;
+}
+
+void FixChuteBase::parse(int narg, char **arg) {
+  theta_deg_ = utils::numeric(FLERR, arg[3], false, lmp);
+  if (!(theta_deg_ >= 0.0 && theta_deg_ < 90.0))
+    error->all(FLERR, "Fix chute/base: theta must be in [0, 90) degrees, got {}", arg[3]);
+  nevery = 1000;
+  auto need = [&](int iarg, int n, const char *kw) {
+    if (iarg + n >= narg) error->all(FLERR, "Fix chute/base: keyword {} needs {} value(s)", kw, n);
+  };
+  auto positive = [&](double v, const char *kw) {
+    if (!(v > 0.0)) error->all(FLERR, "Fix chute/base: {} must be positive, got {}", kw, v);
+    return v;
+  };
+  auto atom_type = [&](const char *s, const char *kw) {
+    int t = utils::inumeric(FLERR, s, false, lmp);
+    if (t < 1 || t > atom->ntypes)
+      error->all(FLERR, "Fix chute/base: {} {} is not an atom type (1..{})", kw, t, atom->ntypes);
+    return t;
+  };
+  for (int iarg = 4; iarg < narg;) {
+    const char *kw = arg[iarg];
+    if (strcmp(kw, "g") == 0) {
+      need(iarg, 1, kw);
+      g_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else if (strcmp(kw, "type") == 0) {
+      need(iarg, 1, kw);
+      flow_type_ = atom_type(arg[iarg + 1], kw);
+      iarg += 2;
+    } else if (strcmp(kw, "btype") == 0) {
+      need(iarg, 1, kw);
+      base_type_ = atom_type(arg[iarg + 1], kw);
+      iarg += 2;
+    } else if (strcmp(kw, "diameter") == 0) {
+      need(iarg, 1, kw);
+      diameter_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else if (strcmp(kw, "density") == 0) {
+      need(iarg, 1, kw);
+      density_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else if (strcmp(kw, "bdiameter") == 0) {
+      need(iarg, 1, kw);
+      base_diameter_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else if (strcmp(kw, "bthick") == 0) {
+      need(iarg, 1, kw);
+      base_thickness_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (base_thickness_ < 0.0) error->all(FLERR, "Fix chute/base: bthick must not be negative");
+      iarg += 2;
+    } else if (strcmp(kw, "bcover") == 0) {
+      need(iarg, 1, kw);
+      base_coverage_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else if (strcmp(kw, "probe") == 0) {
+      need(iarg, 1, kw);
+      probe_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else if (strcmp(kw, "zbase") == 0) {
+      need(iarg, 1, kw);
+      zbase_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(kw, "fill") == 0) {
+      need(iarg, 1, kw);
+      fill_count_ = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (fill_count_ < 0) error->all(FLERR, "Fix chute/base: fill must not be negative");
+      iarg += 2;
+    } else if (strcmp(kw, "height") == 0) {
+      need(iarg, 1, kw);
+      fill_height_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else if (strcmp(kw, "packing") == 0) {
+      need(iarg, 1, kw);
+      packing_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(packing_ > 0.0 && packing_ < 0.75))
+        error->all(FLERR, "Fix chute/base: packing must be in (0, 0.75), got {}", packing_);
+      iarg += 2;
+    } else if (strcmp(kw, "bagnold") == 0) {
+      need(iarg, 1, kw);
+      bagnold_speed_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (bagnold_speed_ < 0.0) error->all(FLERR, "Fix chute/base: bagnold must not be negative");
+      iarg += 2;
+    } else if (strcmp(kw, "seed") == 0) {
+      need(iarg, 1, kw);
+      seed_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (seed_ <= 0) error->all(FLERR, "Fix chute/base: seed must be a positive integer");
+      iarg += 2;
+    } else if (strcmp(kw, "bgroup") == 0) {
+      need(iarg, 1, kw);
+      base_group_ = arg[iarg + 1];
+      iarg += 2;
+    } else if (strcmp(kw, "steady") == 0) {
+      need(iarg, 3, kw);
+      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      window_ = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      tolerance_ = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      if (nevery <= 0 || window_ < 2 || !(tolerance_ > 0.0))
+        error->all(FLERR, "Fix chute/base: steady needs Nevery > 0, Nwindow >= 2, tol > 0");
+      iarg += 4;
+    } else if (strcmp(kw, "vstop") == 0) {
+      need(iarg, 1, kw);
+      stop_speed_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Fix chute/base: unknown keyword {}", kw);
+    }
+  }
+  if (flow_type_ == base_type_) error->all(FLERR, "Fix chute/base: type and btype must differ");
+  if (fill_count_ >= 0 && fill_height_ > 0)
+    error->all(FLERR, "Fix chute/base: use either fill or height, not both");
+  if (base_diameter_ < 0) base_diameter_ = diameter_;
+  if (base_thickness_ < 0) base_thickness_ = diameter_;
+  if (base_coverage_ < 0) base_coverage_ = 1.0 / (diameter_ * diameter_);
+  if (probe_ < 0) probe_ = 0.9 * diameter_;
+  if (stop_speed_ < 0) stop_speed_ = 0.01 * std::sqrt(g_ * diameter_);
+  if (fill_height_ > 0) {
+    const double grain_volume = MathConst::MY_PI / 6.0 * diameter_ * diameter_ * diameter_;
+    fill_count_ = static_cast<bigint>(
+        std::llround(fill_height_ * domain->xprd * domain->yprd * packing_ / grain_volume));
+  }
+}
+
+FixChuteBase::~FixChuteBase() {
+  if (modify->nfix && modify->find_fix(freeze_id_) >= 0) modify->delete_fix(freeze_id_);
+}
+
+int FixChuteBase::setmask() { return POST_FORCE | END_OF_STEP; }
+
+void FixChuteBase::post_constructor() {
+  // The granular pair styles give base contacts infinite mass only for the group of a fix whose
+  // style begins with "freeze"; this one marks the base group.
+  modify->add_fix(fmt::format("{} {} freeze/chute", freeze_id_, base_group_));
+  // The scene is made now, as create_atoms would: the granular pair styles size their cut-off
+  // from the radii of the atoms present at init (and only fix pour/deposit can announce others).
+  create_scene();
+}
+
+void FixChuteBase::init() {
+  int ifreeze = modify->find_fix_by_style("^freeze");
+  if (ifreeze < 0 || freeze_id_ != modify->fix[ifreeze]->id)
+    error->all(FLERR,
+               "Fix chute/base: another fix freeze (ID {}) precedes the base's own; granular pair "
+               "styles use only the first one. Remove it: fix chute/base keeps the base frozen",
+               modify->fix[ifreeze]->id);
+}
+
+bigint FixChuteBase::count_type(int t) const {
+  bigint mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->type[i] == t) ++mine;
+  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return all;
+}
+
+std::vector<chutecorr::Sphere> FixChuteBase::gather_type(int t) const {
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->type[i] == t)
+      mine.insert(mine.end(), {atom->x[i][0], atom->x[i][1], atom->x[i][2], 2 * atom->radius[i]});
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<double> all(offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                 world);
+  std::vector<chutecorr::Sphere> out;
+  for (size_t k = 0; k + 3 < all.size(); k += 4) out.push_back({all[k], all[k + 1], all[k + 2], all[k + 3]});
+  return out;
+}
+
+void FixChuteBase::create_scene() {
+  chutecorr::PeriodicPlane plane{domain->boxlo[0], domain->boxlo[1], domain->xprd, domain->yprd};
+  std::vector<chutecorr::Sphere> base;
+  bool make_base = count_type(base_type_) == 0;
+  bool make_fill = fill_count_ > 0 && count_type(flow_type_) == 0;
+  if ((make_base || make_fill) && seed_ < 0)
+    error->all(FLERR, "Fix chute/base: keyword seed is required to create the {}",
+               make_base ? "base" : "flowing grains");
+  try {
+    if (make_base) {
+      chutecorr::BaseSpec spec;
+      spec.plane = plane;
+      spec.ztop = zbase_;
+      spec.thickness = base_thickness_;
+      spec.diameter = base_diameter_;
+      spec.coverage = base_coverage_;
+      spec.probe = probe_;
+      spec.seed = static_cast<std::uint64_t>(seed_);
+      base = chutecorr::make_rough_base(spec);
+      double lowest = zbase_;
+      for (const auto &s : base) lowest = std::min(lowest, s.z - 0.5 * s.diameter);
+      if (lowest < domain->boxlo[2])
+        error->all(FLERR, "Fix chute/base: the base reaches down to z = {:.4g}; box zlo {} is too high",
+                   lowest, domain->boxlo[2]);
+      insert_local(base, base_type_, base_groupbit_, density_, false, 0, 0);
+      if (comm->me == 0)
+        utils::logmesg(lmp, "Fix chute/base: created {} base grains ({:.3f} per unit area), sealed "
+                       "against a probe of diameter {}\n", base.size(), base.size() / plane.area(), probe_);
+    } else {
+      base = gather_type(base_type_);
+    }
+    if (make_fill) {
+      chutecorr::FillSpec spec;
+      spec.plane = plane;
+      spec.zlo = zbase_ + 0.5 * diameter_;
+      spec.zhi = domain->boxhi[2] - 0.5 * diameter_;
+      spec.count = fill_count_;
+      spec.diameter = diameter_;
+      spec.seed = static_cast<std::uint64_t>(seed_) * 7919u + 17u;
+      const double grain_volume = MathConst::MY_PI / 6.0 * diameter_ * diameter_ * diameter_;
+      double needed = zbase_ + 0.5 * diameter_ + fill_count_ * grain_volume / (0.3 * plane.area());
+      if (spec.zhi <= spec.zlo || fill_count_ * grain_volume / (plane.area() * (spec.zhi - spec.zlo)) > 0.3)
+        error->all(FLERR, "Fix chute/base: {} grains need a box up to z = {:.4g} for a loose random "
+                   "fill (volume fraction 0.3); box zhi is {}", fill_count_, needed + 0.5 * diameter_,
+                   domain->boxhi[2]);
+      auto grains = chutecorr::fill_grains(spec, base);
+      insert_local(grains, flow_type_, groupbit, density_, bagnold_speed_ > 0, spec.zlo, spec.zhi);
+      if (comm->me == 0)
+        utils::logmesg(lmp, "Fix chute/base: created {} flowing grains between z = {:.4g} and {:.4g}\n",
+                       grains.size(), spec.zlo, spec.zhi);
+    }
+  } catch (const chutecorr::PackingError &e) {
+    error->all(FLERR, "Fix chute/base: {}", e.what());
+  }
+}
+
+void FixChuteBase::insert_local(const std::vector<chutecorr::Sphere> &grains, int t,
+                                int extra_groupbit, double density, bool bagnold, double zlo,
+                                double zhi) {
+  if (grains.empty()) return;
+  tagint maxtag = 0, maxtag_all = 0;
+  for (int i = 0; i < atom->nlocal; ++i) maxtag = MAX(maxtag, atom->tag[i]);
+  MPI_Allreduce(&maxtag, &maxtag_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  const double *lo = domain->sublo, *hi = domain->subhi;
+  for (size_t k = 0; k < grains.size(); ++k) {
+    double x[3] = {grains[k].x, grains[k].y, grains[k].z};
+    bool upper_z = comm->myloc[2] == comm->procgrid[2] - 1;
+    if (x[0] < lo[0] || x[0] >= hi[0] || x[1] < lo[1] || x[1] >= hi[1] || x[2] < lo[2] ||
+        (x[2] >= hi[2] && !(upper_z && x[2] >= domain->boxhi[2])))
+      continue;
+    atom->avec->create_atom(t, x);
+    int n = atom->nlocal - 1;
+    atom->tag[n] = maxtag_all + static_cast<tagint>(k) + 1;
+    atom->mask[n] = 1 | extra_groupbit;
+    double r = 0.5 * grains[k].diameter;
+    atom->radius[n] = r;
+    atom->rmass[n] = 4.0 * MathConst::MY_PI / 3.0 * r * r * r * density;
+    atom->v[n][0] = atom->v[n][1] = atom->v[n][2] = 0.0;
+    if (bagnold) {
+      // v_x(z) = V [1 - (1 - z/h)^(3/2)] on the loose fill, mapped onto [zlo, zhi].
+      double zeta = std::clamp((x[2] - zlo) / (zhi - zlo), 0.0, 1.0);
+      atom->v[n][0] = bagnold_speed_ * (1.0 - std::pow(1.0 - zeta, 1.5));
+    }
+    modify->create_attribute(n);
+  }
+  bigint added = grains.size();
+  atom->natoms += added;
+  if (maxtag_all + added >= MAXTAGINT) error->all(FLERR, "Fix chute/base: too many atom IDs");
+  if (atom->map_style != Atom::MAP_NONE) {
+    atom->map_init();
+    atom->map_set();
+  }
+}
+
+void FixChuteBase::setup(int vflag) {
+  // Whatever the data file said, base grains belong to the base group and stand still.
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->type[i] == base_type_) {
+      atom->mask[i] |= base_groupbit_;
+      atom->v[i][0] = atom->v[i][1] = atom->v[i][2] = 0.0;
+      atom->omega[i][0] = atom->omega[i][1] = atom->omega[i][2] = 0.0;
+    }
+  post_force(vflag);
+}
+
+void FixChuteBase::post_force(int /*vflag*/) {
+  // One pass: zero force and torque on the base, add m g to every other grain of the group.
+  double **f = atom->f, **torque = atom->torque;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double gx = gvec_[0], gz = gvec_[2];
+  for (int i = 0; i < nlocal; ++i) {
+    if (mask[i] & base_groupbit_) {
+      f[i][0] = f[i][1] = f[i][2] = 0.0;
+      torque[i][0] = torque[i][1] = torque[i][2] = 0.0;
+    } else if (mask[i] & groupbit) {
+      f[i][0] += rmass[i] * gx;
+      f[i][2] += rmass[i] * gz;
+    }
+  }
+}
+
+FixChuteBase::Diagnostics FixChuteBase::measure() const {
+  double sum[4] = {0, 0, 0, 0}, all[4];
+  double **x = atom->x, **v = atom->v;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if ((mask[i] & groupbit) && !(mask[i] & base_groupbit_)) {
+      sum[0] += 1.0;
+      sum[1] += x[i][2] - zbase_;
+      sum[2] += v[i][0];
+      sum[3] += 0.5 * atom->rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    }
+  }
+  MPI_Allreduce(sum, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  Diagnostics d;
+  d.nflow = all[0];
+  if (all[0] > 0) {
+    d.height = 2.0 * all[1] / all[0];  // a slab of uniform density has its centroid at h/2
+    d.vx = all[2] / all[0];
+    d.ke = all[3] / all[0];
+    d.froude = d.height > 0 ? d.vx / std::sqrt(g_ * d.height) : 0.0;
+  }
+  return d;
+}
+
+void FixChuteBase::end_of_step() {
+  if (update->ntimestep % nevery) return;
+  Diagnostics d = measure();
+  monitor_->add({d.vx, d.ke});
+  diag_ = d;
+  diag_step_ = update->ntimestep;
+}
+
+double FixChuteBase::compute_vector(int n) {
+  if (diag_step_ != update->ntimestep) {
+    diag_ = measure();
+    diag_step_ = update->ntimestep;
+  }
+  switch (n) {
+    case 0: return diag_.height;
+    case 1: return diag_.nflow;
+    case 2: return diag_.vx;
+    case 3: return diag_.froude;
+    case 4: return diag_.ke;
+    case 5: { double d = monitor_->drift_ke(); return std::isnan(d) ? 0.0 : d; }
+    case 6: { double d = monitor_->drift_vx(); return std::isnan(d) ? 0.0 : d; }
+    case 7: return static_cast<double>(monitor_->state());
+    default: return 0.0;
+  }
+}

@@ -1,0 +1,82 @@
+/* fix chute/base: the rough-base chute scene of Silbert et al. (2001) as used by Baran et al.
+   (2006): creates a sealed rough base of immobile grains and the flowing grains above it,
+   applies gravity tilted by theta, keeps the base immobile, and reports the state of the flow.
+   See docs/fix_chute_base.md. */
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(chute/base,FixChuteBase);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_CHUTE_BASE_H
+#define LMP_FIX_CHUTE_BASE_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fix.h"
+
+namespace chutecorr {
+class SteadyStateMonitor;
+struct Sphere;
+}  // namespace chutecorr
+
+namespace LAMMPS_NS {
+
+class FixChuteBase : public Fix {
+ public:
+  FixChuteBase(class LAMMPS *, int, char **);
+  ~FixChuteBase() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  void end_of_step() override;
+  double compute_vector(int) override;
+
+  // For other chutecorr styles: base top, tilt and gravity of this scene.
+  double zbase() const { return zbase_; }
+  double theta_degrees() const { return theta_deg_; }
+  double gravity() const { return g_; }
+
+ private:
+  struct Diagnostics {
+    double nflow = 0, height = 0, vx = 0, froude = 0, ke = 0;
+  };
+  void parse(int narg, char **arg);
+  void create_scene();
+  bigint count_type(int t) const;
+  std::vector<chutecorr::Sphere> gather_type(int t) const;
+  void insert_local(const std::vector<chutecorr::Sphere> &grains, int t, int extra_groupbit,
+                    double density, bool bagnold, double zlo, double zhi);
+  Diagnostics measure() const;
+
+  // scene
+  double theta_deg_, g_ = 1.0;
+  double gvec_[3];
+  int flow_type_ = 1, base_type_ = 2;
+  double diameter_ = 1.0, density_;
+  double base_diameter_ = -1, base_thickness_ = -1, base_coverage_ = -1, probe_ = -1;
+  double zbase_ = 0.0;
+  bigint fill_count_ = -1;
+  double fill_height_ = -1, packing_ = 0.595;
+  double bagnold_speed_ = 0;
+  int seed_ = -1;
+  std::string base_group_ = "chute_base";
+  int base_groupbit_ = 0;
+  std::string freeze_id_;
+
+  // flow-state monitor
+  int window_ = 50;
+  double tolerance_ = 0.02, stop_speed_ = -1;
+  std::unique_ptr<chutecorr::SteadyStateMonitor> monitor_;
+  bigint diag_step_ = -1;
+  Diagnostics diag_;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
