@@ -252,7 +252,10 @@ void FixChuteBase::create_scene() {
         utils::logmesg(lmp, "Fix chute/base: created {} base grains ({:.3f} per unit area), sealed "
                        "against a probe of diameter {}\n", base.size(), base.size() / plane.area(), probe_);
     } else {
-      base = gather_type(base_type_);
+      // From a data or restart file: the base grains are there; make them the base group.
+      for (int i = 0; i < atom->nlocal; ++i)
+        if (atom->type[i] == base_type_) atom->mask[i] |= base_groupbit_;
+      if (make_fill) base = gather_type(base_type_);
     }
     if (make_fill) {
       chutecorr::FillSpec spec;

@@ -1,0 +1,28 @@
+// Runs the LAMMPS the plugin was built for on a small input, in a fresh folder, and reads back
+// what the input printed as "RESULT name value" lines.
+#pragma once
+#include <map>
+#include <string>
+
+// The run's folder is removed with it unless CHUTECORR_KEEP_TEST_DIRS is set.
+struct LmpRun {
+  LmpRun() = default;
+  LmpRun(LmpRun &&other) noexcept;
+  LmpRun(const LmpRun &) = delete;
+  LmpRun &operator=(const LmpRun &) = delete;
+  ~LmpRun();
+
+  int exit_code = -1;      // exit status; 128 + signal if killed by a signal
+  std::string output;      // screen output (stdout and stderr)
+  std::string dir;         // the folder it ran in
+  std::map<std::string, double> results;
+  bool crashed() const { return exit_code >= 128; }
+  double result(const std::string &name) const;
+};
+
+// `input` is LAMMPS input text; "PLUGIN" in it is replaced by the plugin's path and "SOURCE" by the
+// repository root. `vars` are extra command-line arguments, e.g. "-var theta 25".
+LmpRun run_lmp(const std::string &input, int nprocs = 1, const std::string &vars = "");
+
+// The common head of test inputs: plugin, sphere atoms, chute boundaries, x-y decomposition.
+std::string chute_preamble(double lx, double ly, double zhi);

@@ -1,0 +1,187 @@
+// fix chute/base in LAMMPS: the scene, its physics over short runs, MPI, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lmp_runner.h"
+
+namespace {
+
+// A small scene: 8 x 8 base, 200 flowing grains, the paper's contact law (see inputs/chute.in).
+std::string small_scene(double theta, const std::string &extra = "", double zhi = 16) {
+  return chute_preamble(8, 8, zhi) +
+         "group flow type 1\n"
+         "fix scene flow chute/base " + std::to_string(theta) +
+         " btype 2 seed 4242 fill 200 steady 500 8 0.02 " + extra + "\n"
+         "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+         "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2\n"
+         "timestep 1.0e-4\nfix integrate flow nve/sphere\n"
+         "thermo_modify lost error\n"
+         "variable nflow equal count(flow)\nvariable nbase equal count(chute_base)\n";
+}
+
+}  // namespace
+
+TEST(ChuteBase, SceneHasTheRequestedCounts) {
+  LmpRun r = run_lmp(small_scene(25) +
+                     "print \"RESULT nflow ${nflow}\"\nprint \"RESULT nbase ${nbase}\"\n"
+                     "print \"RESULT natoms $(atoms)\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("nflow"), 200);
+  EXPECT_GE(r.result("nbase"), 64);  // default coverage 1 per unit area on 8 x 8
+  EXPECT_EQ(r.result("natoms"), r.result("nflow") + r.result("nbase"));
+}
+
+TEST(ChuteBase, HeightKeywordFillsFromPackingFraction) {
+  // N = h * A * packing / (pi d^3 / 6) = 5 * 64 * 0.5 / 0.5236 = 305.6 -> 306
+  LmpRun r = run_lmp(chute_preamble(8, 8, 20) +
+                     "fix s all chute/base 25 btype 2 seed 3 height 5 packing 0.5\n"
+                     "variable n equal count(all)-count(chute_base)\nprint \"RESULT n ${n}\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("n"), std::lround(5 * 64 * 0.5 / (M_PI / 6)));
+}
+
+TEST(ChuteBase, FromRestTheFlowMovesDownslopeSpeedsUpAndTheBaseStaysPut) {
+  LmpRun r = run_lmp(small_scene(25) +
+                     "compute bd chute_base displace/atom\n"
+                     "compute bmax chute_base reduce max c_bd[4]\n"
+                     "thermo_style custom step f_scene[3] c_bmax\n"
+                     "run 2000\nprint \"RESULT vx1 $(f_scene[3])\"\n"
+                     "run 2000\nprint \"RESULT vx2 $(f_scene[3])\"\n"
+                     "print \"RESULT vy2 $(vcm(flow,y))\"\n"
+                     "print \"RESULT base_moved $(c_bmax)\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(r.result("vx1"), 0.0);
+  EXPECT_GT(r.result("vx2"), r.result("vx1"));
+  // free fall along the slope bounds the speed: g sin(theta) t
+  EXPECT_LT(r.result("vx2"), std::sin(25 * M_PI / 180) * 0.4 + 1e-9);
+  EXPECT_LT(std::fabs(r.result("vy2")), 0.1 * r.result("vx2"));
+  EXPECT_EQ(r.result("base_moved"), 0.0);
+}
+
+namespace {
+// 2e4 steps of a settled pile: no atom lost, none through the base.
+void check_no_loss(int nprocs) {
+  LmpRun r = run_lmp(small_scene(24) +
+                     "variable zmin equal bound(flow,zmin)\n"
+                     "variable natoms0 equal $(atoms)\n"
+                     "run 20000\n"
+                     "print \"RESULT lost $(v_natoms0-atoms)\"\n"
+                     "print \"RESULT zmin ${zmin}\"\n"
+                     "print \"RESULT vx $(f_scene[3])\"\n",
+                     nprocs);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("lost"), 0);
+  EXPECT_GT(r.result("zmin"), 0.0);  // every flowing grain above the base's top centres
+  EXPECT_GT(r.result("vx"), 0.0);
+}
+}  // namespace
+
+TEST(ChuteBase, NoAtomLostOver20000StepsSerial) { check_no_loss(1); }
+TEST(ChuteBase, NoAtomLostOver20000StepsTwoRanks) { check_no_loss(2); }
+
+TEST(ChuteBase, SameSceneOnOneAndTwoRanks) {
+  // The scene is generated identically on every rank, whatever the decomposition.
+  std::string in = small_scene(25) +
+                   "variable sx equal xcm(all,x)\nvariable sz equal xcm(all,z)\n"
+                   "print \"RESULT n $(atoms)\"\nprint \"RESULT xcm ${sx}\"\n"
+                   "print \"RESULT zcm ${sz}\"\n";
+  LmpRun a = run_lmp(in, 1), b = run_lmp(in, 2);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_EQ(a.result("n"), b.result("n"));
+  EXPECT_NEAR(a.result("xcm"), b.result("xcm"), 1e-9);
+  EXPECT_NEAR(a.result("zcm"), b.result("zcm"), 1e-9);
+}
+
+TEST(ChuteBase, NotCreatedAgainFromADataFile) {
+  LmpRun r = run_lmp(small_scene(25) + "write_data scene.data nocoeff\nclear\n" +
+                     "plugin load PLUGIN\natom_style sphere\nboundary p p fm\nnewton off\n"
+                     "comm_modify vel yes\nread_data scene.data\n"
+                     "fix scene all chute/base 25 btype 2 seed 99 fill 200\n"
+                     "print \"RESULT n $(atoms)\"\nprint \"RESULT nb $(count(chute_base))\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("n"), 200 + r.result("nb"));
+  EXPECT_GE(r.result("nb"), 64);
+}
+
+TEST(ChuteBase, StoppedBelowReposeAndSteadyIndicatorReportsIt) {
+  // At 5 degrees a pile on a rough base cannot flow: the state must become "stopped" (4).
+  LmpRun r = run_lmp(small_scene(5, "", 9) + "thermo 5000\nthermo_style custom step f_scene[3] f_scene[8]\n"
+                     "run 150000\nprint \"RESULT state $(f_scene[8])\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("state"), 4);
+}
+
+// --- bad input: a LAMMPS ERROR naming the problem, never a crash ---------------------------
+
+struct BadInput {
+  const char *name;
+  std::string input;
+  const char *message;
+};
+
+void PrintTo(const BadInput &b, std::ostream *os) { *os << b.name; }
+
+class ChuteBaseBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(ChuteBaseBadInput, EndsInAnErrorThatNamesTheProblem) {
+  const BadInput &b = GetParam();
+  LmpRun r = run_lmp(b.input);
+  EXPECT_FALSE(r.crashed()) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(b.message), std::string::npos) << "expected '" << b.message << "' in\n"
+                                                         << r.output;
+}
+
+namespace {
+std::string fix_line(const std::string &args) {
+  return chute_preamble(8, 8, 16) + "fix s all chute/base " + args + "\n";
+}
+}  // namespace
+
+INSTANTIATE_TEST_SUITE_P(
+    Malformed, ChuteBaseBadInput,
+    ::testing::Values(
+        BadInput{"MissingTheta", fix_line(""), "expected the angle theta"},
+        BadInput{"ThetaNotANumber", fix_line("steep btype 2 seed 1"), "Expected floating point"},
+        BadInput{"Theta90", fix_line("90 btype 2 seed 1"), "theta must be in [0, 90)"},
+        BadInput{"NegativeTheta", fix_line("-5 btype 2 seed 1"), "theta must be in [0, 90)"},
+        BadInput{"UnknownKeyword", fix_line("25 btype 2 seed 1 colour red"), "unknown keyword colour"},
+        BadInput{"MissingValue", fix_line("25 btype 2 seed"), "keyword seed needs 1 value"},
+        BadInput{"NegativeDiameter", fix_line("25 btype 2 seed 1 diameter -1"), "diameter must be positive"},
+        BadInput{"ZeroCoverage", fix_line("25 btype 2 seed 1 bcover 0"), "bcover must be positive"},
+        BadInput{"ZeroGravity", fix_line("25 btype 2 seed 1 g 0"), "g must be positive"},
+        BadInput{"BadType", fix_line("25 btype 7 seed 1"), "btype 7 is not an atom type"},
+        BadInput{"SameTypes", fix_line("25 btype 1 seed 1"), "type and btype must differ"},
+        BadInput{"FillAndHeight", fix_line("25 btype 2 seed 1 fill 10 height 3"), "either fill or height"},
+        BadInput{"NoSeed", fix_line("25 btype 2"), "seed is required"},
+        BadInput{"TooManyGrains", fix_line("25 btype 2 seed 1 fill 5000"), "need a box up to z"},
+        BadInput{"BaseBelowBox",
+                 "plugin load PLUGIN\natom_style sphere\nboundary p p fm\n"
+                 "region box block 0 8 0 8 -0.5 10\ncreate_box 2 box\n"
+                 "fix s all chute/base 25 btype 2 seed 1\n",
+                 "box zlo"},
+        BadInput{"WrongAtomStyle",
+                 "plugin load PLUGIN\natom_style atomic\nboundary p p fm\n"
+                 "region box block 0 8 0 8 -3 10\ncreate_box 2 box\n"
+                 "fix s all chute/base 25 btype 2 seed 1\n",
+                 "requires atom_style sphere"},
+        BadInput{"NonPeriodicX",
+                 "plugin load PLUGIN\natom_style sphere\nboundary f p fm\n"
+                 "region box block 0 8 0 8 -3 10\ncreate_box 2 box\n"
+                 "fix s all chute/base 25 btype 2 seed 1\n",
+                 "periodic boundaries in x and y"},
+        BadInput{"PeriodicZ",
+                 "plugin load PLUGIN\natom_style sphere\nboundary p p p\n"
+                 "region box block 0 8 0 8 -3 10\ncreate_box 2 box\n"
+                 "fix s all chute/base 25 btype 2 seed 1\n",
+                 "non-periodic z boundary"},
+        BadInput{"SecondFreezeFix",
+                 chute_preamble(8, 8, 16) + "group g type 1\nfix f g freeze\n"
+                 "fix s all chute/base 25 btype 2 seed 1 fill 10\n"
+                 "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+                 "run 0\n",
+                 "another fix freeze"}),
+    [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
