@@ -29,6 +29,7 @@ if(CHUTECORR_BUILD_PLUGIN)
   add_subdirectory(lammps-plugin)
 endif()
 add_subdirectory(postproc)
+add_subdirectory(bench)
 
 if(CHUTECORR_BUILD_TESTS)
   enable_testing()

@@ -49,6 +49,10 @@ message(STATUS "chutecorr: LAMMPS ${LAMMPS_VERSION_NUMBER} from ${LAMMPS_SOURCE_
 add_library(chuteplugin MODULE
   chuteplugin.cpp
   fix_chute_base.cpp
+  fix_chute_history.cpp
+  compute_chute_layer.cpp
+  compute_chute_corr.cpp
+  fix_chute_h5.cpp
 )
 string(TOUPPER "${LAMMPS_SIZES}" sizes_upper)
 target_compile_definitions(chuteplugin PRIVATE LAMMPS_${sizes_upper}

@@ -2,6 +2,10 @@
 #include "chutecorr_version.h"
 #include "fix_chute_base.h"
 #include "compute.h"
+#include "compute_chute_corr.h"
+#include "compute_chute_layer.h"
+#include "fix_chute_h5.h"
+#include "fix_chute_history.h"
 #include "fix_freeze_chute.h"
 #include "lammpsplugin.h"
 #include "version.h"
@@ -44,4 +48,16 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   register_style(lmp, handle, regfunc, "fix", "freeze/chute",
                  CHUTECORR_INFO("internal: marks the base of fix chute/base"),
                  (lammpsplugin_factory2 *)&make_fix<FixFreezeChute>);
+  register_style(lmp, handle, regfunc, "fix", "chute/history",
+                 CHUTECORR_INFO("internal: position history of compute chute/layer"),
+                 (lammpsplugin_factory2 *)&make_fix<FixChuteHistory>);
+  register_style(lmp, handle, regfunc, "compute", "chute/layer",
+                 CHUTECORR_INFO("layer displacement velocities over lags"),
+                 (lammpsplugin_factory2 *)&make_compute<ComputeChuteLayer>);
+  register_style(lmp, handle, regfunc, "compute", "chute/corr",
+                 CHUTECORR_INFO("two-point velocity correlations C_ab(r)"),
+                 (lammpsplugin_factory2 *)&make_compute<ComputeChuteCorr>);
+  register_style(lmp, handle, regfunc, "fix", "chute/h5",
+                 CHUTECORR_INFO("HDF5 run file of correlations, layer statistics and profiles"),
+                 (lammpsplugin_factory2 *)&make_fix<FixChuteH5>);
 }

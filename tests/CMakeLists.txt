@@ -4,6 +4,8 @@ include(GoogleTest)
 add_executable(core_tests
   unit/test_packing.cpp
   unit/test_steady_state.cpp
+  unit/test_layer.cpp
+  unit/test_correlation.cpp
 )
 target_link_libraries(core_tests PRIVATE chutecorr_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,11 @@ add_library(chutecorr_core STATIC
   overlap_grid.cpp
   packing.cpp
   steady_state.cpp
+  layer.cpp
+  correlation.cpp
+  correlation_kernels.cpp
+  runfile.cpp
+  profile.cpp
 )
 target_include_directories(chutecorr_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_BINARY_DIR}/generated)

@@ -1,0 +1,57 @@
+/* compute chute/corr: per-frame numerator and denominator sums of C_ab(r) (Baran et al. 2006,
+   Eq. cxx) for the layers and lags of a compute chute/layer. Global array: row k is r_k;
+   column 1 is r, then for each lag its numerators (one per component) and its denominators (one
+   per separation direction used). fix ave/time ... mode vector sums them over time; the ratio
+   is taken at the end. See docs/compute_chute_corr.md. */
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(chute/corr,ComputeChuteCorr);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_CHUTE_CORR_H
+#define LMP_COMPUTE_CHUTE_CORR_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "compute.h"
+#include "core/correlation.h"
+
+namespace LAMMPS_NS {
+
+class ComputeChuteCorr : public Compute {
+ public:
+  ComputeChuteCorr(class LAMMPS *, int, char **);
+  ~ComputeChuteCorr() override;
+  void init() override;
+  void compute_array() override;
+
+  // For fix chute/h5: this step's sums per lag, valid after compute_array().
+  const chutecorr::CorrelationSpec &spec() const { return spec_; }
+  const chutecorr::CorrelationSums &sums(int lag) const { return sums_[lag]; }
+  class ComputeChuteLayer *layer() const { return layer_; }
+  std::string method_name() const;
+  void ensure_current();
+
+ private:
+  chutecorr::Correlator &correlator(int lag, long n);
+  int column_of_numerator(int lag, int c) const { return 1 + lag * per_lag_ + c; }
+  int column_of_denominator(int lag, int a) const;
+
+  std::string layer_id_;
+  class ComputeChuteLayer *layer_ = nullptr;
+  chutecorr::CorrelationSpec spec_;
+  enum class Method { automatic, direct, fft } method_ = Method::automatic;
+  enum class Mean { as_layer, instant, none } mean_ = Mean::as_layer;
+  int per_lag_ = 0;
+  std::vector<chutecorr::CorrelationSums> sums_;
+  std::unique_ptr<chutecorr::Correlator> direct_, fft_;
+  double **array_storage_ = nullptr;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

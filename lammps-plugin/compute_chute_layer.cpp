@@ -1,0 +1,245 @@
+#include "compute_chute_layer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <unordered_map>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_chute_history.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+constexpr int kColumns = 8;
+}
+
+ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg) {
+  auto need = [&](int iarg, int n, const char *kw) {
+    if (iarg + n >= narg) error->all(FLERR, "Compute chute/layer: keyword {} needs {} value(s)", kw, n);
+  };
+  for (int iarg = 3; iarg < narg;) {
+    const char *kw = arg[iarg];
+    if (strcmp(kw, "every") == 0) {
+      need(iarg, 1, kw);
+      every_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (every_ <= 0) error->all(FLERR, "Compute chute/layer: every must be positive");
+      iarg += 2;
+    } else if (strcmp(kw, "lags") == 0) {
+      need(iarg, 1, kw);
+      ++iarg;
+      while (iarg < narg && std::isdigit(static_cast<unsigned char>(arg[iarg][0]))) {
+        bigint lag = utils::bnumeric(FLERR, arg[iarg++], false, lmp);
+        lags_.push_back(lag);
+      }
+      if (lags_.empty()) error->all(FLERR, "Compute chute/layer: keyword lags needs at least one lag");
+    } else if (strcmp(kw, "bulk") == 0) {
+      need(iarg, 2, kw);
+      layer_.kind = chutecorr::LayerSpec::Kind::bulk;
+      layer_.zcenter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      layer_.half = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(layer_.half > 0)) error->all(FLERR, "Compute chute/layer: bulk half-width must be positive");
+      iarg += 3;
+    } else if (strcmp(kw, "surface") == 0) {
+      need(iarg, 1, kw);
+      layer_.kind = chutecorr::LayerSpec::Kind::surface;
+      layer_.surface_count = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (layer_.surface_count <= 0) error->all(FLERR, "Compute chute/layer: surface count must be positive");
+      iarg += 2;
+    } else if (strcmp(kw, "zbase") == 0) {
+      need(iarg, 1, kw);
+      zbase_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(kw, "snapshots") == 0) {
+      need(iarg, 1, kw);
+      snapshots_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (snapshots_ < 1) error->all(FLERR, "Compute chute/layer: snapshots must be at least 1");
+      iarg += 2;
+    } else if (strcmp(kw, "mean") == 0) {
+      need(iarg, 1, kw);
+      if (strcmp(arg[iarg + 1], "instant") == 0) subtract_mean_ = true;
+      else if (strcmp(arg[iarg + 1], "none") == 0) subtract_mean_ = false;
+      else error->all(FLERR, "Compute chute/layer: mean must be instant or none, got {}", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(kw, "peratom") == 0) {
+      need(iarg, 1, kw);
+      if (strcmp(arg[iarg + 1], "yes") == 0) peratom_ = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0) peratom_ = false;
+      else error->all(FLERR, "Compute chute/layer: peratom must be yes or no, got {}", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Compute chute/layer: unknown keyword {}", kw);
+    }
+  }
+  if (lags_.empty()) error->all(FLERR, "Compute chute/layer: keyword lags is required");
+  for (bigint lag : lags_)
+    if (lag <= 0 || lag % every_)
+      error->all(FLERR, "Compute chute/layer: lag {} must be a positive multiple of every ({})", lag, every_);
+  if (domain->triclinic) error->all(FLERR, "Compute chute/layer does not support triclinic boxes");
+  if (domain->zperiodic) error->all(FLERR, "Compute chute/layer requires a non-periodic z boundary");
+
+  array_flag = 1;
+  size_array_rows = nlags();
+  size_array_cols = kColumns;
+  extarray = 0;
+  if (peratom_) {
+    peratom_flag = 1;
+    size_peratom_cols = 3;
+  }
+  valid_.assign(nlags(), false);
+  frames_.resize(nlags());
+  tags_.resize(nlags());
+  velocities_.resize(nlags());
+  memory->create(array_storage_, nlags(), kColumns, "chute/layer:array");
+  array = array_storage_;
+  for (int l = 0; l < nlags(); ++l)
+    for (int c = 0; c < kColumns; ++c) array[l][c] = 0.0;
+
+  // The history fix is made here (like compute msd's store) with an ID derived from ours, so a
+  // restart file brings its arrays back.
+  history_id_ = std::string(id) + "_CHUTE_HISTORY";
+  std::string cmd = fmt::format("{} {} chute/history {}", history_id_, group->names[igroup], every_);
+  for (bigint lag : lags_) cmd += " " + std::to_string(lag);
+  cmd += " snapshots " + std::to_string(snapshots_);
+  history_ = dynamic_cast<FixChuteHistory *>(modify->add_fix(cmd));
+}
+
+ComputeChuteLayer::~ComputeChuteLayer() {
+  if (modify->nfix && modify->find_fix(history_id_) >= 0) modify->delete_fix(history_id_);
+  memory->destroy(array_storage_);
+  memory->destroy(peratom_u_);
+}
+
+void ComputeChuteLayer::init() {
+  int i = modify->find_fix(history_id_);
+  if (i < 0) error->all(FLERR, "Compute chute/layer: its history fix {} was deleted", history_id_);
+  history_ = dynamic_cast<FixChuteHistory *>(modify->fix[i]);
+}
+
+void ComputeChuteLayer::ensure_current() {
+  if (invoked_array != update->ntimestep) compute_array();
+}
+
+double ComputeChuteLayer::surface_threshold(int count) {
+  // z of the count-th highest grain of the group, over all ranks
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) mine.push_back(history_->unwrapped(i)[2]);
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<double> all(offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  if (all.empty()) return INFINITY;
+  int k = std::min<int>(count, static_cast<int>(all.size())) - 1;
+  std::nth_element(all.begin(), all.begin() + k, all.end(), std::greater<double>());
+  return all[k];
+}
+
+void ComputeChuteLayer::gather_layer(int l, bigint now) {
+  // Local grains of the layer at `now` with a snapshot lag(l) earlier: tag, x, y, r(now), r(then)
+  const int *mask = atom->mask;
+  const bool surface = layer_.kind == chutecorr::LayerSpec::Kind::surface;
+  double threshold = surface ? surface_threshold(static_cast<int>(layer_.surface_count)) : 0.0;
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double *now_r = history_->unwrapped(i);
+    double z = atom->x[i][2] - zbase_;
+    bool in = surface ? now_r[2] >= threshold : std::fabs(z - layer_.zcenter) <= layer_.half;
+    if (!in) continue;
+    const double *then_r = history_->snapshot_before(i, l, now);
+    if (!then_r) continue;  // not in the run lag(l) ago
+    mine.insert(mine.end(), {static_cast<double>(atom->tag[i]), atom->x[i][0], atom->x[i][1],
+                             now_r[0], now_r[1], now_r[2], then_r[0], then_r[1], then_r[2]});
+  }
+  constexpr int kPer = 9;
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<double> all(offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  // Order by atom ID: every rank, and every decomposition, sums in the same order.
+  int count = static_cast<int>(all.size()) / kPer;
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return all[a * kPer] < all[b * kPer]; });
+  std::vector<chutecorr::Vec3> now_r(count), then_r(count);
+  chutecorr::LayerFrame &f = frames_[l];
+  f.x.resize(count);
+  f.y.resize(count);
+  tags_[l].resize(count);
+  for (int k = 0; k < count; ++k) {
+    const double *p = &all[order[k] * kPer];
+    tags_[l][k] = static_cast<tagint>(p[0]);
+    f.x[k] = p[1];
+    f.y[k] = p[2];
+    now_r[k] = {p[3], p[4], p[5]};
+    then_r[k] = {p[6], p[7], p[8]};
+  }
+  double dt = static_cast<double>(lags_[l]) * update->dt;
+  velocities_[l] = chutecorr::displacement_velocities(now_r, then_r, dt, subtract_mean_);
+  f.u = velocities_[l].u;
+}
+
+void ComputeChuteLayer::compute_array() {
+  invoked_array = update->ntimestep;
+  const bigint now = update->ntimestep;
+  if (now % every_)
+    error->all(FLERR, "Compute chute/layer {} invoked at step {}, not a multiple of every {}", id, now, every_);
+  for (int l = 0; l < nlags(); ++l) {
+    valid_[l] = history_->lag_ready(l, now);
+    double *row = array[l];
+    std::fill(row, row + kColumns, 0.0);
+    frames_[l] = chutecorr::LayerFrame{};
+    tags_[l].clear();
+    velocities_[l] = chutecorr::LayerVelocities{};
+    if (!valid_[l]) continue;
+    gather_layer(l, now);
+    const auto &v = velocities_[l];
+    row[0] = static_cast<double>(v.count);
+    for (int a = 0; a < 3; ++a) {
+      row[1 + a] = v.mean[a];
+      row[4 + a] = v.mean_square[a];
+    }
+    row[7] = 1.0;
+  }
+}
+
+void ComputeChuteLayer::compute_peratom() {
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax_) {
+    memory->destroy(peratom_u_);
+    nmax_ = atom->nmax;
+    memory->create(peratom_u_, nmax_, 3, "chute/layer:u");
+    array_atom = peratom_u_;
+  }
+  for (int i = 0; i < atom->nlocal; ++i) peratom_u_[i][0] = peratom_u_[i][1] = peratom_u_[i][2] = 0.0;
+  ensure_current();
+  if (!valid_[0]) return;
+  // u of the first lag for the local grains of the layer, matched by atom ID
+  std::unordered_map<tagint, int> where;
+  for (size_t k = 0; k < tags_[0].size(); ++k) where[tags_[0][k]] = static_cast<int>(k);
+  for (int i = 0; i < atom->nlocal; ++i) {
+    auto it = where.find(atom->tag[i]);
+    if (it == where.end()) continue;
+    for (int a = 0; a < 3; ++a) peratom_u_[i][a] = frames_[0].u[it->second][a];
+  }
+}
+
+double ComputeChuteLayer::memory_usage() {
+  double bytes = 0;
+  for (const auto &f : frames_) bytes += f.x.size() * 5 * sizeof(double);
+  return bytes + (peratom_ ? nmax_ * 3 * sizeof(double) : 0);
+}

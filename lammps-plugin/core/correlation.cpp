@@ -1,0 +1,95 @@
+#include "correlation.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace chutecorr {
+
+std::string Component::name() const {
+  const char *xyz = "xyz";
+  return std::string(1, xyz[alpha]) + xyz[beta];
+}
+
+std::vector<Component> parse_components(const std::string &list) {
+  std::vector<Component> out;
+  if (list == "all") {
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 3; ++b) out.push_back({a, b});
+    return out;
+  }
+  std::istringstream s(list);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    if (item.size() != 2 || (item[0] != 'x' && item[0] != 'y') ||
+        (item[1] != 'x' && item[1] != 'y' && item[1] != 'z'))
+      throw std::invalid_argument("component '" + item +
+                                  "' is not one of xx xy xz yx yy yz (separation, velocity)");
+    Component c{item[0] - 'x', item[1] - 'x'};
+    for (const Component &o : out)
+      if (o.alpha == c.alpha && o.beta == c.beta)
+        throw std::invalid_argument("component '" + item + "' is given twice");
+    out.push_back(c);
+  }
+  if (out.empty()) throw std::invalid_argument("no components given");
+  return out;
+}
+
+std::array<bool, 2> CorrelationSpec::alphas_used() const {
+  std::array<bool, 2> used{false, false};
+  for (const Component &c : components) used[c.alpha] = true;
+  return used;
+}
+
+void CorrelationSpec::validate() const {
+  if (!(dr > 0)) throw std::invalid_argument("dr must be positive");
+  if (nr < 1) throw std::invalid_argument("the r grid needs at least one point");
+  if (!(width > 0)) throw std::invalid_argument("width must be positive");
+  if (!(plane.lx > 0 && plane.ly > 0)) throw std::invalid_argument("the plane must have positive size");
+  double half = 0.5 * std::min(plane.lx, plane.ly);
+  if (rmax() > half * (1 + 1e-12))
+    throw std::invalid_argument("rmax = " + std::to_string(rmax()) + " exceeds half the box (" +
+                                std::to_string(half) + ")");
+  if (components.empty()) throw std::invalid_argument("no components requested");
+  if (!(tolerance > 0 && tolerance < 1)) throw std::invalid_argument("tolerance must be in (0, 1)");
+}
+
+void CorrelationSums::reset(const CorrelationSpec &spec) {
+  numerator.assign(spec.components.size() * spec.nr, 0.0);
+  denominator.assign(2 * spec.nr, 0.0);
+  frames = 0;
+}
+
+void CorrelationSums::add(const CorrelationSums &o) {
+  if (o.numerator.size() != numerator.size() || o.denominator.size() != denominator.size())
+    throw std::invalid_argument("correlation sums of different shapes");
+  for (size_t i = 0; i < numerator.size(); ++i) numerator[i] += o.numerator[i];
+  for (size_t i = 0; i < denominator.size(); ++i) denominator[i] += o.denominator[i];
+  frames += o.frames;
+}
+
+double CorrelationSums::correlation(const CorrelationSpec &spec, int c, int k) const {
+  double den = denominator[spec.components[c].alpha * spec.nr + k];
+  return den != 0 ? numerator[c * spec.nr + k] / den : NAN;
+}
+
+double gaussian_cutoff(double tolerance) { return std::sqrt(2.0 * std::log(1.0 / tolerance)); }
+
+Kernel choose_kernel(const CorrelationSpec &spec, long n) {
+  // Direct: ordered pairs inside the transverse strip, times the bins each pair reaches.
+  // FFT: deposition of each grain on (2 c_d + 1)^2 grid points per field plus the transforms.
+  double cw = gaussian_cutoff(spec.tolerance) * spec.width;
+  double l = std::min(spec.plane.lx, spec.plane.ly);
+  double strip = std::min(1.0, 2 * cw / l);
+  int nalpha = spec.alphas_used()[0] + spec.alphas_used()[1];
+  double bins = std::min<double>(spec.nr, 2 * cw / spec.dr + 1);
+  double direct = double(n) * n * strip * nalpha * (1 + bins * (1 + spec.components.size() / 2.0));
+  double h = fft_grid_spacing(spec);
+  double m = std::ceil(spec.plane.lx / h) * std::ceil(spec.plane.ly / h);
+  double support = 2 * gaussian_cutoff(spec.tolerance) * (spec.width / std::sqrt(2.0)) / h + 1;
+  double fields = 1 + 3;
+  double fft = n * support * support * fields + fields * m * std::log2(m) * 5;
+  return direct <= fft ? Kernel::direct : Kernel::fft;
+}
+
+}  // namespace chutecorr

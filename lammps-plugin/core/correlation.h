@@ -1,0 +1,82 @@
+// Two-point velocity correlations in a layer (Baran et al. 2006, Eq. cxx):
+//
+//   C_ab(r) = sum_t sum_ij u_b^i u_b^j D(dx_ij + [a=x] r) D(dy_ij + [a=y] r)
+//             / sum_t sum_ij D(dx_ij + [a=x] r) D(dy_ij + [a=y] r),
+//
+// D(s) = exp(-s^2 / 2w^2) / sqrt(2 pi w^2), a in {x, y}, b in {x, y, z}, i = j included,
+// separations in the periodic x-y plane taken as the minimum image of the whole argument.
+// Numerator and denominator are summed over frames separately; the ratio is taken at the end.
+#pragma once
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry.h"
+#include "layer.h"
+
+namespace chutecorr {
+
+struct Component {
+  int alpha = 0;  // separation direction: 0 = x, 1 = y
+  int beta = 0;   // velocity component: 0 = x, 1 = y, 2 = z
+  std::string name() const;  // "xx", "xy", ... as C_{alpha beta}
+};
+
+// Parses "xx,yy,..." or "all" (the paper's six: xx xy xz yx yy yz). Throws std::invalid_argument.
+std::vector<Component> parse_components(const std::string &list);
+
+enum class Kernel { direct, fft, brute_force };
+
+struct CorrelationSpec {
+  PeriodicPlane plane;
+  double dr = 0.25;   // r grid: r_k = k dr, k = 0 .. nr-1
+  int nr = 41;
+  double width = 0.4; // w of the Gaussian D
+  std::vector<Component> components;
+  // Relative accuracy asked of the kernels: the direct kernel drops pair-bin terms smaller than
+  // tolerance x their peak; the fft grid is chosen so that its aliasing error is below it.
+  double tolerance = 1e-13;
+  double rmax() const { return dr * (nr - 1); }
+  // Separation directions used by the components (denominators are needed only for those).
+  std::array<bool, 2> alphas_used() const;
+  void validate() const;  // throws std::invalid_argument naming the bad parameter
+};
+
+// Sums for one frame or many. numerator[c * nr + k] for component c; denominator[a * nr + k].
+struct CorrelationSums {
+  std::vector<double> numerator, denominator;
+  long frames = 0;
+  void reset(const CorrelationSpec &spec);
+  void add(const CorrelationSums &other);
+  // C_c(r_k) = numerator / denominator (NaN where the denominator is 0).
+  double correlation(const CorrelationSpec &spec, int c, int k) const;
+};
+
+struct LayerFrame {
+  std::vector<double> x, y;  // positions in the plane
+  std::vector<Vec3> u;       // velocity fluctuations
+};
+
+// Adds one frame's sums to `sums` (which must have been reset for `spec`).
+class Correlator {
+ public:
+  virtual ~Correlator() = default;
+  virtual void accumulate(const LayerFrame &frame, CorrelationSums &sums) = 0;
+  virtual Kernel kernel() const = 0;
+};
+
+std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel);
+
+// The cheaper kernel for a layer of `n` grains (operation-count model, documented in
+// docs/compute_chute_corr.md).
+Kernel choose_kernel(const CorrelationSpec &spec, long n);
+
+// Grid spacing of the fft kernel: modes beyond its Nyquist wavenumber carry less than the
+// tolerance (exp(-w^2 q^2 / 2) < tolerance at q = pi / h).
+double fft_grid_spacing(const CorrelationSpec &spec);
+
+// Half-width of the Gaussian's support, in units of w, for a relative truncation `tolerance`.
+double gaussian_cutoff(double tolerance);
+
+}  // namespace chutecorr

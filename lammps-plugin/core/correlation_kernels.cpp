@@ -1,0 +1,332 @@
+// The three kernels behind Correlator: brute force (the formula, O(N^2 nr), for tests), direct
+// (pairs inside the Gaussian's cut-off, found through strips of a 1-d cell list) and fft
+// (Gaussian deposition on a periodic grid, FFTW, power spectrum, Gaussian filter).
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "correlation.h"
+
+namespace chutecorr {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925;
+
+// Frame sanity shared by all kernels.
+void check_frame(const LayerFrame &f) {
+  if (f.x.size() != f.y.size() || f.x.size() != f.u.size())
+    throw std::invalid_argument("layer frame arrays differ in length");
+}
+
+class BruteForce : public Correlator {
+ public:
+  explicit BruteForce(const CorrelationSpec &spec) : spec_(spec) {}
+  Kernel kernel() const override { return Kernel::brute_force; }
+  void accumulate(const LayerFrame &f, CorrelationSums &sums) override {
+    check_frame(f);
+    const double w2 = spec_.width * spec_.width, norm = 1.0 / (kTwoPi * w2);
+    const PeriodicPlane &p = spec_.plane;
+    const size_t n = f.x.size();
+    for (int k = 0; k < spec_.nr; ++k) {
+      double r = k * spec_.dr;
+      for (int a = 0; a < 2; ++a) {
+        if (!spec_.alphas_used()[a]) continue;
+        for (size_t i = 0; i < n; ++i)
+          for (size_t j = 0; j < n; ++j) {
+            double sx = PeriodicPlane::minimum_image(f.x[i] - f.x[j] + (a == 0 ? r : 0), p.lx);
+            double sy = PeriodicPlane::minimum_image(f.y[i] - f.y[j] + (a == 1 ? r : 0), p.ly);
+            double g = norm * std::exp(-(sx * sx + sy * sy) / (2 * w2));
+            sums.denominator[a * spec_.nr + k] += g;
+            for (size_t c = 0; c < spec_.components.size(); ++c)
+              if (spec_.components[c].alpha == a) {
+                int b = spec_.components[c].beta;
+                sums.numerator[c * spec_.nr + k] += g * f.u[i][b] * f.u[j][b];
+              }
+          }
+      }
+    }
+    ++sums.frames;
+  }
+
+ private:
+  CorrelationSpec spec_;
+};
+
+class Direct : public Correlator {
+ public:
+  explicit Direct(const CorrelationSpec &spec) : spec_(spec) {
+    cut_ = gaussian_cutoff(spec.tolerance) * spec.width;
+  }
+  Kernel kernel() const override { return Kernel::direct; }
+
+  void accumulate(const LayerFrame &f, CorrelationSums &sums) override {
+    check_frame(f);
+    for (int a = 0; a < 2; ++a)
+      if (spec_.alphas_used()[a]) pass(f, a, sums);
+    ++sums.frames;
+  }
+
+ private:
+  // One separation direction a: pairs whose transverse separation is inside the cut-off.
+  void pass(const LayerFrame &f, int a, CorrelationSums &sums) {
+    const std::vector<double> &along = a == 0 ? f.x : f.y, &across = a == 0 ? f.y : f.x;
+    const double l_along = a == 0 ? spec_.plane.lx : spec_.plane.ly;
+    const double l_across = a == 0 ? spec_.plane.ly : spec_.plane.lx;
+    const double lo_across = a == 0 ? spec_.plane.ylo : spec_.plane.xlo;
+    const int n = static_cast<int>(along.size());
+    const double inv2w2 = 1.0 / (2 * spec_.width * spec_.width);
+    const double norm = 1.0 / (kTwoPi * spec_.width * spec_.width);
+    const int nr = spec_.nr;
+    // components of this direction, and their velocity index
+    comps_.clear();
+    for (size_t c = 0; c < spec_.components.size(); ++c)
+      if (spec_.components[c].alpha == a) comps_.push_back({static_cast<int>(c), spec_.components[c].beta});
+
+    // 1-d cell list across: strips at least one cut-off wide; neighbours are the strip and the
+    // two beside it (all strips when there are fewer than three).
+    int nstrip = std::max(1, static_cast<int>(std::floor(l_across / cut_)));
+    strips_.assign(nstrip, {});
+    for (int i = 0; i < n; ++i) {
+      double c = PeriodicPlane::wrap(across[i], lo_across, l_across) - lo_across;
+      strips_[std::min(nstrip - 1, static_cast<int>(c / l_across * nstrip))].push_back(i);
+    }
+    double *den = &sums.denominator[a * nr];
+    for (int s = 0; s < nstrip; ++s) {
+      int reach = nstrip >= 3 ? 1 : 0;
+      for (int i : strips_[s]) {
+        for (int ds = -reach; ds <= reach; ++ds) {
+          const std::vector<int> &other = nstrip >= 3 ? strips_[(s + ds + nstrip) % nstrip] : all(n);
+          for (int j : other) {
+            double dt = PeriodicPlane::minimum_image(across[i] - across[j], l_across);
+            if (std::fabs(dt) >= cut_) continue;
+            double gt = norm * std::exp(-dt * dt * inv2w2);
+            double dp = PeriodicPlane::minimum_image(along[i] - along[j], l_along);
+            // bins with |dp + r_k - m l| < cut for m = 0, 1 (dp + r_k lies in [-l/2, l])
+            for (int m = 0; m <= 1; ++m) {
+              double shift = dp - m * l_along;
+              int k0 = std::max(0, static_cast<int>(std::ceil((-cut_ - shift) / spec_.dr)));
+              int k1 = std::min(nr - 1, static_cast<int>(std::floor((cut_ - shift) / spec_.dr)));
+              // keep each bin once: its minimum image decides whether m = 0 or m = 1 owns it
+              if (m == 0) k1 = std::min(k1, static_cast<int>(std::floor((0.5 * l_along - shift) / spec_.dr)));
+              else k0 = std::max(k0, static_cast<int>(std::floor((0.5 * l_along - shift - l_along) / spec_.dr)) + 1);
+              if (k0 > k1) continue;
+              // exp(-(s0 + k dr)^2 / 2w^2) by recurrence: g_{k+1} = g_k a_k, a_{k+1} = a_k b
+              double s0 = shift + k0 * spec_.dr;
+              double g = gt * std::exp(-s0 * s0 * inv2w2);
+              double ratio = std::exp(-(2 * s0 * spec_.dr + spec_.dr * spec_.dr) * inv2w2);
+              const double step = std::exp(-2 * spec_.dr * spec_.dr * inv2w2);
+              for (int c = 0; c < static_cast<int>(comps_.size()); ++c)
+                prod_[c] = f.u[i][comps_[c].second] * f.u[j][comps_[c].second];
+              for (int k = k0; k <= k1; ++k) {
+                den[k] += g;
+                for (int c = 0; c < static_cast<int>(comps_.size()); ++c)
+                  sums.numerator[comps_[c].first * nr + k] += g * prod_[c];
+                g *= ratio;
+                ratio *= step;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+
+  const std::vector<int> &all(int n) {
+    if (static_cast<int>(all_.size()) != n) {
+      all_.resize(n);
+      for (int i = 0; i < n; ++i) all_[i] = i;
+    }
+    return all_;
+  }
+
+  CorrelationSpec spec_;
+  double cut_;
+  std::vector<std::pair<int, int>> comps_;
+  double prod_[3];
+  std::vector<std::vector<int>> strips_;
+  std::vector<int> all_;
+};
+
+// FFT-friendly size >= n (factors 2, 3, 5).
+int fft_size(int n) {
+  for (int m = std::max(n, 8);; ++m) {
+    int r = m;
+    for (int p : {2, 3, 5})
+      while (r % p == 0) r /= p;
+    if (r == 1) return m;
+  }
+}
+
+class Fft : public Correlator {
+ public:
+  explicit Fft(const CorrelationSpec &spec) : spec_(spec) {
+    double h = fft_grid_spacing(spec);
+    mx_ = fft_size(static_cast<int>(std::ceil(spec.plane.lx / h)));
+    my_ = fft_size(static_cast<int>(std::ceil(spec.plane.ly / h)));
+    hx_ = spec.plane.lx / mx_;
+    hy_ = spec.plane.ly / my_;
+    // Deposit width w/sqrt(2): the autocorrelation of the deposited field then carries exactly
+    // the Gaussian D(x)D(y) of width w. (Narrower deposits with a Fourier-space filter were tried:
+    // measured aliasing errors were up to 50x the tolerance at sigma = w/2; at w/sqrt(2) the
+    // error of the sums stays at or below the tolerance.)
+    sigma_ = spec.width / std::sqrt(2.0);
+    support_ = gaussian_cutoff(spec.tolerance) * sigma_;
+    myc_ = my_ / 2 + 1;
+    // fields: 0 = density (u = 1), then one per velocity component used
+    std::array<bool, 3> beta_used{false, false, false};
+    for (const Component &c : spec.components) beta_used[c.beta] = true;
+    field_of_beta_.fill(-1);
+    int nf = 1;
+    for (int b = 0; b < 3; ++b)
+      if (beta_used[b]) field_of_beta_[b] = nf++;
+    nfields_ = nf;
+    real_ = fftw_alloc_real(static_cast<size_t>(mx_) * my_);
+    spectrum_ = fftw_alloc_complex(static_cast<size_t>(mx_) * myc_);
+    plan_ = fftw_plan_dft_r2c_2d(mx_, my_, real_, spectrum_, FFTW_ESTIMATE);
+    grids_.assign(nfields_, std::vector<double>(static_cast<size_t>(mx_) * my_));
+    power_.assign(nfields_, std::vector<double>(static_cast<size_t>(mx_) * myc_));
+    // Filter exp(-(w^2 - 2 sigma^2) q^2 / 2) and the Hermitian weight of each stored mode.
+    filter_.resize(static_cast<size_t>(mx_) * myc_);
+    double extra = spec.width * spec.width - 2 * sigma_ * sigma_;
+    for (int i = 0; i < mx_; ++i)
+      for (int j = 0; j < myc_; ++j) {
+        double qx = kTwoPi * (i <= mx_ / 2 ? i : i - mx_) / spec.plane.lx;
+        double qy = kTwoPi * j / spec.plane.ly;
+        double weight = (j == 0 || (my_ % 2 == 0 && j == my_ / 2)) ? 1.0 : 2.0;
+        filter_[i * myc_ + j] = weight * std::exp(-0.5 * extra * (qx * qx + qy * qy));
+      }
+    build_cos_tables();
+  }
+  ~Fft() override {
+    fftw_destroy_plan(plan_);
+    fftw_free(real_);
+    fftw_free(spectrum_);
+  }
+  Kernel kernel() const override { return Kernel::fft; }
+
+  void accumulate(const LayerFrame &f, CorrelationSums &sums) override {
+    check_frame(f);
+    deposit(f);
+    const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
+    for (int fi = 0; fi < nfields_; ++fi) {
+      std::copy(grids_[fi].begin(), grids_[fi].end(), real_);
+      fftw_execute(plan_);
+      for (size_t m = 0; m < power_[fi].size(); ++m)
+        power_[fi][m] = filter_[m] * (spectrum_[m][0] * spectrum_[m][0] + spectrum_[m][1] * spectrum_[m][1]);
+    }
+    const int nr = spec_.nr;
+    for (int a = 0; a < 2; ++a) {
+      if (!spec_.alphas_used()[a]) continue;
+      add_along(power_[0], a, scale, &sums.denominator[a * nr]);
+      for (size_t c = 0; c < spec_.components.size(); ++c)
+        if (spec_.components[c].alpha == a)
+          add_along(power_[field_of_beta_[spec_.components[c].beta]], a, scale,
+                    &sums.numerator[c * nr]);
+    }
+    ++sums.frames;
+  }
+
+ private:
+  void deposit(const LayerFrame &f) {
+    for (auto &g : grids_) std::fill(g.begin(), g.end(), 0.0);
+    const int sx = static_cast<int>(std::ceil(support_ / hx_)), sy = static_cast<int>(std::ceil(support_ / hy_));
+    wx_.resize(2 * sx + 1);
+    wy_.resize(2 * sy + 1);
+    iy_.resize(2 * sy + 1);
+    const double inv2s2 = 1.0 / (2 * sigma_ * sigma_);
+    const double norm = 1.0 / (kTwoPi * sigma_ * sigma_);
+    for (size_t p = 0; p < f.x.size(); ++p) {
+      double x = PeriodicPlane::wrap(f.x[p], spec_.plane.xlo, spec_.plane.lx) - spec_.plane.xlo;
+      double y = PeriodicPlane::wrap(f.y[p], spec_.plane.ylo, spec_.plane.ly) - spec_.plane.ylo;
+      int cx = static_cast<int>(std::floor(x / hx_)), cy = static_cast<int>(std::floor(y / hy_));
+      for (int o = -sx; o <= sx; ++o) {
+        double d = (cx + o) * hx_ - x;
+        wx_[o + sx] = std::exp(-d * d * inv2s2);
+      }
+      for (int o = -sy; o <= sy; ++o) {
+        double d = (cy + o) * hy_ - y;
+        wy_[o + sy] = norm * std::exp(-d * d * inv2s2);
+      }
+      double values[4] = {1.0, 0, 0, 0};
+      for (int b = 0; b < 3; ++b)
+        if (field_of_beta_[b] > 0) values[field_of_beta_[b]] = f.u[p][b];
+      for (int q = -sy; q <= sy; ++q) iy_[q + sy] = ((cy + q) % my_ + my_) % my_;
+      // rows of the support that wrap around are rare: split the y range into contiguous runs
+      for (int o = -sx; o <= sx; ++o) {
+        int ix = ((cx + o) % mx_ + mx_) % mx_;
+        for (int fi = 0; fi < nfields_; ++fi) {
+          double *row = &grids_[fi][static_cast<size_t>(ix) * my_];
+          const double wv = wx_[o + sx] * values[fi];
+          const int *iy = iy_.data();
+          const double *wy = wy_.data();
+          for (int q = 0; q < 2 * sy + 1; ++q) row[iy[q]] += wv * wy[q];
+        }
+      }
+    }
+  }
+
+  // sum over modes of power * cos(q_a r_k), for r along direction a
+  void add_along(const std::vector<double> &power, int a, double scale, double *out) {
+    int m = a == 0 ? mx_ : my_;
+    marginal_.assign(m, 0.0);
+    for (int i = 0; i < mx_; ++i)
+      for (int j = 0; j < myc_; ++j) {
+        double v = power[static_cast<size_t>(i) * myc_ + j];
+        if (a == 0) marginal_[i] += v;
+        else marginal_[j] += v;  // only j <= my/2 stored; the weight holds the mirror mode
+      }
+    const int count = a == 0 ? mx_ : myc_;
+    const double *table = cos_[a].data();
+    for (int k = 0; k < spec_.nr; ++k) {
+      double total = 0;
+      for (int i = 0; i < count; ++i) total += marginal_[i] * table[k * count + i];
+      out[k] += scale * total;
+    }
+  }
+
+  // cos(q_a r_k) for every stored mode along a, computed once
+  void build_cos_tables() {
+    for (int a = 0; a < 2; ++a) {
+      const int count = a == 0 ? mx_ : myc_;
+      const double l = a == 0 ? spec_.plane.lx : spec_.plane.ly;
+      cos_[a].resize(static_cast<size_t>(spec_.nr) * count);
+      for (int k = 0; k < spec_.nr; ++k)
+        for (int i = 0; i < count; ++i) {
+          int mode = (a == 0 && i > mx_ / 2) ? i - mx_ : i;
+          cos_[a][k * count + i] = std::cos(kTwoPi * mode * (k * spec_.dr) / l);
+        }
+    }
+  }
+
+  CorrelationSpec spec_;
+  int mx_, my_, myc_, nfields_;
+  double hx_, hy_, sigma_, support_;
+  std::array<int, 3> field_of_beta_;
+  double *real_ = nullptr;
+  fftw_complex *spectrum_ = nullptr;
+  fftw_plan plan_;
+  std::vector<std::vector<double>> grids_, power_;
+  std::vector<double> filter_, marginal_, wx_, wy_, cos_[2];
+  std::vector<int> iy_;
+};
+
+}  // namespace
+
+double fft_grid_spacing(const CorrelationSpec &spec) {
+  return spec.width * 3.141592653589793 / gaussian_cutoff(spec.tolerance);
+}
+
+std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel) {
+  spec.validate();
+  switch (kernel) {
+    case Kernel::brute_force: return std::make_unique<BruteForce>(spec);
+    case Kernel::direct: return std::make_unique<Direct>(spec);
+    case Kernel::fft: return std::make_unique<Fft>(spec);
+  }
+  throw std::invalid_argument("unknown kernel");
+}
+
+}  // namespace chutecorr

@@ -1,0 +1,38 @@
+// Depth profiles of a chute: volume fraction phi(z) from the exact volume of each sphere inside
+// each slab (not from counting centres, which is biased near the base and the surface), and the
+// mean downslope velocity and granular temperature of the grains whose centres lie in a slab.
+#pragma once
+#include <vector>
+
+namespace chutecorr {
+
+// Volume of a sphere of radius r centred at zc between the planes z = a and z = b (a < b).
+double sphere_slab_volume(double r, double zc, double a, double b);
+
+struct ProfileGrid {
+  double zlo = 0;    // lower edge of the first bin (relative to the base top)
+  double bin = 0.9;  // bin width
+  int nbins = 0;
+  double centre(int i) const { return zlo + (i + 0.5) * bin; }
+};
+
+// One sample's sums: add each grain, then fold the velocity moments into temperature sums.
+class ProfileSample {
+ public:
+  explicit ProfileSample(const ProfileGrid &g);
+  void add(double z, double radius, const double v[3]);
+  // Per-bin sums for this sample: volume, count, sum v_x, and sum over grains of
+  // (v_a - mean_a)^2 for a = x, y, z (mean over the bin's grains in this sample).
+  void finish(std::vector<double> &volume, std::vector<double> &count, std::vector<double> &vx,
+              std::vector<double> &v2) const;
+  // Raw sums, so that partial samples from several ranks can be added before finish().
+  std::vector<double> &raw() { return raw_; }
+  const std::vector<double> &raw() const { return raw_; }
+
+ private:
+  ProfileGrid grid_;
+  // per bin: volume, count, sum v[3], sum v^2[3]
+  std::vector<double> raw_;
+};
+
+}  // namespace chutecorr

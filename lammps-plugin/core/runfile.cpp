@@ -1,0 +1,340 @@
+#include "runfile.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <fstream>
+
+namespace chutecorr {
+
+namespace {
+
+// Turns off HDF5's own error printing while a scope lives; errors become exceptions here.
+struct QuietHdf5 {
+  H5E_auto2_t func = nullptr;
+  void *data = nullptr;
+  QuietHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &func, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
+};
+
+void check(herr_t status, const std::string &what) {
+  if (status < 0) throw RunFileError("HDF5: " + what + " failed");
+}
+hid_t checked(hid_t id, const std::string &what) {
+  if (id < 0) throw RunFileError("HDF5: " + what + " failed");
+  return id;
+}
+
+// Every block dataset: name, and the shape of one block's entry.
+struct Field {
+  const char *name;
+  std::vector<hsize_t> dims;
+  std::vector<double> Block::*member;
+};
+
+std::vector<Field> fields(const BlockShape &s) {
+  auto n = [](int v) { return static_cast<hsize_t>(v); };
+  std::vector<Field> f = {
+      {"corr/numerator", {n(s.nlags), n(s.ncomp), n(s.nr)}, &Block::corr_numerator},
+      {"corr/denominator", {n(s.nlags), 2, n(s.nr)}, &Block::corr_denominator},
+      {"corr/frames", {n(s.nlags)}, &Block::corr_frames},
+      {"layer/samples", {n(s.nlags)}, &Block::layer_samples},
+      {"layer/count", {n(s.nlags)}, &Block::layer_count},
+      {"layer/vbar", {n(s.nlags), 3}, &Block::layer_vbar},
+      {"layer/u2", {n(s.nlags), 3}, &Block::layer_u2},
+  };
+  if (s.nhist > 0) f.push_back({"hist/u", {n(s.nlags), 3, n(s.nhist)}, &Block::hist});
+  if (s.nz > 0) {
+    f.push_back({"profile/volume", {n(s.nz)}, &Block::profile_volume});
+    f.push_back({"profile/count", {n(s.nz)}, &Block::profile_count});
+    f.push_back({"profile/vx", {n(s.nz)}, &Block::profile_vx});
+    f.push_back({"profile/v2", {n(s.nz), 3}, &Block::profile_v2});
+  }
+  return f;
+}
+
+size_t product(const std::vector<hsize_t> &d) {
+  size_t p = 1;
+  for (hsize_t v : d) p *= v;
+  return p;
+}
+
+void write_attr_number(hid_t obj, const std::string &name, double v) {
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
+void write_attr_array(hid_t obj, const std::string &name, const std::vector<double> &v) {
+  hsize_t n = v.size();
+  hid_t space = H5Screate_simple(1, &n, nullptr);
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  if (n) H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
+void write_attr_string(hid_t obj, const std::string &name, const std::string &v) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, std::max<size_t>(1, v.size()));
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  H5Awrite(a, type, v.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+struct AttrCollector {
+  RunMetadata *meta;
+};
+
+herr_t collect_attr(hid_t obj, const char *name, const H5A_info_t *, void *op) {
+  auto *meta = static_cast<AttrCollector *>(op)->meta;
+  hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+  hid_t type = H5Aget_type(a);
+  hid_t space = H5Aget_space(a);
+  if (H5Tget_class(type) == H5T_STRING) {
+    size_t size = H5Tget_size(type);
+    std::string s(size, '\0');
+    hid_t mem = H5Tcopy(H5T_C_S1);
+    H5Tset_size(mem, size);
+    H5Aread(a, mem, s.data());
+    H5Tclose(mem);
+    s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
+    meta->strings[name] = s;
+  } else if (H5Sget_simple_extent_type(space) == H5S_SCALAR) {
+    double v = 0;
+    H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+    meta->numbers[name] = v;
+  } else {
+    std::vector<double> v(H5Sget_simple_extent_npoints(space));
+    if (!v.empty()) H5Aread(a, H5T_NATIVE_DOUBLE, v.data());
+    meta->arrays[name] = v;
+  }
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Aclose(a);
+  return 0;
+}
+
+void create_extendible(hid_t file, const std::string &name, const std::vector<hsize_t> &tail) {
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{1};
+  for (hsize_t t : tail) {
+    dims.push_back(t);
+    maxdims.push_back(t);
+    chunk.push_back(std::max<hsize_t>(1, t));
+  }
+  hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
+  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data());
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t d = checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT), "create " + name);
+  H5Dclose(d);
+  H5Pclose(lcpl);
+  H5Pclose(plist);
+  H5Sclose(space);
+}
+
+void append_row(hid_t file, const std::string &name, const std::vector<hsize_t> &tail, long row,
+                const double *data) {
+  hid_t d = checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name);
+  std::vector<hsize_t> size{static_cast<hsize_t>(row + 1)}, start{static_cast<hsize_t>(row)}, count{1};
+  for (hsize_t t : tail) {
+    size.push_back(t);
+    start.push_back(0);
+    count.push_back(t);
+  }
+  check(H5Dset_extent(d, size.data()), "extend " + name);
+  hid_t fspace = H5Dget_space(d);
+  H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  hid_t mspace = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
+  check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, data), "write " + name);
+  H5Sclose(mspace);
+  H5Sclose(fspace);
+  H5Dflush(d);
+  H5Dclose(d);
+}
+
+void create_steps(hid_t file) {
+  create_extendible(file, "blocks/step_first", {});
+  create_extendible(file, "blocks/step_last", {});
+  create_extendible(file, "blocks/samples", {});
+}
+
+}  // namespace
+
+double RunMetadata::number(const std::string &key) const {
+  auto it = numbers.find(key);
+  if (it == numbers.end()) throw RunFileError("run file has no attribute '" + key + "'");
+  return it->second;
+}
+const std::vector<double> &RunMetadata::array(const std::string &key) const {
+  auto it = arrays.find(key);
+  if (it == arrays.end()) throw RunFileError("run file has no array attribute '" + key + "'");
+  return it->second;
+}
+const std::string &RunMetadata::string(const std::string &key) const {
+  auto it = strings.find(key);
+  if (it == strings.end()) throw RunFileError("run file has no string attribute '" + key + "'");
+  return it->second;
+}
+
+void Block::resize(const BlockShape &s) {
+  for (const Field &f : fields(s)) (this->*f.member).assign(product(f.dims), 0.0);
+}
+
+void Block::add(const Block &o) {
+  auto add_vec = [](std::vector<double> &a, const std::vector<double> &b) {
+    if (a.size() != b.size()) throw RunFileError("blocks of different shapes");
+    for (size_t i = 0; i < a.size(); ++i) a[i] += b[i];
+  };
+  if (samples == 0) {
+    step_first = o.step_first;
+  }
+  step_last = std::max(step_last, o.step_last);
+  samples += o.samples;
+  for (auto m : {&Block::corr_numerator, &Block::corr_denominator, &Block::corr_frames,
+                 &Block::layer_samples, &Block::layer_count, &Block::layer_vbar, &Block::layer_u2,
+                 &Block::hist, &Block::profile_volume, &Block::profile_count, &Block::profile_vx,
+                 &Block::profile_v2})
+    add_vec(this->*m, o.*m);
+}
+
+RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
+                             const RunMetadata &meta)
+    : shape_(shape) {
+  QuietHdf5 quiet;
+  bool exists = static_cast<bool>(std::ifstream(path));
+  if (exists && mode == Mode::create)
+    throw RunFileError("run file " + path + " exists; use append or overwrite (or remove it)");
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // needed for SWMR
+  hid_t file = -1;
+  if (exists && mode == Mode::append) {
+    RunFile old = read_run_file(path);
+    if (!(old.shape == shape_))
+      throw RunFileError("run file " + path + " holds blocks of another shape; cannot append");
+    nblocks_ = static_cast<long>(old.blocks.size());
+    file = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+    if (file < 0) throw RunFileError("cannot open " + path + " for appending");
+  } else {
+    file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    if (file < 0) throw RunFileError("cannot create run file " + path);
+    write_attr_number(file, "schema_version", kRunFileSchema);
+    for (const auto &[k, v] : meta.numbers) write_attr_number(file, k, v);
+    for (const auto &[k, v] : meta.arrays) write_attr_array(file, k, v);
+    for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
+    write_attr_array(file, "shape", {double(shape.nlags), double(shape.ncomp), double(shape.nr),
+                                     double(shape.nhist), double(shape.nz)});
+    create_steps(file);
+    for (const Field &f : fields(shape_)) create_extendible(file, f.name, f.dims);
+  }
+  H5Pclose(fapl);
+  // From here on the file is always consistent on disk for readers (single writer, many readers).
+  check(H5Fstart_swmr_write(file), "start SWMR write");
+  handle_ = file;
+}
+
+RunFileWriter::~RunFileWriter() {
+  if (handle_ >= 0) H5Fclose(handle_);
+}
+
+void RunFileWriter::append(const Block &b) {
+  QuietHdf5 quiet;
+  hid_t file = handle_;
+  double first = static_cast<double>(b.step_first), last = static_cast<double>(b.step_last);
+  for (const Field &f : fields(shape_))
+    if ((b.*f.member).size() != product(f.dims))
+      throw RunFileError(std::string("block field ") + f.name + " has the wrong size");
+  // data first, the step index last: a reader sees a block only once its data are there
+  for (const Field &f : fields(shape_)) append_row(file, f.name, f.dims, nblocks_, (b.*f.member).data());
+  append_row(file, "blocks/samples", {}, nblocks_, &b.samples);
+  append_row(file, "blocks/step_first", {}, nblocks_, &first);
+  append_row(file, "blocks/step_last", {}, nblocks_, &last);
+  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
+  ++nblocks_;
+}
+
+Block RunFile::total() const {
+  Block t;
+  t.resize(shape);
+  for (const Block &b : blocks) t.add(b);
+  return t;
+}
+
+RunFile read_run_file(const std::string &path) {
+  QuietHdf5 quiet;
+  if (!std::ifstream(path)) throw RunFileError("cannot open run file " + path + ": no such file");
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw RunFileError(path + " is not an HDF5 file");
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  // SWMR read works on a file that is still being written, and on one whose writer was killed
+  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl);
+  if (file < 0) file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+  H5Pclose(fapl);
+  if (file < 0) throw RunFileError("cannot open run file " + path);
+  RunFile rf;
+  try {
+    AttrCollector col{&rf.meta};
+    hsize_t idx = 0;
+    H5Aiterate2(file, H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_attr, &col);
+    auto it = rf.meta.numbers.find("schema_version");
+    if (it == rf.meta.numbers.end()) throw RunFileError(path + " is not a chutecorr run file (no schema_version)");
+    rf.schema = static_cast<int>(it->second);
+    if (rf.schema != kRunFileSchema)
+      throw RunFileError(path + " has run-file schema version " + std::to_string(rf.schema) +
+                         "; this fitcorr reads version " + std::to_string(kRunFileSchema));
+    const auto &sh = rf.meta.array("shape");
+    if (sh.size() != 5) throw RunFileError(path + ": attribute shape must have 5 entries");
+    rf.shape = {int(sh[0]), int(sh[1]), int(sh[2]), int(sh[3]), int(sh[4])};
+    auto read_all = [&](const std::string &name, size_t per_row, std::vector<double> &out) -> long {
+      hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+      if (d < 0) throw RunFileError(path + ": dataset " + name + " is missing");
+      hid_t space = H5Dget_space(d);
+      int rank = H5Sget_simple_extent_ndims(space);
+      std::vector<hsize_t> dims(rank);
+      H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+      size_t row = 1;
+      for (int i = 1; i < rank; ++i) row *= dims[i];
+      if (row != per_row) throw RunFileError(path + ": dataset " + name + " does not match the shape attribute");
+      out.resize(dims[0] * row);
+      if (!out.empty()) check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+      H5Sclose(space);
+      H5Dclose(d);
+      return static_cast<long>(dims[0]);
+    };
+    std::vector<double> last, first, samples;
+    long nb = read_all("blocks/step_last", 1, last);
+    read_all("blocks/step_first", 1, first);
+    read_all("blocks/samples", 1, samples);
+    nb = std::min<long>({nb, static_cast<long>(first.size()), static_cast<long>(samples.size())});
+    rf.blocks.resize(nb);
+    for (long b = 0; b < nb; ++b) {
+      rf.blocks[b].resize(rf.shape);
+      rf.blocks[b].step_first = static_cast<std::int64_t>(first[b]);
+      rf.blocks[b].step_last = static_cast<std::int64_t>(last[b]);
+      rf.blocks[b].samples = samples[b];
+    }
+    for (const Field &f : fields(rf.shape)) {
+      std::vector<double> all;
+      size_t per = product(f.dims);
+      long rows = read_all(f.name, per, all);
+      if (rows < nb) throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
+      for (long b = 0; b < nb; ++b)
+        std::copy(all.begin() + b * per, all.begin() + (b + 1) * per, (rf.blocks[b].*f.member).begin());
+    }
+  } catch (...) {
+    H5Fclose(file);
+    throw;
+  }
+  H5Fclose(file);
+  return rf;
+}
+
+}  // namespace chutecorr

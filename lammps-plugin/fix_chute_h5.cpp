@@ -1,0 +1,258 @@
+#include "fix_chute_h5.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "atom.h"
+#include "chutecorr_version.h"
+#include "comm.h"
+#include "compute_chute_corr.h"
+#include "compute_chute_layer.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_chute_base.h"
+#include "force.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
+  // fix ID group chute/h5 N M file corr CORR-ID keyword value ...
+  if (narg < 8) error->all(FLERR, "Illegal fix chute/h5 command: expected N M file corr ID");
+  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  per_block_ = utils::inumeric(FLERR, arg[4], false, lmp);
+  path_ = arg[5];
+  if (nevery <= 0) error->all(FLERR, "Fix chute/h5: N must be positive");
+  if (per_block_ <= 0) error->all(FLERR, "Fix chute/h5: M (samples per block) must be positive");
+  auto need = [&](int iarg, int n, const char *kw) {
+    if (iarg + n >= narg) error->all(FLERR, "Fix chute/h5: keyword {} needs {} value(s)", kw, n);
+  };
+  for (int iarg = 6; iarg < narg;) {
+    const char *kw = arg[iarg];
+    if (strcmp(kw, "corr") == 0) {
+      need(iarg, 1, kw);
+      corr_id_ = arg[iarg + 1];
+      iarg += 2;
+    } else if (strcmp(kw, "hist") == 0) {
+      need(iarg, 2, kw);
+      hist_bins_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      hist_range_ = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (hist_bins_ < 0 || !(hist_range_ > 0))
+        error->all(FLERR, "Fix chute/h5: hist needs bins >= 0 and a positive range");
+      iarg += 3;
+    } else if (strcmp(kw, "profile") == 0) {
+      need(iarg, 1, kw);
+      if (strcmp(arg[iarg + 1], "none") == 0) profile_bin_ = 0;
+      else {
+        profile_bin_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (!(profile_bin_ > 0)) error->all(FLERR, "Fix chute/h5: profile bin must be positive (or none)");
+      }
+      iarg += 2;
+    } else if (strcmp(kw, "mode") == 0) {
+      need(iarg, 1, kw);
+      std::string m = arg[iarg + 1];
+      if (m == "create") mode_ = chutecorr::RunFileWriter::Mode::create;
+      else if (m == "append") mode_ = chutecorr::RunFileWriter::Mode::append;
+      else if (m == "overwrite") mode_ = chutecorr::RunFileWriter::Mode::overwrite;
+      else error->all(FLERR, "Fix chute/h5: mode must be create, append or overwrite, got {}", m);
+      iarg += 2;
+    } else if (strcmp(kw, "attr") == 0) {
+      need(iarg, 2, kw);
+      user_attrs_.numbers[arg[iarg + 1]] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      iarg += 3;
+    } else {
+      error->all(FLERR, "Fix chute/h5: unknown keyword {}", kw);
+    }
+  }
+  if (corr_id_.empty()) error->all(FLERR, "Fix chute/h5: keyword corr (a compute chute/corr ID) is required");
+  int ic = modify->find_compute(corr_id_);
+  if (ic < 0) error->all(FLERR, "Fix chute/h5: no compute with ID {}", corr_id_);
+  corr_ = dynamic_cast<ComputeChuteCorr *>(modify->compute[ic]);
+  if (!corr_) error->all(FLERR, "Fix chute/h5: compute {} is not of style chute/corr", corr_id_);
+  layer_ = corr_->layer();
+  if (nevery % layer_->every())
+    error->all(FLERR, "Fix chute/h5: N = {} must be a multiple of the layer compute's every ({})",
+               nevery, layer_->every());
+
+  if (profile_bin_ > 0) {
+    grid_.zlo = 0.0;
+    grid_.bin = profile_bin_;
+    grid_.nbins = std::max(1, static_cast<int>(std::ceil((domain->boxhi[2] - layer_->zbase()) / profile_bin_)));
+  }
+  shape_.nlags = layer_->nlags();
+  shape_.ncomp = static_cast<int>(corr_->spec().components.size());
+  shape_.nr = corr_->spec().nr;
+  shape_.nhist = hist_bins_;
+  shape_.nz = grid_.nbins;
+  block_.resize(shape_);
+  open_file();
+}
+
+FixChuteH5::~FixChuteH5() {
+  // a partial block is kept too: its sample count says how many it holds
+  if (writer_ && block_.samples > 0) {
+    try {
+      writer_->append(block_);
+    } catch (const chutecorr::RunFileError &) {
+    }
+  }
+}
+
+int FixChuteH5::setmask() { return END_OF_STEP; }
+
+chutecorr::RunMetadata FixChuteH5::metadata() const {
+  chutecorr::RunMetadata m = user_attrs_;
+  const auto &spec = corr_->spec();
+  m.strings["creator"] = std::string("chutecorr ") + CHUTECORR_VERSION + " fix chute/h5";
+  m.strings["lammps_version"] = lmp->version;
+  m.strings["plugin_version"] = CHUTECORR_VERSION;
+  m.strings["components"] = "";
+  for (size_t c = 0; c < spec.components.size(); ++c)
+    m.strings["components"] += (c ? "," : "") + spec.components[c].name();
+  m.strings["layer"] = layer_->layer().describe();
+  m.strings["method"] = corr_->method_name();
+  m.strings["mean"] = layer_->subtracts_instant_mean() ? "instant" : "none";
+  m.strings["pair_style"] = force->pair_style ? force->pair_style : "none";
+  m.numbers["dt"] = update->dt;
+  m.numbers["every"] = nevery;
+  m.numbers["samples_per_block"] = per_block_;
+  m.numbers["dr"] = spec.dr;
+  m.numbers["nr"] = spec.nr;
+  m.numbers["width"] = spec.width;
+  m.numbers["tolerance"] = spec.tolerance;
+  m.numbers["zbase"] = layer_->zbase();
+  m.numbers["layer_half"] = layer_->layer().half;
+  m.numbers["layer_zcenter"] = layer_->layer().zcenter;
+  m.numbers["layer_surface_count"] = static_cast<double>(layer_->layer().surface_count);
+  m.numbers["layer_is_surface"] = layer_->layer().kind == chutecorr::LayerSpec::Kind::surface;
+  m.numbers["snapshots"] = layer_->snapshots();
+  m.numbers["hist_range"] = hist_range_;
+  m.numbers["profile_bin"] = grid_.bin;
+  m.numbers["profile_zlo"] = grid_.zlo;
+  m.numbers["area"] = domain->xprd * domain->yprd;
+  std::vector<double> lags, lags_tau;
+  for (int l = 0; l < layer_->nlags(); ++l) {
+    lags.push_back(static_cast<double>(layer_->lag_steps(l)));
+    lags_tau.push_back(layer_->lag_steps(l) * update->dt);
+  }
+  m.arrays["lags_steps"] = lags;
+  m.arrays["lags_tau"] = lags_tau;
+  m.arrays["box"] = {domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
+                     domain->boxhi[1], domain->boxlo[2], domain->boxhi[2]};
+  int ib = modify->find_fix_by_style("^chute/base");
+  if (ib >= 0) {
+    auto *base = dynamic_cast<FixChuteBase *>(modify->fix[ib]);
+    if (base) {
+      if (!m.numbers.count("theta")) m.numbers["theta"] = base->theta_degrees();
+      m.numbers["g"] = base->gravity();
+    }
+  }
+  return m;
+}
+
+void FixChuteH5::open_file() {
+  int ok = 1;
+  std::string message;
+  if (comm->me == 0) {
+    try {
+      writer_ = std::make_unique<chutecorr::RunFileWriter>(path_, mode_, shape_, metadata());
+    } catch (const chutecorr::RunFileError &e) {
+      ok = 0;
+      message = e.what();
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) {
+    if (comm->me == 0) error->one(FLERR, "Fix chute/h5: {}", message);
+    error->all(FLERR, "Fix chute/h5: could not open the run file");
+  }
+}
+
+void FixChuteH5::init() {
+  int ic = modify->find_compute(corr_id_);
+  if (ic < 0) error->all(FLERR, "Fix chute/h5: compute {} no longer exists", corr_id_);
+  corr_ = dynamic_cast<ComputeChuteCorr *>(modify->compute[ic]);
+  layer_ = corr_->layer();
+}
+
+void FixChuteH5::setup(int) {
+  if (update->ntimestep % nevery == 0) sample();
+}
+
+void FixChuteH5::end_of_step() {
+  if (update->ntimestep % nevery == 0) sample();
+}
+
+void FixChuteH5::sample() {
+  const bigint now = update->ntimestep;
+  if (now == last_sample_) return;  // setup of a continued run repeats the last step
+  last_sample_ = now;
+  corr_->ensure_current();
+  if (block_.samples == 0) block_.step_first = now;
+  block_.step_last = now;
+  block_.samples += 1;
+  const int nr = shape_.nr, nc = shape_.ncomp;
+  for (int l = 0; l < shape_.nlags; ++l) {
+    if (!layer_->valid(l)) continue;
+    const auto &s = corr_->sums(l);
+    for (int i = 0; i < nc * nr; ++i) block_.corr_numerator[l * nc * nr + i] += s.numerator[i];
+    for (int i = 0; i < 2 * nr; ++i) block_.corr_denominator[l * 2 * nr + i] += s.denominator[i];
+    block_.corr_frames[l] += 1;
+    const auto &v = layer_->velocities(l);
+    block_.layer_samples[l] += 1;
+    block_.layer_count[l] += static_cast<double>(v.count);
+    for (int a = 0; a < 3; ++a) {
+      block_.layer_vbar[3 * l + a] += v.mean[a];
+      block_.layer_u2[3 * l + a] += v.mean_square[a];
+    }
+    if (shape_.nhist > 0 && comm->me == 0) {
+      // every rank holds the whole layer; rank 0 bins it
+      const auto &f = layer_->frame(l);
+      for (int a = 0; a < 3; ++a) {
+        double sigma = std::sqrt(v.mean_square[a]);
+        if (!(sigma > 0)) continue;
+        for (const auto &u : f.u) {
+          double s = u[a] / sigma;
+          int b = static_cast<int>(std::floor((s + hist_range_) / (2 * hist_range_) * shape_.nhist));
+          if (b >= 0 && b < shape_.nhist) block_.hist[(l * 3 + a) * shape_.nhist + b] += 1;
+        }
+      }
+    }
+  }
+  if (shape_.nz > 0) {
+    chutecorr::ProfileSample p(grid_);
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (atom->mask[i] & groupbit) p.add(atom->x[i][2] - layer_->zbase(), atom->radius[i], atom->v[i]);
+    std::vector<double> total(p.raw().size());
+    MPI_Reduce(p.raw().data(), total.data(), static_cast<int>(total.size()), MPI_DOUBLE, MPI_SUM, 0, world);
+    if (comm->me == 0) {
+      p.raw() = total;
+      p.finish(block_.profile_volume, block_.profile_count, block_.profile_vx, block_.profile_v2);
+    }
+  }
+  if (block_.samples >= per_block_) write_block();
+}
+
+void FixChuteH5::write_block() {
+  int ok = 1;
+  std::string message;
+  if (comm->me == 0) {
+    try {
+      writer_->append(block_);
+    } catch (const chutecorr::RunFileError &e) {
+      ok = 0;
+      message = e.what();
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) {
+    if (comm->me == 0) error->one(FLERR, "Fix chute/h5: writing {}: {}", path_, message);
+    error->all(FLERR, "Fix chute/h5: writing the run file failed");
+  }
+  block_ = chutecorr::Block{};
+  block_.resize(shape_);
+}

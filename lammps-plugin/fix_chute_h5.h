@@ -1,0 +1,57 @@
+/* fix chute/h5: the run file. Every N steps it takes one sample of a compute chute/corr (and
+   its compute chute/layer), of velocity histograms and of depth profiles, sums M samples into a
+   block and appends each finished block to an HDF5 file (docs/run-file.md), flushed at once.
+   One writer (rank 0). See docs/fix_chute_h5.md. */
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(chute/h5,FixChuteH5);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_CHUTE_H5_H
+#define LMP_FIX_CHUTE_H5_H
+
+#include <memory>
+#include <string>
+
+#include "core/profile.h"
+#include "core/runfile.h"
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixChuteH5 : public Fix {
+ public:
+  FixChuteH5(class LAMMPS *, int, char **);
+  ~FixChuteH5() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+
+ private:
+  void open_file();
+  void sample();
+  void write_block();
+  chutecorr::RunMetadata metadata() const;
+
+  int per_block_;
+  std::string path_, corr_id_;
+  class ComputeChuteCorr *corr_ = nullptr;
+  class ComputeChuteLayer *layer_ = nullptr;
+  chutecorr::RunFileWriter::Mode mode_ = chutecorr::RunFileWriter::Mode::create;
+  int hist_bins_ = 60;
+  double hist_range_ = 6.0;  // histogram of u / sqrt(<u^2>) over [-range, range]
+  double profile_bin_ = 0.9;
+  chutecorr::ProfileGrid grid_;
+  chutecorr::BlockShape shape_;
+  chutecorr::Block block_;
+  chutecorr::RunMetadata user_attrs_;
+  std::unique_ptr<chutecorr::RunFileWriter> writer_;
+  bigint last_sample_ = -1;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,198 @@
+#include "fix_chute_history.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+#include "utils.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
+  // ID group chute/history every L1 .. Ln snapshots K  (written by compute chute/layer)
+  if (narg < 7) error->all(FLERR, "Illegal fix chute/history command");
+  every_ = utils::inumeric(FLERR, arg[3], false, lmp);
+  int iarg = 4;
+  while (iarg < narg && strcmp(arg[iarg], "snapshots") != 0)
+    lags_.push_back(utils::bnumeric(FLERR, arg[iarg++], false, lmp));
+  if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix chute/history command");
+  int kmax = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+  // K_l: the largest divisor of lag/every not above kmax, so snapshots fall on sampled steps
+  int total = 0;
+  for (bigint lag : lags_) {
+    bigint m = lag / every_;
+    int k = static_cast<int>(std::min<bigint>(m, kmax));
+    while (m % k) --k;
+    slots_.push_back(k + 1);  // one more than K: the slot of t - lag is read before t is written
+    stride_.push_back(lag / k);
+    offset_.push_back(total);
+    total += k + 1;
+    stamp_.emplace_back(k + 1, -1);
+  }
+  ncols_ = 3 + 3 * total;
+
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  nevery = every_;
+  FixChuteHistory::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+}
+
+FixChuteHistory::~FixChuteHistory() {
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(store_);
+}
+
+int FixChuteHistory::setmask() { return END_OF_STEP; }
+
+void FixChuteHistory::set_arrays(int i) {
+  // a new atom: its unwrapped position starts from its image-unwrapped one; no snapshots yet
+  domain->unmap(atom->x[i], atom->image[i], store_[i]);
+  for (int c = 3; c < ncols_; ++c) store_[i][c] = NAN;
+}
+
+void FixChuteHistory::setup(int) {
+  if (update->ntimestep % every_ == 0) advance(update->ntimestep);
+}
+
+void FixChuteHistory::end_of_step() { advance(update->ntimestep); }
+
+void FixChuteHistory::advance(bigint now) {
+  if (now == last_update_) return;
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  int too_far = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int a = 0; a < 3; ++a) {
+      double d = x[i][a] - store_[i][a];
+      if (periodic[a]) d -= prd[a] * std::nearbyint(d / prd[a]);
+      if (std::fabs(d) > 0.25 * prd[a]) too_far = 1;
+      store_[i][a] += d;
+    }
+  }
+  int any = 0;
+  MPI_Allreduce(&too_far, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "Compute chute/layer: a grain moved more than a quarter box length in {} "
+               "steps; sample more often (keyword every)", every_);
+  for (int l = 0; l < nlags(); ++l) {
+    if (now % stride_[l]) continue;
+    int slot = static_cast<int>((now / stride_[l]) % slots_[l]);
+    int c = column(l, slot);
+    for (int i = 0; i < atom->nlocal; ++i) {
+      if (mask[i] & groupbit) {
+        store_[i][c] = store_[i][0];
+        store_[i][c + 1] = store_[i][1];
+        store_[i][c + 2] = store_[i][2];
+      } else {
+        store_[i][c] = store_[i][c + 1] = store_[i][c + 2] = NAN;
+      }
+    }
+    stamp_[l][slot] = now;
+  }
+  last_update_ = now;
+}
+
+bool FixChuteHistory::lag_ready(int l, bigint now) const {
+  if (now % stride_[l] || now < lags_[l]) return false;
+  int slot = static_cast<int>(((now - lags_[l]) / stride_[l]) % slots_[l]);
+  return stamp_[l][slot] == now - lags_[l];
+}
+
+const double *FixChuteHistory::snapshot_before(int i, int l, bigint now) const {
+  int slot = static_cast<int>(((now - lags_[l]) / stride_[l]) % slots_[l]);
+  const double *s = &store_[i][column(l, slot)];
+  return std::isnan(s[0]) ? nullptr : s;
+}
+
+void FixChuteHistory::grow_arrays(int nmax) { memory->grow(store_, nmax, ncols_, "chute/history:store"); }
+
+void FixChuteHistory::copy_arrays(int i, int j, int) {
+  std::memcpy(store_[j], store_[i], sizeof(double) * ncols_);
+}
+
+int FixChuteHistory::pack_exchange(int i, double *buf) {
+  std::memcpy(buf, store_[i], sizeof(double) * ncols_);
+  return ncols_;
+}
+
+int FixChuteHistory::unpack_exchange(int nlocal, double *buf) {
+  std::memcpy(store_[nlocal], buf, sizeof(double) * ncols_);
+  return ncols_;
+}
+
+int FixChuteHistory::pack_restart(int i, double *buf) {
+  buf[0] = ncols_ + 1;  // other fixes skip our values by this count
+  std::memcpy(buf + 1, store_[i], sizeof(double) * ncols_);
+  return ncols_ + 1;
+}
+
+void FixChuteHistory::unpack_restart(int nlocal, int nth) {
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
+  int n = static_cast<int>(extra[nlocal][m]) - 1;
+  if (n != ncols_) {
+    // restart written with other lags or snapshots: keep positions, drop snapshots
+    set_arrays(nlocal);
+    return;
+  }
+  std::memcpy(store_[nlocal], &extra[nlocal][m + 1], sizeof(double) * ncols_);
+}
+
+int FixChuteHistory::size_restart(int) { return ncols_ + 1; }
+int FixChuteHistory::maxsize_restart() { return ncols_ + 1; }
+
+void FixChuteHistory::write_restart(FILE *fp) {
+  // layout: n, every, then per lag: lag, slots, stamps...
+  std::vector<double> buf{0.0, static_cast<double>(every_), static_cast<double>(nlags()),
+                          static_cast<double>(last_update_)};
+  for (int l = 0; l < nlags(); ++l) {
+    buf.push_back(static_cast<double>(lags_[l]));
+    buf.push_back(slots_[l]);
+    for (bigint s : stamp_[l]) buf.push_back(static_cast<double>(s));
+  }
+  buf[0] = static_cast<double>(buf.size() - 1);
+  if (comm->me == 0) {
+    int size = static_cast<int>(buf.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  }
+}
+
+void FixChuteHistory::restart(char *raw) {
+  auto *buf = reinterpret_cast<double *>(raw);
+  int m = 1;
+  int every = static_cast<int>(buf[m++]);
+  int n = static_cast<int>(buf[m++]);
+  bigint last = static_cast<bigint>(buf[m++]);
+  bool same = every == every_ && n == nlags();
+  for (int l = 0; same && l < n; ++l) {
+    same = static_cast<bigint>(buf[m]) == lags_[l] && static_cast<int>(buf[m + 1]) == slots_[l];
+    if (!same) break;
+    for (int s = 0; s < slots_[l]; ++s) stamp_[l][s] = static_cast<bigint>(buf[m + 2 + s]);
+    m += 2 + slots_[l];
+  }
+  if (!same) {
+    for (auto &st : stamp_) std::fill(st.begin(), st.end(), -1);
+    if (comm->me == 0)
+      error->warning(FLERR, "Compute chute/layer: restart file has other lags; snapshots start anew");
+    return;
+  }
+  last_update_ = last;
+}
+
+double FixChuteHistory::memory_usage() { return static_cast<double>(atom->nmax) * ncols_ * sizeof(double); }

@@ -1,0 +1,72 @@
+/* fix chute/history: internal per-atom store of compute chute/layer.
+   Keeps, for every atom of the group, its exactly unwrapped position (advanced by minimum-image
+   increments every N steps, so it never depends on image flags, which wrap after 512 box
+   lengths) and, for each lag dt_l, a ring of K_l + 1 snapshots taken every dt_l / K_l steps.
+   Arrays migrate with their atoms between ranks and go into restart files. */
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(chute/history,FixChuteHistory);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_CHUTE_HISTORY_H
+#define LMP_FIX_CHUTE_HISTORY_H
+
+#include <vector>
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixChuteHistory : public Fix {
+ public:
+  // args: ID group chute/history every lag1 ... lagn snapshots K
+  FixChuteHistory(class LAMMPS *, int, char **);
+  ~FixChuteHistory() override;
+  int setmask() override;
+  void setup(int) override;
+  void end_of_step() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+  int nlags() const { return static_cast<int>(lags_.size()); }
+  bigint lag(int l) const { return lags_[l]; }
+  int every() const { return every_; }
+  int slots(int l) const { return slots_[l]; }
+  bigint stride(int l) const { return stride_[l]; }
+  // Unwrapped position of local atom i now (as of the last update).
+  const double *unwrapped(int i) const { return &store_[i][0]; }
+  // Snapshot of local atom i taken lag(l) steps before `now`, or nullptr if none was taken then
+  // (the atom did not exist yet, or the run is younger than the lag). Valid only when
+  // now % stride(l) == 0.
+  const double *snapshot_before(int i, int l, bigint now) const;
+  bool lag_ready(int l, bigint now) const;
+
+ private:
+  void advance(bigint now);
+  int column(int l, int slot) const { return 3 + 3 * (offset_[l] + slot); }
+
+  int every_;
+  std::vector<bigint> lags_, stride_;
+  std::vector<int> slots_, offset_;
+  std::vector<std::vector<bigint>> stamp_;  // time stamp of each slot, -1 if empty
+  int ncols_;
+  bigint last_update_ = -1;
+  double **store_ = nullptr;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,155 @@
+// Correlation kernels against the brute-force formula on random layers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "correlation.h"
+#include "random.h"
+
+using namespace chutecorr;
+
+namespace {
+
+// Random layer with grains near the periodic edges on purpose, and velocities with a spatial
+// structure (so the correlations are not trivially zero).
+LayerFrame random_layer(const PeriodicPlane &p, int n, std::uint64_t seed) {
+  Random rng(seed);
+  LayerFrame f;
+  for (int i = 0; i < n; ++i) {
+    double x = rng.uniform(p.xlo, p.xlo + p.lx), y = rng.uniform(p.ylo, p.ylo + p.ly);
+    if (i % 10 == 0) x = p.xlo + p.lx * (1 - 1e-9 * rng.uniform());  // straddling the edge
+    if (i % 10 == 1) y = p.ylo + 1e-9 * rng.uniform();
+    f.x.push_back(x);
+    f.y.push_back(y);
+    f.u.push_back({std::sin(x) + rng.uniform(-0.5, 0.5), std::cos(y) + rng.uniform(-0.5, 0.5),
+                   rng.uniform(-1, 1)});
+  }
+  return f;
+}
+
+CorrelationSpec spec_for(const PeriodicPlane &p, double dr, int nr, const std::string &comps) {
+  CorrelationSpec s;
+  s.plane = p;
+  s.dr = dr;
+  s.nr = nr;
+  s.components = parse_components(comps);
+  return s;
+}
+
+// max |a - b| / max |b| over all numerator and denominator entries
+double relative_difference(const CorrelationSums &a, const CorrelationSums &b) {
+  double diff = 0, scale = 0;
+  for (size_t i = 0; i < a.numerator.size(); ++i) {
+    diff = std::max(diff, std::fabs(a.numerator[i] - b.numerator[i]));
+    scale = std::max(scale, std::fabs(b.numerator[i]));
+  }
+  for (size_t i = 0; i < a.denominator.size(); ++i) {
+    diff = std::max(diff, std::fabs(a.denominator[i] - b.denominator[i]));
+    scale = std::max(scale, std::fabs(b.denominator[i]));
+  }
+  return diff / scale;
+}
+
+CorrelationSums run(const CorrelationSpec &s, Kernel k, const std::vector<LayerFrame> &frames) {
+  CorrelationSums sums;
+  sums.reset(s);
+  auto c = make_correlator(s, k);
+  for (const auto &f : frames) c->accumulate(f, sums);
+  return sums;
+}
+
+}  // namespace
+
+TEST(Components, ParseAllAndLists) {
+  EXPECT_EQ(parse_components("all").size(), 6u);
+  auto c = parse_components("yy,xz");
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].name(), "yy");
+  EXPECT_EQ(c[1].alpha, 0);
+  EXPECT_EQ(c[1].beta, 2);
+  EXPECT_THROW(parse_components("zz"), std::invalid_argument);
+  EXPECT_THROW(parse_components("xx,xx"), std::invalid_argument);
+}
+
+TEST(Direct, MatchesBruteForceOnRandomLayers) {
+  PeriodicPlane p{-3.0, 1.5, 10.0, 9.0};
+  auto s = spec_for(p, 0.2, 23, "all");
+  std::vector<LayerFrame> frames{random_layer(p, 120, 1), random_layer(p, 90, 2)};
+  auto brute = run(s, Kernel::brute_force, frames);
+  auto direct = run(s, Kernel::direct, frames);
+  EXPECT_LT(relative_difference(direct, brute), 1e-12);
+  EXPECT_EQ(direct.frames, 2);
+}
+
+TEST(Direct, MatchesBruteForceWhenTheBoxIsNarrowerThanThreeStrips) {
+  PeriodicPlane p{0, 0, 6.0, 6.0};  // cut-off 3.1: fewer than three strips
+  auto s = spec_for(p, 0.3, 11, "xy,yx,yz");
+  std::vector<LayerFrame> frames{random_layer(p, 60, 3)};
+  EXPECT_LT(relative_difference(run(s, Kernel::direct, frames), run(s, Kernel::brute_force, frames)),
+            1e-12);
+}
+
+TEST(Fft, MatchesDirectWithinItsTolerance) {
+  PeriodicPlane p{0.5, -2.0, 12.0, 10.0};
+  auto s = spec_for(p, 0.25, 21, "all");
+  s.tolerance = 1e-10;
+  std::vector<LayerFrame> frames{random_layer(p, 150, 4), random_layer(p, 150, 5)};
+  auto direct = run(s, Kernel::direct, frames);
+  auto fft = run(s, Kernel::fft, frames);
+  // documented: relative error of the sums at most the tolerance (docs/compute_chute_corr.md)
+  EXPECT_LT(relative_difference(fft, direct), s.tolerance);
+}
+
+TEST(Kernels, UncorrelatedUniformFieldGivesTheAnalyticRatio) {
+  // u identical for every grain: numerator = u^2 * denominator exactly, so C(r) = u^2.
+  PeriodicPlane p{0, 0, 8, 8};
+  auto s = spec_for(p, 0.5, 9, "xx,yz");
+  LayerFrame f = random_layer(p, 50, 6);
+  for (auto &u : f.u) u = {0.3, -0.2, 0.7};
+  for (Kernel k : {Kernel::brute_force, Kernel::direct, Kernel::fft}) {
+    auto sums = run(s, k, {f});
+    for (int i = 0; i < s.nr; ++i) {
+      EXPECT_NEAR(sums.correlation(s, 0, i), 0.09, 1e-10);
+      EXPECT_NEAR(sums.correlation(s, 1, i), 0.49, 1e-10);
+    }
+  }
+}
+
+TEST(Kernels, SinglePairHasTheClosedForm) {
+  // Two grains a distance d apart along x, u = 1 and -1: the i = j terms give 2 D(r)D(0), the
+  // cross terms 2 D(r +- d) D(0) summed -> closed form for the numerator and denominator.
+  PeriodicPlane p{0, 0, 20, 20};
+  auto s = spec_for(p, 0.25, 9, "xx");
+  LayerFrame f;
+  f.x = {5.0, 6.0};
+  f.y = {5.0, 5.0};
+  f.u = {Vec3{1, 0, 0}, Vec3{-1, 0, 0}};
+  const double w = 0.4;
+  auto D = [&](double v) { return std::exp(-v * v / (2 * w * w)) / std::sqrt(2 * M_PI * w * w); };
+  for (Kernel k : {Kernel::brute_force, Kernel::direct, Kernel::fft}) {
+    auto sums = run(s, k, {f});
+    for (int i = 0; i < s.nr; ++i) {
+      double r = i * s.dr;
+      double den = D(0) * (2 * D(r) + D(r + 1) + D(r - 1));
+      double num = D(0) * (2 * D(r) - D(r + 1) - D(r - 1));
+      EXPECT_NEAR(sums.denominator[i], den, 1e-11 * D(0) * D(0));
+      EXPECT_NEAR(sums.numerator[i], num, 1e-11 * D(0) * D(0));
+    }
+  }
+}
+
+TEST(Kernels, EmptyLayerGivesZeroSumsAndNoNaN) {
+  PeriodicPlane p{0, 0, 8, 8};
+  auto s = spec_for(p, 0.5, 5, "all");
+  for (Kernel k : {Kernel::brute_force, Kernel::direct, Kernel::fft}) {
+    auto sums = run(s, k, {LayerFrame{}});
+    for (double v : sums.numerator) EXPECT_EQ(v, 0.0);
+    for (double v : sums.denominator) EXPECT_EQ(v, 0.0);
+  }
+}
+
+TEST(Spec, RejectsRmaxBeyondHalfTheBox) {
+  PeriodicPlane p{0, 0, 8, 8};
+  auto s = spec_for(p, 0.5, 10, "xx");  // rmax 4.5 > 4
+  EXPECT_THROW(make_correlator(s, Kernel::direct), std::invalid_argument);
+}
