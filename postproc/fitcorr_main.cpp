@@ -1,14 +1,125 @@
-// fitcorr: from a chutecorr run file to the paper's numbers, tables and figures.
+// fitcorr: from chutecorr run files to the paper's numbers, Table I and figures.
+//   fitcorr fit RUN.h5 [--format json]
+//   fitcorr table RUN.h5 ... [--format md|csv|tex|json] [-o FILE]
+//   fitcorr plot RUN.h5 -o DIR
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
+#include <sys/stat.h>
 
+#include "analysis.h"
 #include "chutecorr_version.h"
+#include "report.h"
+#include "runfile.h"
+
+namespace {
+
+// Exit codes: 0 fine, 1 usage (CLI11), 2 unreadable or wrong file, 3 the fits are impossible.
+constexpr int kBadFile = 2, kNoFit = 3;
+
+struct Failure {
+  int code;
+  std::string message;
+};
+
+void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
+  cmd->add_option("--points", opt.fit_points, "points of the log-linear fit (paper: 4)")->check(CLI::Range(2, 1000));
+  cmd->add_option("--rmin", opt.fit_rmin, "smallest r of the fit window");
+  cmd->add_option("--rmax", opt.fit_rmax, "largest r of the fit window");
+  cmd->add_option("--epsilon", opt.epsilon, "strain at which lambda_yy is reported")->check(CLI::PositiveNumber);
+  cmd->add_option("--bootstrap", opt.bootstrap, "block-bootstrap resamples (0: none)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", opt.seed, "seed of the bootstrap");
+  cmd->add_option("--gdot-window", opt.gdot_window, "half-width of the local fit of v_x(z)")->check(CLI::PositiveNumber);
+  cmd->add_option("--phi-window", opt.phi_window, "half-width of the bins averaged into phi_bulk")->check(CLI::PositiveNumber);
+  cmd->add_option("--fraction", opt.decay_fraction, "C(L)/C(0) for the decay length L")->check(CLI::Range(1e-6, 0.999));
+}
+
+chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOptions &opt) {
+  chutecorr::RunFile run;
+  try {
+    run = chutecorr::read_run_file(path);
+  } catch (const chutecorr::RunFileError &e) {
+    throw Failure{kBadFile, e.what()};
+  }
+  if (run.shape.nr < 2 || opt.fit_points > run.shape.nr)
+    throw Failure{kNoFit, path + ": " + std::to_string(run.shape.nr) + " r points; the fit needs " +
+                              std::to_string(opt.fit_points) + " (lower --points or record more r)"};
+  chutecorr::RunAnalysis a;
+  try {
+    a = chutecorr::analyse(run, opt);
+  } catch (const chutecorr::RunFileError &e) {
+    throw Failure{kBadFile, path + ": " + e.what()};
+  }
+  bool any = false;
+  for (const auto &l : a.lags)
+    for (const auto &c : l.comps) {
+      if (std::isfinite(c.lambda)) any = true;
+      else
+        std::cerr << "fitcorr: " << path << ": no exponential fit for C_" << c.name << " at dt = "
+                  << l.lag_tau << " (C(0) <= 0, a non-positive C among the first " << opt.fit_points
+                  << " points, or no decay)\n";
+    }
+  if (!any) throw Failure{kNoFit, path + ": no correlation function could be fitted (non-positive C or too few points)"};
+  return a;
+}
+
+}  // namespace
 
 int main(int argc, char **argv) {
   CLI::App app{"fitcorr: correlation lengths, strain and Table I from chutecorr run files"};
   app.set_version_flag("--version", std::string("fitcorr ") + CHUTECORR_VERSION);
-  app.require_subcommand(0, 1);
+  app.require_subcommand(1);
+  chutecorr::AnalysisOptions opt;
+  std::string format = "text", output;
+  std::vector<std::string> files;
+
+  auto *fit = app.add_subcommand("fit", "fit correlation lengths and rheology of one run file");
+  fit->add_option("file", files, "run file (HDF5)")->required()->expected(1);
+  fit->add_option("--format", format, "text or json")->check(CLI::IsMember({"text", "json"}));
+  add_analysis_options(fit, opt);
+
+  auto *tab = app.add_subcommand("table", "the paper's Table I, one column per run file");
+  tab->add_option("files", files, "run files")->required();
+  std::string table_format = "md";
+  tab->add_option("--format", table_format, "md, csv, tex or json")->check(CLI::IsMember({"md", "csv", "tex", "json"}));
+  tab->add_option("-o,--output", output, "write to this file instead of standard output");
+  add_analysis_options(tab, opt);
+
+  auto *plt = app.add_subcommand("plot", "SVG figures like the paper's");
+  plt->add_option("file", files, "run file")->required()->expected(1);
+  plt->add_option("-o,--output", output, "folder for the figures")->required();
+  plt->add_option("--format", format, "text or json (the list of figures)")->check(CLI::IsMember({"text", "json"}));
+  add_analysis_options(plt, opt);
+
   CLI11_PARSE(app, argc, argv);
-  if (app.get_subcommands().empty()) std::cout << app.help();
+  try {
+    if (fit->parsed()) {
+      auto a = load(files[0], opt);
+      if (format == "json") std::cout << fitcorr::fit_json(files[0], a).dump(2) << "\n";
+      else std::cout << fitcorr::fit_text(files[0], a);
+    } else if (tab->parsed()) {
+      std::vector<chutecorr::RunAnalysis> runs;
+      for (const auto &f : files) runs.push_back(load(f, opt));
+      std::string text = fitcorr::table(files, runs, table_format);
+      if (output.empty()) std::cout << text;
+      else fitcorr::write_atomically(output, text);
+    } else if (plt->parsed()) {
+      auto a = load(files[0], opt);
+      mkdir(output.c_str(), 0755);
+      struct stat st;
+      if (stat(output.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+        throw Failure{kBadFile, "cannot make the folder " + output};
+      auto written = fitcorr::plot(a, output);
+      if (format == "json") std::cout << nlohmann::json{{"figures", written}}.dump(2) << "\n";
+      else
+        for (const auto &w : written) std::cout << w << "\n";
+    }
+  } catch (const Failure &f) {
+    std::cerr << "fitcorr: error: " << f.message << "\n";
+    return f.code;
+  } catch (const std::exception &e) {
+    std::cerr << "fitcorr: error: " << e.what() << "\n";
+    return kBadFile;
+  }
   return 0;
 }

@@ -9,6 +9,8 @@ add_library(chutecorr_core STATIC
   correlation_kernels.cpp
   runfile.cpp
   profile.cpp
+  fit.cpp
+  analysis.cpp
 )
 target_include_directories(chutecorr_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_BINARY_DIR}/generated)

@@ -1,0 +1,258 @@
+#include "analysis.h"
+
+#include <cmath>
+#include <numeric>
+
+#include "fit.h"
+#include "random.h"
+
+namespace chutecorr {
+
+namespace {
+
+// Everything that is a function of one (summed) block: used for the estimate and, on resampled
+// sums, for the bootstrap.
+struct Point {
+  double phi_bulk = NAN, vx = NAN, gammadot = NAN, inertial = NAN, lambda_eps = NAN;
+  double u2[3] = {NAN, NAN, NAN};
+  std::vector<std::vector<double>> lambda, length;  // [lag][component]
+  bool extrapolated = false;
+};
+
+struct Context {
+  const RunFile &run;
+  const AnalysisOptions &opt;
+  std::vector<double> r, lags_tau, lags_steps;
+  std::vector<std::string> names;
+  double area, bin, zlo, g, theta, z_layer;
+  int yy = -1;  // index of the yy component, -1 if absent
+};
+
+ProfileResult profiles(const Context &ctx, const Block &b) {
+  ProfileResult p;
+  const int nz = ctx.run.shape.nz;
+  double samples = b.samples;
+  for (int i = 0; i < nz; ++i) {
+    p.z.push_back(ctx.zlo + (i + 0.5) * ctx.bin);
+    double phi = samples > 0 ? b.profile_volume[i] / (samples * ctx.area * ctx.bin) : NAN;
+    p.phi.push_back(phi);
+    double n = b.profile_count[i];
+    p.vx.push_back(n > 0 ? b.profile_vx[i] / n : NAN);
+    double t = 0;
+    for (int a = 0; a < 3; ++a) t += b.profile_v2[3 * i + a];
+    p.temperature.push_back(n > 0 ? t / (3 * n) : NAN);
+  }
+  return p;
+}
+
+// gdot at z0 from the local quadratic fit of the v_x profile.
+double shear_rate(const Context &ctx, const ProfileResult &p, double z0) {
+  std::vector<double> z, v;
+  for (size_t i = 0; i < p.z.size(); ++i)
+    if (std::isfinite(p.vx[i])) {
+      z.push_back(p.z[i]);
+      v.push_back(p.vx[i]);
+    }
+  LocalSlope s = local_fit(z, v, z0, ctx.opt.gdot_window);
+  return s.ok ? s.slope : NAN;
+}
+
+// Weight of the grains above z0 per unit area over rho_g g cos(theta): integral of phi above z0.
+double overburden(const ProfileResult &p, double bin, double zlo, double z0) {
+  double total = 0;
+  for (size_t i = 0; i < p.z.size(); ++i) {
+    double a = zlo + i * bin, b = a + bin;
+    if (b <= z0 || !std::isfinite(p.phi[i])) continue;
+    total += p.phi[i] * (b - std::max(a, z0));
+  }
+  return total;
+}
+
+Point evaluate(const Context &ctx, const Block &b) {
+  Point pt;
+  const BlockShape &s = ctx.run.shape;
+  if (s.nz > 0 && b.samples > 0) {
+    ProfileResult prof = profiles(ctx, b);
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < prof.z.size(); ++i)
+      if (std::fabs(prof.z[i] - ctx.z_layer) <= ctx.opt.phi_window && std::isfinite(prof.phi[i])) {
+        sum += prof.phi[i];
+        ++n;
+      }
+    pt.phi_bulk = n ? sum / n : NAN;
+    pt.gammadot = shear_rate(ctx, prof, ctx.z_layer);
+    double pressure = ctx.g * std::cos(ctx.theta * M_PI / 180) * overburden(prof, ctx.bin, ctx.zlo, ctx.z_layer);
+    pt.inertial = pressure > 0 ? pt.gammadot * ctx.opt.diameter / std::sqrt(pressure) : NAN;
+  }
+  if (b.layer_samples[0] > 0) {
+    pt.vx = b.layer_vbar[0] / b.layer_samples[0];
+    for (int a = 0; a < 3; ++a) pt.u2[a] = b.layer_u2[a] / b.layer_samples[0];
+  }
+  pt.lambda.assign(s.nlags, std::vector<double>(s.ncomp, NAN));
+  pt.length = pt.lambda;
+  std::vector<double> eps, lyy;
+  for (int l = 0; l < s.nlags; ++l) {
+    for (int c = 0; c < s.ncomp; ++c) {
+      int alpha = ctx.names[c][0] - 'x';
+      std::vector<double> curve(s.nr);
+      for (int k = 0; k < s.nr; ++k) {
+        double den = b.corr_denominator[(l * 2 + alpha) * s.nr + k];
+        curve[k] = den > 0 ? b.corr_numerator[(l * s.ncomp + c) * s.nr + k] / den : NAN;
+      }
+      ExponentialFit f = fit_exponential(ctx.r, curve, ctx.opt.fit_points, ctx.opt.fit_rmin, ctx.opt.fit_rmax);
+      pt.lambda[l][c] = f.ok ? f.lambda : NAN;
+      pt.length[l][c] = decay_length(ctx.r, curve, ctx.opt.decay_fraction);
+    }
+    if (ctx.yy >= 0 && std::isfinite(pt.gammadot) && std::isfinite(pt.lambda[l][ctx.yy])) {
+      eps.push_back(pt.gammadot * ctx.lags_tau[l]);
+      lyy.push_back(pt.lambda[l][ctx.yy]);
+    }
+  }
+  if (!eps.empty()) pt.lambda_eps = interpolate_log(eps, lyy, ctx.opt.epsilon, &pt.extrapolated);
+  return pt;
+}
+
+double stddev(const std::vector<double> &v) {
+  std::vector<double> f;
+  for (double x : v)
+    if (std::isfinite(x)) f.push_back(x);
+  if (f.size() < 2) return NAN;
+  double m = std::accumulate(f.begin(), f.end(), 0.0) / f.size(), s = 0;
+  for (double x : f) s += (x - m) * (x - m);
+  return std::sqrt(s / (f.size() - 1));
+}
+
+}  // namespace
+
+RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
+  if (run.blocks.empty()) throw RunFileError("the run file holds no finished block yet");
+  Context ctx{run, opt, {}, {}, {}, {}, 0, 0, 0, 1, 0, 0};
+  const RunMetadata &m = run.meta;
+  double dr = m.number("dr");
+  for (int k = 0; k < run.shape.nr; ++k) ctx.r.push_back(k * dr);
+  ctx.lags_tau = m.array("lags_tau");
+  ctx.lags_steps = m.array("lags_steps");
+  std::string comps = m.string("components");
+  for (size_t p = 0; p < comps.size(); p += 3) ctx.names.push_back(comps.substr(p, 2));
+  if (static_cast<int>(ctx.names.size()) != run.shape.ncomp)
+    throw RunFileError("the run file's components attribute does not match its shape");
+  for (int c = 0; c < run.shape.ncomp; ++c)
+    if (ctx.names[c] == "yy") ctx.yy = c;
+  ctx.area = m.number("area");
+  ctx.bin = m.numbers.count("profile_bin") ? m.number("profile_bin") : 0;
+  ctx.zlo = m.numbers.count("profile_zlo") ? m.number("profile_zlo") : 0;
+  ctx.g = m.numbers.count("g") ? m.number("g") : 1.0;
+  ctx.theta = m.numbers.count("theta") ? m.number("theta") : NAN;
+  ctx.z_layer = m.numbers.count("layer_zcenter") ? m.number("layer_zcenter") : NAN;
+
+  RunAnalysis out;
+  out.theta = ctx.theta;
+  out.z_layer = ctx.z_layer;
+  out.h_nominal = m.numbers.count("h") ? m.number("h") : NAN;
+  out.epsilon = opt.epsilon;
+  out.blocks = static_cast<long>(run.blocks.size());
+  out.r = ctx.r;
+  Block total = run.total();
+  out.samples = total.samples;
+  if (run.shape.nz == 0) out.warnings.push_back("no depth profiles in the file: no phi, gdot, I");
+  Point est = evaluate(ctx, total);
+
+  // Block bootstrap: resample whole blocks with replacement.
+  std::vector<Point> reps;
+  if (opt.bootstrap > 0 && run.blocks.size() >= 2) {
+    Random rng(opt.seed);
+    for (int rep = 0; rep < opt.bootstrap; ++rep) {
+      Block b;
+      b.resize(run.shape);
+      for (size_t i = 0; i < run.blocks.size(); ++i)
+        b.add(run.blocks[static_cast<size_t>(rng.uniform() * run.blocks.size())]);
+      reps.push_back(evaluate(ctx, b));
+    }
+  } else if (opt.bootstrap > 0) {
+    out.warnings.push_back("fewer than two blocks: no error bars");
+  }
+  auto err = [&](auto get) {
+    std::vector<double> v;
+    for (const Point &p : reps) v.push_back(get(p));
+    return reps.empty() ? NAN : stddev(v);
+  };
+
+  out.phi_bulk = est.phi_bulk;
+  out.phi_bulk_err = err([](const Point &p) { return p.phi_bulk; });
+  out.vx = est.vx;
+  out.vx_err = err([](const Point &p) { return p.vx; });
+  out.gammadot = est.gammadot;
+  out.gammadot_err = err([](const Point &p) { return p.gammadot; });
+  out.inertial = est.inertial;
+  out.inertial_err = err([](const Point &p) { return p.inertial; });
+  for (int a = 0; a < 3; ++a) {
+    out.u2[a] = est.u2[a];
+    out.u2_err[a] = err([a](const Point &p) { return p.u2[a]; });
+  }
+  out.lambda_yy_eps = est.lambda_eps;
+  out.lambda_yy_eps_err = err([](const Point &p) { return p.lambda_eps; });
+  out.lambda_yy_extrapolated = est.extrapolated;
+  if (ctx.yy < 0) out.warnings.push_back("no yy component: no lambda_yy");
+  else if (est.extrapolated)
+    out.warnings.push_back("lambda_yy at the requested strain is extrapolated beyond the lags");
+
+  if (run.shape.nz > 0) {
+    out.profile = profiles(ctx, total);
+    for (size_t i = 0; i < out.profile.z.size(); ++i) {
+      double gd = shear_rate(ctx, out.profile, out.profile.z[i]);
+      double p = ctx.g * std::cos(ctx.theta * M_PI / 180) *
+                 overburden(out.profile, ctx.bin, ctx.zlo, out.profile.z[i]);
+      out.profile.inertial.push_back(p > 0 ? gd * opt.diameter / std::sqrt(p) : NAN);
+    }
+    double column = overburden(out.profile, ctx.bin, ctx.zlo, -1e300);
+    out.h_effective = std::isfinite(out.phi_bulk) && out.phi_bulk > 0 ? column / out.phi_bulk : NAN;
+  }
+
+  for (int l = 0; l < run.shape.nlags; ++l) {
+    LagResult lr;
+    lr.lag_steps = ctx.lags_steps[l];
+    lr.lag_tau = ctx.lags_tau[l];
+    lr.strain = est.gammadot * lr.lag_tau;
+    lr.samples = total.layer_samples[l];
+    lr.n_layer = lr.samples > 0 ? total.layer_count[l] / lr.samples : 0;
+    for (int a = 0; a < 3; ++a) {
+      lr.vbar[a] = lr.samples > 0 ? total.layer_vbar[3 * l + a] / lr.samples : NAN;
+      lr.u2[a] = lr.samples > 0 ? total.layer_u2[3 * l + a] / lr.samples : NAN;
+      lr.sigma2[a] = lr.u2[a] / std::pow(est.gammadot * opt.diameter, 2);
+    }
+    for (int c = 0; c < run.shape.ncomp; ++c) {
+      ComponentCurve cc;
+      cc.name = ctx.names[c];
+      int alpha = cc.name[0] - 'x';
+      for (int k = 0; k < run.shape.nr; ++k) {
+        double den = total.corr_denominator[(l * 2 + alpha) * run.shape.nr + k];
+        cc.c.push_back(den > 0 ? total.corr_numerator[(l * run.shape.ncomp + c) * run.shape.nr + k] / den : NAN);
+      }
+      ExponentialFit f = fit_exponential(ctx.r, cc.c, opt.fit_points, opt.fit_rmin, opt.fit_rmax);
+      cc.lambda = est.lambda[l][c];
+      cc.length_L = est.length[l][c];
+      cc.c0_fit = f.c0_fit;
+      cc.residual = f.residual;
+      cc.points = f.points;
+      cc.lambda_err = err([l, c](const Point &p) { return p.lambda[l][c]; });
+      cc.length_L_err = err([l, c](const Point &p) { return p.length[l][c]; });
+      lr.comps.push_back(cc);
+    }
+    if (run.shape.nhist > 0) {
+      double range = m.numbers.count("hist_range") ? m.number("hist_range") : 6.0;
+      double width = 2 * range / run.shape.nhist;
+      for (int i = 0; i < run.shape.nhist; ++i) lr.hist_centres.push_back(-range + (i + 0.5) * width);
+      for (int a = 0; a < 3; ++a) {
+        double n = 0;
+        for (int i = 0; i < run.shape.nhist; ++i) n += total.hist[(l * 3 + a) * run.shape.nhist + i];
+        for (int i = 0; i < run.shape.nhist; ++i)
+          lr.hist[a].push_back(n > 0 ? total.hist[(l * 3 + a) * run.shape.nhist + i] / (n * width) : 0);
+      }
+    }
+    out.lags.push_back(lr);
+  }
+  return out;
+}
+
+}  // namespace chutecorr

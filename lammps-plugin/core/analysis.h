@@ -1,0 +1,70 @@
+// From a run file to the paper's numbers: normalised C_ab(r) and correlation lengths per lag,
+// strain eps = gdot dt, lambda_yy at a fixed strain, phi_bulk, <v_x>, gdot, I, <u^2>, with
+// block-bootstrap error bars. Definitions in docs/fitcorr.md.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "runfile.h"
+
+namespace chutecorr {
+
+struct AnalysisOptions {
+  int fit_points = 4;           // points of the log-linear fit, from the smallest r in the window
+  double fit_rmin = 0, fit_rmax = 1e300;
+  double decay_fraction = 0.07; // Pouliquen's L: C(L) = 0.07 C(0)
+  double epsilon = 0.1;         // strain at which lambda_yy is reported
+  double gdot_window = 2.5;     // half-width (d) of the local quadratic fit of v_x(z)
+  double phi_window = 2.5;      // half-width (d) of the bins averaged into phi_bulk
+  int bootstrap = 200;          // block-bootstrap resamples (0: no error bars)
+  std::uint64_t seed = 1;
+  double diameter = 1.0;
+};
+
+struct ComponentCurve {
+  std::string name;
+  std::vector<double> c;        // C(r) (not normalised)
+  double lambda = 0, lambda_err = 0;   // NaN if the fit failed
+  double length_L = 0, length_L_err = 0;
+  double c0_fit = 0, residual = 0;
+  int points = 0;
+};
+
+struct LagResult {
+  double lag_steps = 0, lag_tau = 0, strain = 0;
+  double samples = 0, n_layer = 0;
+  double vbar[3] = {0, 0, 0};
+  double u2[3] = {0, 0, 0}, u2_err[3] = {0, 0, 0};
+  double sigma2[3] = {0, 0, 0};  // <u^2> / (gdot d)^2
+  std::vector<ComponentCurve> comps;
+  std::vector<double> hist_centres;
+  std::vector<double> hist[3];   // probability density of u / sqrt(<u^2>)
+};
+
+struct ProfileResult {
+  std::vector<double> z, phi, vx, temperature, inertial;
+};
+
+struct RunAnalysis {
+  double theta = 0, z_layer = 0, h_nominal = 0, h_effective = 0;
+  double phi_bulk = 0, phi_bulk_err = 0;
+  double vx = 0, vx_err = 0;            // <v_x> of the layer (smallest lag)
+  double gammadot = 0, gammadot_err = 0;
+  double inertial = 0, inertial_err = 0;
+  double u2[3] = {0, 0, 0}, u2_err[3] = {0, 0, 0};  // smallest lag
+  double lambda_yy_eps = 0, lambda_yy_eps_err = 0;
+  bool lambda_yy_extrapolated = false;
+  double epsilon = 0.1;
+  long blocks = 0;
+  double samples = 0;
+  std::vector<double> r;
+  std::vector<LagResult> lags;
+  ProfileResult profile;
+  std::vector<std::string> warnings;
+};
+
+// Throws RunFileError if the file lacks what the analysis needs (no blocks, no profiles, ...).
+RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt);
+
+}  // namespace chutecorr

@@ -1,0 +1,295 @@
+#include "report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "fit.h"
+#include "svg.h"
+
+using nlohmann::json;
+
+namespace fitcorr {
+
+namespace {
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json value_err(double v, double e) { return {{"value", number(v)}, {"err", number(e)}}; }
+json triple(const double *v) { return json::array({number(v[0]), number(v[1]), number(v[2])}); }
+
+std::string fmt(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+std::string fmt_err(double v, double e, int digits = 3) {
+  return fmt(v, digits) + (std::isfinite(e) ? " ± " + fmt(e, digits) : "");
+}
+
+}  // namespace
+
+void write_atomically(const std::string &path, const std::string &text) {
+  std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("cannot write " + path);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + path);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
+}
+
+json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
+  json j;
+  j["file"] = file;
+  j["theta"] = number(a.theta);
+  j["h"] = number(a.h_nominal);
+  j["h_effective"] = number(a.h_effective);
+  j["z_layer"] = number(a.z_layer);
+  j["blocks"] = a.blocks;
+  j["samples"] = a.samples;
+  j["phi_bulk"] = value_err(a.phi_bulk, a.phi_bulk_err);
+  j["vx"] = value_err(a.vx, a.vx_err);
+  j["gammadot"] = value_err(a.gammadot, a.gammadot_err);
+  j["I"] = value_err(a.inertial, a.inertial_err);
+  j["u2"] = {{"value", triple(a.u2)}, {"err", triple(a.u2_err)}};
+  j["epsilon"] = a.epsilon;
+  j["lambda_yy"] = value_err(a.lambda_yy_eps, a.lambda_yy_eps_err);
+  j["lambda_yy_extrapolated"] = a.lambda_yy_extrapolated;
+  j["r"] = a.r;
+  j["lags"] = json::array();
+  for (const auto &l : a.lags) {
+    json lj;
+    lj["lag_steps"] = l.lag_steps;
+    lj["lag_tau"] = l.lag_tau;
+    lj["strain"] = number(l.strain);
+    lj["samples"] = l.samples;
+    lj["n_layer"] = l.n_layer;
+    lj["vbar"] = triple(l.vbar);
+    lj["u2"] = triple(l.u2);
+    lj["sigma2"] = triple(l.sigma2);
+    lj["components"] = json::array();
+    for (const auto &c : l.comps) {
+      json cj;
+      cj["name"] = c.name;
+      cj["lambda"] = value_err(c.lambda, c.lambda_err);
+      cj["L"] = value_err(c.length_L, c.length_L_err);
+      cj["c0"] = number(c.c.empty() ? NAN : c.c[0]);
+      cj["c0_fit_ratio"] = number(c.c0_fit);
+      cj["residual"] = number(c.residual);
+      cj["points"] = c.points;
+      json cs = json::array();
+      for (double v : c.c) cs.push_back(number(v));
+      cj["c"] = cs;
+      lj["components"].push_back(cj);
+    }
+    j["lags"].push_back(lj);
+  }
+  json p;
+  auto arr = [](const std::vector<double> &v) {
+    json o = json::array();
+    for (double x : v) o.push_back(number(x));
+    return o;
+  };
+  p["z"] = arr(a.profile.z);
+  p["phi"] = arr(a.profile.phi);
+  p["vx"] = arr(a.profile.vx);
+  p["temperature"] = arr(a.profile.temperature);
+  p["I"] = arr(a.profile.inertial);
+  j["profile"] = p;
+  j["warnings"] = a.warnings;
+  return j;
+}
+
+std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
+  std::ostringstream o;
+  o << "run file " << file << ": " << a.blocks << " blocks, " << a.samples << " samples\n";
+  o << "theta " << fmt(a.theta, 1) << "  z_layer " << fmt(a.z_layer, 2) << "  phi_bulk "
+    << fmt_err(a.phi_bulk, a.phi_bulk_err) << "  <v_x> " << fmt_err(a.vx, a.vx_err, 2) << "\n";
+  o << "gdot tau0 " << fmt_err(a.gammadot, a.gammadot_err) << "  I " << fmt_err(a.inertial, a.inertial_err)
+    << "  <u^2> " << fmt(a.u2[0]) << " " << fmt(a.u2[1]) << " " << fmt(a.u2[2]) << "\n";
+  o << "lambda_yy at eps = " << a.epsilon << ": " << fmt_err(a.lambda_yy_eps, a.lambda_yy_eps_err)
+    << (a.lambda_yy_extrapolated ? " (extrapolated)" : "") << "\n\n";
+  o << "| lag (tau) | strain |";
+  if (!a.lags.empty())
+    for (const auto &c : a.lags[0].comps) o << " lambda_" << c.name << " |";
+  o << "\n|---|---|";
+  if (!a.lags.empty())
+    for (size_t i = 0; i < a.lags[0].comps.size(); ++i) o << "---|";
+  o << "\n";
+  for (const auto &l : a.lags) {
+    o << "| " << fmt(l.lag_tau, 4) << " | " << fmt(l.strain) << " |";
+    for (const auto &c : l.comps) o << " " << fmt_err(c.lambda, c.lambda_err) << " |";
+    o << "\n";
+  }
+  for (const auto &w : a.warnings) o << "warning: " << w << "\n";
+  return o.str();
+}
+
+std::string table(const std::vector<std::string> &files, const std::vector<chutecorr::RunAnalysis> &runs,
+                  const std::string &format) {
+  struct Row {
+    std::string key, label, tex;
+    std::function<std::pair<double, double>(const chutecorr::RunAnalysis &)> get;
+    int digits;
+  };
+  std::vector<Row> rows = {
+      {"theta", "theta (deg)", "$\\theta$", [](auto &a) { return std::make_pair(a.theta, NAN); }, 1},
+      {"h", "h/d", "$h/d$", [](auto &a) { return std::make_pair(a.h_nominal, NAN); }, 1},
+      {"phi_bulk", "phi_bulk", "$\\phi_\\textrm{bulk}$", [](auto &a) { return std::make_pair(a.phi_bulk, a.phi_bulk_err); }, 3},
+      {"z_layer", "z_layer/d", "$z_\\textrm{layer}/d$", [](auto &a) { return std::make_pair(a.z_layer, NAN); }, 1},
+      {"vx", "<v_x>", "$\\langle v_x\\rangle$", [](auto &a) { return std::make_pair(a.vx, a.vx_err); }, 2},
+      {"gammadot", "gdot tau0", "$\\dot\\gamma\\tau_0$", [](auto &a) { return std::make_pair(a.gammadot, a.gammadot_err); }, 3},
+      {"I", "I", "$I$", [](auto &a) { return std::make_pair(a.inertial, a.inertial_err); }, 3},
+      {"u2x", "<u_x^2>", "$\\langle u_x^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[0], a.u2_err[0]); }, 3},
+      {"u2y", "<u_y^2>", "$\\langle u_y^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[1], a.u2_err[1]); }, 3},
+      {"u2z", "<u_z^2>", "$\\langle u_z^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[2], a.u2_err[2]); }, 3},
+      {"lambda_yy", "lambda_yy(eps)/d", "$\\lambda_{yy}^{\\epsilon}/d$", [](auto &a) { return std::make_pair(a.lambda_yy_eps, a.lambda_yy_eps_err); }, 2},
+  };
+  std::ostringstream o;
+  if (format == "json") {
+    json j = json::array();
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const auto &a = runs[i];
+      j.push_back({{"file", files[i]}, {"theta", number(a.theta)}, {"h", number(a.h_nominal)},
+                   {"z_layer", number(a.z_layer)}, {"phi_bulk", number(a.phi_bulk)},
+                   {"phi_bulk_err", number(a.phi_bulk_err)}, {"vx", number(a.vx)}, {"vx_err", number(a.vx_err)},
+                   {"gammadot", number(a.gammadot)}, {"gammadot_err", number(a.gammadot_err)},
+                   {"I", number(a.inertial)}, {"I_err", number(a.inertial_err)}, {"u2", triple(a.u2)},
+                   {"u2_err", triple(a.u2_err)}, {"epsilon", a.epsilon}, {"lambda_yy", number(a.lambda_yy_eps)},
+                   {"lambda_yy_err", number(a.lambda_yy_eps_err)}});
+    }
+    return j.dump(2) + "\n";
+  }
+  if (format == "csv") {
+    o << "quantity";
+    for (const auto &f : files) o << "," << f;
+    o << "\n";
+    for (const Row &r : rows) {
+      o << r.key;
+      for (const auto &a : runs) o << "," << fmt(r.get(a).first, r.digits + 1);
+      o << "\n";
+      if (r.key != "theta" && r.key != "h" && r.key != "z_layer") {
+        o << r.key << "_err";
+        for (const auto &a : runs) o << "," << fmt(r.get(a).second, r.digits + 1);
+        o << "\n";
+      }
+    }
+    return o.str();
+  }
+  if (format == "tex") {
+    o << "\\begin{tabular}{|c||";
+    for (size_t i = 0; i < runs.size(); ++i) o << "c|";
+    o << "}\n";
+    for (const Row &r : rows) {
+      o << r.tex;
+      for (const auto &a : runs) {
+        auto [v, e] = r.get(a);
+        o << " & $" << fmt(v, r.digits) << (std::isfinite(e) ? "\\pm" + fmt(e, r.digits) : "") << "$";
+      }
+      o << " \\\\ \\hline\n";
+    }
+    o << "\\end{tabular}\n";
+    return o.str();
+  }
+  if (format != "md") throw std::invalid_argument("unknown table format '" + format + "' (md, csv, tex, json)");
+  o << "| quantity |";
+  for (const auto &f : files) o << " " << f << " |";
+  o << "\n|---|";
+  for (size_t i = 0; i < files.size(); ++i) o << "---|";
+  o << "\n";
+  for (const Row &r : rows) {
+    o << "| " << r.label << " |";
+    for (const auto &a : runs) {
+      auto [v, e] = r.get(a);
+      o << " " << fmt_err(v, e, r.digits) << " |";
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string &dir) {
+  std::vector<std::string> written;
+  auto save = [&](const Plot &p, const std::string &name) {
+    std::string path = dir + "/" + name;
+    std::string tmp = path + ".tmp";
+    p.save(tmp);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
+    written.push_back(path);
+  };
+  std::string run = "theta " + fmt(a.theta, 1) + ", z_layer " + fmt(a.z_layer, 1);
+  // Fig. surf: normalised C_ab(r), log scale, with the fitted exponentials
+  for (size_t l = 0; l < a.lags.size(); ++l) {
+    const auto &lag = a.lags[l];
+    Plot p;
+    p.title = "C_ab(r)/C_ab(0), dt = " + fmt(lag.lag_tau, 3) + " tau0 (eps = " + fmt(lag.strain, 3) + "), " + run;
+    p.xlabel = "r / d";
+    p.ylabel = "C(r) / C(0)";
+    p.log_y = true;
+    for (const auto &c : lag.comps) {
+      Series s{"C_" + c.name, a.r, {}, false, true, false};
+      for (double v : c.c) s.y.push_back(c.c.empty() || !(c.c[0] > 0) ? NAN : v / c.c[0]);
+      p.series.push_back(s);
+      if (std::isfinite(c.lambda)) {
+        Series f{"fit " + c.name + " (" + fmt(c.lambda, 2) + ")", {}, {}, true, false, true};
+        for (double r = 0; r <= std::min(a.r.back(), 4 * c.lambda); r += a.r.back() / 100) {
+          f.x.push_back(r);
+          f.y.push_back(c.c0_fit * std::exp(-r / c.lambda));
+        }
+        p.series.push_back(f);
+      }
+    }
+    save(p, "corr_lag" + std::to_string(l) + ".svg");
+  }
+  // Figs. lyy_surf and lyy_epsilon
+  Plot pt{"lambda_yy against dt, " + run, "dt / tau0", "lambda_yy / d", false, {}};
+  Plot pe{"lambda_yy against strain, " + run, "strain eps = gdot dt", "lambda_yy / d", false, {}};
+  Plot ps{"sigma^2_a = <u_a^2>/(gdot d)^2, " + run, "strain eps", "sigma^2", true, {}};
+  Series st{"lambda_yy", {}, {}}, se{"lambda_yy", {}, {}};
+  Series sig[3] = {{"sigma^2_x", {}, {}}, {"sigma^2_y", {}, {}}, {"sigma^2_z", {}, {}}};
+  for (const auto &l : a.lags) {
+    for (const auto &c : l.comps)
+      if (c.name == "yy") {
+        st.x.push_back(l.lag_tau);
+        st.y.push_back(c.lambda);
+        se.x.push_back(l.strain);
+        se.y.push_back(c.lambda);
+      }
+    for (int k = 0; k < 3; ++k) {
+      sig[k].x.push_back(l.strain);
+      sig[k].y.push_back(l.sigma2[k]);
+    }
+  }
+  pt.series.push_back(st);
+  pe.series.push_back(se);
+  for (auto &s : sig) ps.series.push_back(s);
+  save(pt, "lambda_yy_vs_dt.svg");
+  save(pe, "lambda_yy_vs_strain.svg");
+  save(ps, "sigma2_vs_strain.svg");
+  // velocity PDFs (inset of Fig. cyy0_epsilon)
+  if (!a.lags.empty() && !a.lags[0].hist_centres.empty()) {
+    Plot pp{"PDF of u_y / sqrt(<u_y^2>), " + run, "u_y / sqrt(<u_y^2>)", "probability density", true, {}};
+    for (const auto &l : a.lags) pp.series.push_back({"dt = " + fmt(l.lag_tau, 3), l.hist_centres, l.hist[1]});
+    Series gauss{"Gaussian", {}, {}, true, false, true};
+    for (double x : a.lags[0].hist_centres) {
+      gauss.x.push_back(x);
+      gauss.y.push_back(std::exp(-x * x / 2) / std::sqrt(2 * M_PI));
+    }
+    pp.series.push_back(gauss);
+    save(pp, "velocity_pdf.svg");
+  }
+  if (!a.profile.z.empty()) {
+    save(Plot{"volume fraction phi(z), " + run, "z / d", "phi", false, {{"phi", a.profile.z, a.profile.phi}}}, "profile_phi.svg");
+    save(Plot{"velocity v_x(z), " + run, "z / d", "v_x / sqrt(g d)", false, {{"v_x", a.profile.z, a.profile.vx}}}, "profile_vx.svg");
+    save(Plot{"inertial number I(z), " + run, "z / d", "I", false, {{"I", a.profile.z, a.profile.inertial}}}, "profile_I.svg");
+  }
+  return written;
+}
+
+}  // namespace fitcorr

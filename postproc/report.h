@@ -1,0 +1,24 @@
+// fitcorr's outputs: JSON documents with stable keys, Table I in md/csv/tex/json, and figures.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis.h"
+
+namespace fitcorr {
+
+nlohmann::json fit_json(const std::string &file, const chutecorr::RunAnalysis &a);
+std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a);
+
+// One column per run, rows as in the paper's Table I.
+std::string table(const std::vector<std::string> &files, const std::vector<chutecorr::RunAnalysis> &runs,
+                  const std::string &format);
+
+// Writes the figures into dir; returns the paths written.
+std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string &dir);
+
+// Writes text to path through a temporary file and a rename: never a half-written file.
+void write_atomically(const std::string &path, const std::string &text);
+
+}  // namespace fitcorr

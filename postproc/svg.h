@@ -1,0 +1,24 @@
+// A small SVG line-plot writer for fitcorr's figures: axes with ticks, optional log-y, series of
+// points or lines with a legend. No dependencies.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace fitcorr {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  bool line = true, markers = true;
+  bool dashed = false;
+};
+
+struct Plot {
+  std::string title, xlabel, ylabel;
+  bool log_y = false;
+  std::vector<Series> series;
+  // Writes the SVG; throws std::runtime_error if the file cannot be written.
+  void save(const std::string &path) const;
+};
+
+}  // namespace fitcorr
