@@ -179,17 +179,13 @@ void FixChuteH5::init() {
   layer_ = corr_->layer();
 }
 
-void FixChuteH5::setup(int) {
-  if (update->ntimestep % nevery == 0) sample();
-}
-
 void FixChuteH5::end_of_step() {
   if (update->ntimestep % nevery == 0) sample();
 }
 
 void FixChuteH5::sample() {
   const bigint now = update->ntimestep;
-  if (now == last_sample_) return;  // setup of a continued run repeats the last step
+  if (now == last_sample_) return;
   last_sample_ = now;
   corr_->ensure_current();
   if (block_.samples == 0) block_.step_first = now;

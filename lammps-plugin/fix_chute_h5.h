@@ -26,7 +26,6 @@ class FixChuteH5 : public Fix {
   ~FixChuteH5() override;
   int setmask() override;
   void init() override;
-  void setup(int) override;
   void end_of_step() override;
 
  private:

@@ -6,6 +6,8 @@ add_executable(core_tests
   unit/test_steady_state.cpp
   unit/test_layer.cpp
   unit/test_correlation.cpp
+  unit/test_runfile.cpp
+  unit/test_analysis.cpp
 )
 target_link_libraries(core_tests PRIVATE chutecorr_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
@@ -13,3 +15,10 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_subdirectory(lammps)
 endif()
+
+add_executable(fitcorr_cli_tests fitcorr/test_cli.cpp)
+target_include_directories(fitcorr_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(fitcorr_cli_tests PRIVATE FITCORR="${CMAKE_BINARY_DIR}/fitcorr")
+target_link_libraries(fitcorr_cli_tests PRIVATE chutecorr_core nlohmann_json::nlohmann_json GTest::gtest_main)
+add_dependencies(fitcorr_cli_tests fitcorr)
+gtest_discover_tests(fitcorr_cli_tests DISCOVERY_TIMEOUT 60)

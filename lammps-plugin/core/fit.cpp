@@ -56,7 +56,8 @@ LocalSlope local_fit(const std::vector<double> &z, const std::vector<double> &v,
     }
   out.points = static_cast<int>(zs.size());
   if (out.points < 2) return out;
-  int terms = out.points >= 3 ? 3 : 2;
+  // cubic from six points on (its slope at z0 has no z^3 bias), quadratic from three, else a line
+  int terms = out.points >= 6 ? 4 : out.points >= 3 ? 3 : 2;
   Eigen::MatrixXd a(out.points, terms);
   Eigen::VectorXd b(out.points);
   for (int i = 0; i < out.points; ++i) {

@@ -28,8 +28,8 @@ struct LocalSlope {
   bool ok = false;
 };
 
-// Value and derivative at z0 of the least-squares quadratic through the (z, v) points within
-// `half_window` of z0 (a line if only two points).
+// Value and derivative at z0 of the least-squares polynomial through the (z, v) points within
+// `half_window` of z0: cubic from six points on, quadratic from three, a line from two.
 LocalSlope local_fit(const std::vector<double> &z, const std::vector<double> &v, double z0,
                      double half_window);
 

@@ -1,0 +1,147 @@
+// fitcorr as a user runs it: every output format parses, bad files end in a message and a
+// non-zero exit, and nothing half-written is left.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "synthetic_run.h"
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result run(const std::string &args) {
+  std::string errfile = "/tmp/fitcorr-err-" + std::to_string(getpid());
+  std::string cmd = std::string(FITCORR) + " " + args + " 2>" + errfile;
+  FILE *p = popen(cmd.c_str(), "r");
+  Result r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  std::ifstream e(errfile);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  std::remove(errfile.c_str());
+  return r;
+}
+
+class FitcorrCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = "/tmp/fitcorr-cli-" + std::to_string(getpid());
+    std::string cmd = "mkdir -p " + dir;
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    file = dir + "/run.h5";
+    SyntheticRun s;
+    s.noise = 0.01;
+    s.write(file);
+  }
+  void TearDown() override {
+    std::string cmd = "rm -rf " + dir;
+    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "could not remove %s\n", dir.c_str());
+  }
+  std::string dir, file;
+};
+
+}  // namespace
+
+TEST_F(FitcorrCli, VersionAndHelp) {
+  EXPECT_EQ(run("--version").code, 0);
+  Result h = run("--help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("table"), std::string::npos);
+}
+
+TEST_F(FitcorrCli, FitJsonParsesWithStableKeys) {
+  Result r = run("fit " + file + " --format json --bootstrap 20");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  for (const char *key : {"theta", "phi_bulk", "vx", "gammadot", "I", "u2", "lambda_yy", "lags", "profile", "r"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["lags"].size(), 4u);
+  EXPECT_EQ(j["lags"][0]["components"].size(), 6u);
+  EXPECT_TRUE(j["lambda_yy"]["value"].is_number());
+  EXPECT_TRUE(j["lambda_yy"]["err"].is_number());
+}
+
+TEST_F(FitcorrCli, TableInEveryFormat) {
+  Result md = run("table " + file + " " + file + " --bootstrap 10");
+  ASSERT_EQ(md.code, 0) << md.err;
+  EXPECT_NE(md.out.find("| phi_bulk |"), std::string::npos);
+  Result csv = run("table " + file + " " + file + " --format csv --bootstrap 10");
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  std::istringstream lines(csv.out);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 2) << line;  // quantity + two runs
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
+  Result tex = run("table " + file + " --format tex --bootstrap 10");
+  ASSERT_EQ(tex.code, 0);
+  EXPECT_NE(tex.out.find("\\begin{tabular}"), std::string::npos);
+  EXPECT_NE(tex.out.find("\\end{tabular}"), std::string::npos);
+  Result js = run("table " + file + " " + file + " --format json --bootstrap 10");
+  ASSERT_EQ(js.code, 0);
+  auto j = nlohmann::json::parse(js.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["u2"].size(), 3u);
+  EXPECT_TRUE(j[0]["lambda_yy_err"].is_number());
+}
+
+TEST_F(FitcorrCli, PlotWritesSvgFiles) {
+  Result r = run("plot " + file + " -o " + dir + "/fig --format json --bootstrap 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_GE(j["figures"].size(), 7u);
+  for (const auto &f : j["figures"]) {
+    std::ifstream in(f.get<std::string>());
+    std::string head;
+    std::getline(in, head);
+    EXPECT_EQ(head.rfind("<svg", 0), 0u) << f;
+  }
+}
+
+TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
+  Result missing = run("fit " + dir + "/nope.h5");
+  EXPECT_NE(missing.code, 0);
+  EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
+
+  std::ofstream(dir + "/text.h5") << "hello";
+  Result text = run("fit " + dir + "/text.h5");
+  EXPECT_NE(text.code, 0);
+  EXPECT_NE(text.err.find("not an HDF5 file"), std::string::npos) << text.err;
+
+  SyntheticRun few;
+  few.nr = 3;
+  few.write(dir + "/few.h5");
+  Result f = run("fit " + dir + "/few.h5");
+  EXPECT_NE(f.code, 0);
+  EXPECT_NE(f.err.find("r points"), std::string::npos) << f.err;
+
+  SyntheticRun neg;
+  neg.c0 = -0.2;  // C(0) < 0 everywhere
+  neg.write(dir + "/neg.h5");
+  Result n = run("fit " + dir + "/neg.h5");
+  EXPECT_NE(n.code, 0);
+  EXPECT_NE(n.err.find("non-positive"), std::string::npos) << n.err;
+
+  // nothing half-written: a failed table leaves no output file
+  Result t = run("table " + dir + "/neg.h5 -o " + dir + "/table.md");
+  EXPECT_NE(t.code, 0);
+  EXPECT_FALSE(std::ifstream(dir + "/table.md").good());
+  EXPECT_FALSE(std::ifstream(dir + "/table.md.tmp").good());
+}

@@ -1,0 +1,91 @@
+// Synthetic run files with known answers, written with the core's own writer.
+#pragma once
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "random.h"
+#include "runfile.h"
+
+struct SyntheticRun {
+  std::vector<double> lags_tau{0.1, 0.3, 1.0, 3.0};
+  double dt = 1e-4;
+  std::vector<std::string> comps{"xx", "xy", "xz", "yx", "yy", "yz"};
+  double dr = 0.25;
+  int nr = 21;
+  int blocks = 20;
+  double samples_per_block = 50;
+  // lambda of component c at lag l: lambda0[c] + slope * ln(lag_tau)
+  std::vector<double> lambda0{0.9, 1.0, 1.1, 1.2, 1.3, 1.4};
+  double lambda_slope = 0.1;
+  double c0 = 0.2;
+  double noise = 0;  // relative noise of C per block and r point
+  std::uint64_t seed = 1;
+  // profiles: phi constant, v_x Bagnold v = A (h^1.5 - (h - z)^1.5)
+  double phi = 0.58, bagnold_a = 0.3, h = 20, bin = 0.9, theta = 25, z_layer = 11.5;
+  int nz = 25;
+  double area = 400;
+
+  double lambda(int c, int l) const { return lambda0[c] + lambda_slope * std::log(lags_tau[l]); }
+  double vx(double z) const { return bagnold_a * (std::pow(h, 1.5) - std::pow(std::max(0.0, h - z), 1.5)); }
+  double gammadot(double z) const { return 1.5 * bagnold_a * std::sqrt(h - z); }
+
+  void write(const std::string &path) const {
+    using namespace chutecorr;
+    BlockShape shape{static_cast<int>(lags_tau.size()), static_cast<int>(comps.size()), nr, 0, nz};
+    RunMetadata m;
+    std::string names;
+    for (size_t c = 0; c < comps.size(); ++c) names += (c ? "," : "") + comps[c];
+    m.strings["components"] = names;
+    m.numbers["dr"] = dr;
+    m.numbers["area"] = area;
+    m.numbers["profile_bin"] = bin;
+    m.numbers["profile_zlo"] = 0;
+    m.numbers["theta"] = theta;
+    m.numbers["g"] = 1;
+    m.numbers["h"] = h;
+    m.numbers["layer_zcenter"] = z_layer;
+    m.arrays["lags_tau"] = lags_tau;
+    std::vector<double> steps;
+    for (double t : lags_tau) steps.push_back(t / dt);
+    m.arrays["lags_steps"] = steps;
+    RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, m);
+    Random rng(seed);
+    auto gauss = [&] {  // Box-Muller from the portable uniform stream
+      double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
+      return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+    };
+    for (int b = 0; b < blocks; ++b) {
+      Block blk;
+      blk.resize(shape);
+      blk.step_first = b * 1000;
+      blk.step_last = b * 1000 + 999;
+      blk.samples = samples_per_block;
+      for (size_t l = 0; l < lags_tau.size(); ++l) {
+        blk.corr_frames[l] = samples_per_block;
+        blk.layer_samples[l] = samples_per_block;
+        blk.layer_count[l] = 420 * samples_per_block;
+        blk.layer_vbar[3 * l] = 7.0 * samples_per_block;
+        for (int a = 0; a < 3; ++a) blk.layer_u2[3 * l + a] = (0.1 + 0.01 * a) * samples_per_block;
+        for (size_t c = 0; c < comps.size(); ++c) {
+          int alpha = comps[c][0] - 'x';
+          for (int k = 0; k < nr; ++k) {
+            double den = 30.0 * samples_per_block;
+            double cr = c0 * std::exp(-k * dr / lambda(static_cast<int>(c), static_cast<int>(l)));
+            if (noise > 0) cr *= 1 + noise * gauss();
+            blk.corr_numerator[(l * comps.size() + c) * nr + k] = cr * den;
+            blk.corr_denominator[(l * 2 + alpha) * nr + k] = den;
+          }
+        }
+      }
+      for (int i = 0; i < nz; ++i) {
+        double zc = (i + 0.5) * bin;
+        double inside = zc < h ? 1.0 : 0.0;
+        blk.profile_volume[i] = inside * phi * area * bin * samples_per_block;
+        blk.profile_count[i] = inside * 100 * samples_per_block;
+        blk.profile_vx[i] = blk.profile_count[i] * vx(zc);
+      }
+      w.append(blk);
+    }
+  }
+};

@@ -1,0 +1,104 @@
+// fitcorr's analysis on synthetic run files with known answers.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "analysis.h"
+#include "fit.h"
+#include "synthetic_run.h"
+
+using namespace chutecorr;
+
+namespace {
+std::string temp_path(const std::string &name) {
+  return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/chutecorr-" +
+         std::to_string(getpid()) + "-" + name;
+}
+RunAnalysis analyse_synthetic(const SyntheticRun &s, AnalysisOptions opt = {}) {
+  std::string path = temp_path("synthetic.h5");
+  s.write(path);
+  RunAnalysis a = analyse(read_run_file(path), opt);
+  std::remove(path.c_str());
+  return a;
+}
+}  // namespace
+
+TEST(Analysis, ExactExponentialsGiveTheirLambdaTo1e10) {
+  SyntheticRun s;
+  RunAnalysis a = analyse_synthetic(s);
+  ASSERT_EQ(a.lags.size(), s.lags_tau.size());
+  for (size_t l = 0; l < a.lags.size(); ++l)
+    for (size_t c = 0; c < s.comps.size(); ++c) {
+      double truth = s.lambda(static_cast<int>(c), static_cast<int>(l));
+      EXPECT_NEAR(a.lags[l].comps[c].lambda, truth, 1e-10 * truth) << s.comps[c] << " lag " << l;
+      // Pouliquen's L for a pure exponential: C(L) = 0.07 C(0) -> L = ln(1/0.07) lambda, up to
+      // the linear interpolation between grid points (exact L lies between them)
+      double L = std::log(1 / 0.07) * truth;
+      EXPECT_NEAR(a.lags[l].comps[c].length_L, L, 0.02 * L);
+    }
+}
+
+TEST(Fit, DecayLengthIsExactWhenTheCurveIsLinearBetweenPoints) {
+  std::vector<double> r{0, 1, 2, 3}, c{1.0, 0.5, 0.05, 0.0};
+  EXPECT_NEAR(decay_length(r, c, 0.07), 1 + (0.5 - 0.07) / 0.45, 1e-14);
+  // for an exponential sampled finely L -> ln(1/0.07) lambda
+  std::vector<double> rf, cf;
+  for (int k = 0; k < 4001; ++k) {
+    rf.push_back(k * 0.001);
+    cf.push_back(std::exp(-rf.back() / 1.3));
+  }
+  EXPECT_NEAR(decay_length(rf, cf), std::log(1 / 0.07) * 1.3, 1e-6);
+}
+
+TEST(Fit, NonPositiveOrTooFewPointsFailCleanly) {
+  std::vector<double> r{0, 0.25, 0.5, 0.75};
+  EXPECT_FALSE(fit_exponential(r, {0.2, 0.1, -0.01, 0.01}, 4).ok);
+  EXPECT_FALSE(fit_exponential(r, {-0.2, 0.1, 0.05, 0.01}, 4).ok);
+  EXPECT_FALSE(fit_exponential({0}, {1.0}, 4).ok);
+  EXPECT_TRUE(fit_exponential(r, {0.2, 0.1, 0.05, 0.025}, 4).ok);
+  EXPECT_NEAR(fit_exponential(r, {0.2, 0.1, 0.05, 0.025}, 4).lambda, 0.25 / std::log(2.0), 1e-12);
+}
+
+TEST(Analysis, ShearRateStrainAndInertialNumberOnABagnoldProfile) {
+  SyntheticRun s;
+  RunAnalysis a = analyse_synthetic(s);
+  double truth = s.gammadot(s.z_layer);
+  EXPECT_NEAR(a.gammadot, truth, 2e-4 * truth);  // local cubic fit of a z^1.5 law
+  EXPECT_NEAR(a.phi_bulk, s.phi, 1e-12);
+  // strain per lag
+  for (size_t l = 0; l < a.lags.size(); ++l) EXPECT_NEAR(a.lags[l].strain, a.gammadot * s.lags_tau[l], 1e-12);
+  // lambda_yy is linear in ln(dt), so interpolation at eps = 0.1 is exact given gdot
+  double lyy = s.lambda0[4] + s.lambda_slope * std::log(0.1 / a.gammadot);
+  EXPECT_NEAR(a.lambda_yy_eps, lyy, 1e-9);
+  // I = gdot d / sqrt(g cos(theta) int_z^top phi dz); phi = 0.58 up to the last filled bin edge
+  double top = 22 * s.bin;
+  double pressure = std::cos(s.theta * M_PI / 180) * s.phi * (top - s.z_layer);
+  EXPECT_NEAR(a.inertial, a.gammadot / std::sqrt(pressure), 1e-12);
+  EXPECT_NEAR(a.vx, 7.0, 1e-12);
+  EXPECT_NEAR(a.u2[1], 0.11, 1e-12);
+}
+
+TEST(Analysis, BootstrapErrorBarsCoverTheTruthAbout68PercentOfTheTime) {
+  int covered = 0, trials = 100;
+  AnalysisOptions opt;
+  opt.bootstrap = 100;
+  for (int t = 0; t < trials; ++t) {
+    SyntheticRun s;
+    s.noise = 0.03;
+    s.blocks = 30;
+    s.lags_tau = {1.0};
+    s.comps = {"yy"};
+    s.lambda0 = {1.2};
+    s.seed = 1000 + t;
+    opt.seed = 77 + t;
+    RunAnalysis a = analyse_synthetic(s, opt);
+    const auto &c = a.lags[0].comps[0];
+    if (std::fabs(c.lambda - 1.2) <= c.lambda_err) ++covered;
+  }
+  double fraction = static_cast<double>(covered) / trials;
+  // 68 % expected; with 100 trials the binomial 3-sigma band is +-14 %
+  EXPECT_GT(fraction, 0.54);
+  EXPECT_LT(fraction, 0.82);
+}

@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "runfile.h"
+#include "synthetic_run.h"
+
+using namespace chutecorr;
+
+namespace {
+std::string temp_path(const std::string &name) {
+  return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/chutecorr-" +
+         std::to_string(getpid()) + "-" + name;
+}
+}  // namespace
+
+TEST(RunFile, RoundTripKeepsEveryNumber) {
+  SyntheticRun s;
+  s.blocks = 3;
+  std::string path = temp_path("roundtrip.h5");
+  s.write(path);
+  RunFile rf = read_run_file(path);
+  EXPECT_EQ(rf.schema, kRunFileSchema);
+  ASSERT_EQ(rf.blocks.size(), 3u);
+  EXPECT_EQ(rf.shape.nlags, 4);
+  EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
+  EXPECT_EQ(rf.meta.number("dr"), 0.25);
+  EXPECT_EQ(rf.meta.array("lags_tau")[2], 1.0);
+  // numerator / denominator of block 1, lag 2, component yy, r index 3: C = c0 exp(-r / lambda)
+  const Block &b = rf.blocks[1];
+  int c = 4, l = 2, k = 3;
+  double ratio = b.corr_numerator[(l * 6 + c) * s.nr + k] / b.corr_denominator[(l * 2 + 1) * s.nr + k];
+  EXPECT_NEAR(ratio, s.c0 * std::exp(-k * s.dr / s.lambda(c, l)), 1e-15);
+  EXPECT_EQ(rf.total().samples, 3 * s.samples_per_block);
+  std::remove(path.c_str());
+}
+
+TEST(RunFile, CreateRefusesAnExistingFileAndAppendContinuesIt) {
+  SyntheticRun s;
+  s.blocks = 2;
+  std::string path = temp_path("append.h5");
+  s.write(path);
+  BlockShape shape{4, 6, s.nr, 0, s.nz};
+  EXPECT_THROW(RunFileWriter(path, RunFileWriter::Mode::create, shape, {}), RunFileError);
+  {
+    RunFileWriter w(path, RunFileWriter::Mode::append, shape, {});
+    EXPECT_EQ(w.blocks(), 2);
+    Block b;
+    b.resize(shape);
+    b.samples = 7;
+    w.append(b);
+  }
+  RunFile rf = read_run_file(path);
+  ASSERT_EQ(rf.blocks.size(), 3u);
+  EXPECT_EQ(rf.blocks[2].samples, 7);
+  BlockShape other = shape;
+  other.nr = 5;
+  EXPECT_THROW(RunFileWriter(path, RunFileWriter::Mode::append, other, {}), RunFileError);
+  std::remove(path.c_str());
+}
+
+TEST(RunFile, SurvivesSigkillWithEveryFinishedBlock) {
+  std::string path = temp_path("killed.h5");
+  const int finished = 5;
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    // child: write blocks, then die by SIGKILL with the file still open (no close, no flush
+    // beyond what append() does)
+    BlockShape shape{2, 2, 8, 4, 3};
+    RunMetadata m;
+    m.strings["components"] = "xx,yy";
+    RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, m);
+    for (int i = 0; i < finished; ++i) {
+      Block b;
+      b.resize(shape);
+      b.samples = i + 1;
+      b.corr_numerator.assign(b.corr_numerator.size(), i);
+      w.append(b);
+    }
+    raise(SIGKILL);
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  RunFile rf = read_run_file(path);
+  ASSERT_EQ(static_cast<int>(rf.blocks.size()), finished);
+  for (int i = 0; i < finished; ++i) {
+    EXPECT_EQ(rf.blocks[i].samples, i + 1);
+    EXPECT_EQ(rf.blocks[i].corr_numerator[0], i);
+  }
+  std::remove(path.c_str());
+}
+
+TEST(RunFile, ClearErrorsForMissingForeignAndOtherSchemaFiles) {
+  EXPECT_THROW(read_run_file("/nonexistent/run.h5"), RunFileError);
+  std::string text = temp_path("text.h5");
+  { std::FILE *f = std::fopen(text.c_str(), "w"); std::fputs("not hdf5", f); std::fclose(f); }
+  try {
+    read_run_file(text);
+    FAIL();
+  } catch (const RunFileError &e) {
+    EXPECT_NE(std::string(e.what()).find("not an HDF5 file"), std::string::npos);
+  }
+  SyntheticRun s;
+  s.blocks = 1;
+  std::string path = temp_path("schema.h5");
+  s.write(path);
+  {
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    hid_t a = H5Aopen(f, "schema_version", H5P_DEFAULT);
+    double v = 99;
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+    H5Aclose(a);
+    H5Fclose(f);
+  }
+  try {
+    read_run_file(path);
+    FAIL();
+  } catch (const RunFileError &e) {
+    EXPECT_NE(std::string(e.what()).find("schema version 99"), std::string::npos) << e.what();
+  }
+  std::remove(text.c_str());
+  std::remove(path.c_str());
+}
