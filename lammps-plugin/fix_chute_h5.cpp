@@ -154,6 +154,17 @@ chutecorr::RunMetadata FixChuteH5::metadata() const {
   return m;
 }
 
+// Only rank 0 touches the file: it tells the others, and all stop with its message.
+void FixChuteH5::fail_together(int ok, std::string message, const std::string &prefix) {
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (ok) return;
+  int n = static_cast<int>(message.size());
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  message.resize(n);
+  MPI_Bcast(&message[0], n, MPI_CHAR, 0, world);
+  error->all(FLERR, "Fix chute/h5: {}{}", prefix, message);
+}
+
 void FixChuteH5::open_file() {
   int ok = 1;
   std::string message;
@@ -165,11 +176,7 @@ void FixChuteH5::open_file() {
       message = e.what();
     }
   }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-  if (!ok) {
-    if (comm->me == 0) error->one(FLERR, "Fix chute/h5: {}", message);
-    error->all(FLERR, "Fix chute/h5: could not open the run file");
-  }
+  fail_together(ok, message, "");
 }
 
 void FixChuteH5::init() {
@@ -244,11 +251,7 @@ void FixChuteH5::write_block() {
       message = e.what();
     }
   }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-  if (!ok) {
-    if (comm->me == 0) error->one(FLERR, "Fix chute/h5: writing {}: {}", path_, message);
-    error->all(FLERR, "Fix chute/h5: writing the run file failed");
-  }
+  fail_together(ok, message, "writing " + path_ + ": ");
   block_ = chutecorr::Block{};
   block_.resize(shape_);
 }

@@ -32,6 +32,7 @@ class FixChuteH5 : public Fix {
   void open_file();
   void sample();
   void write_block();
+  void fail_together(int ok, std::string message, const std::string &prefix);
   chutecorr::RunMetadata metadata() const;
 
   int per_block_;

@@ -3,6 +3,7 @@ add_executable(lammps_tests
   lmp_runner.cpp
   test_plugin.cpp
   test_chute_base.cpp
+  test_measurement.cpp
 )
 target_include_directories(lammps_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lammps_tests PRIVATE

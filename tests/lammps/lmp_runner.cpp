@@ -47,13 +47,14 @@ double LmpRun::result(const std::string &name) const {
   return it->second;
 }
 
-LmpRun run_lmp(const std::string &input, int nprocs, const std::string &vars) {
+LmpRun run_lmp(const std::string &input, int nprocs, const std::string &vars,
+               const std::string &wrapper) {
   LmpRun run;
   run.dir = make_temp_dir();
   std::string text = replace_all(input, "PLUGIN", CHUTECORR_PLUGIN);
   text = replace_all(text, "SOURCE", CHUTECORR_SOURCE_DIR);
   std::ofstream(run.dir + "/in.test") << text;
-  std::string cmd = "cd '" + run.dir + "' && ";
+  std::string cmd = "cd '" + run.dir + "' && " + (wrapper.empty() ? "" : wrapper + " ");
   if (nprocs > 1)
     cmd += std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
            CHUTECORR_MPIEXEC + " --oversubscribe -np " + std::to_string(nprocs) + " ";

@@ -22,7 +22,9 @@ struct LmpRun {
 
 // `input` is LAMMPS input text; "PLUGIN" in it is replaced by the plugin's path and "SOURCE" by the
 // repository root. `vars` are extra command-line arguments, e.g. "-var theta 25".
-LmpRun run_lmp(const std::string &input, int nprocs = 1, const std::string &vars = "");
+// `wrapper` is put before the command, e.g. "timeout -s KILL 3".
+LmpRun run_lmp(const std::string &input, int nprocs = 1, const std::string &vars = "",
+               const std::string &wrapper = "");
 
 // The common head of test inputs: plugin, sphere atoms, chute boundaries, x-y decomposition.
 std::string chute_preamble(double lx, double ly, double zhi);

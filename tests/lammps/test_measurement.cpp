@@ -1,0 +1,201 @@
+// compute chute/layer, compute chute/corr and fix chute/h5 in LAMMPS, on motions with known
+// answers, across restarts and rank counts, and with bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lmp_runner.h"
+#include "runfile.h"
+
+namespace {
+
+// Free-streaming grains on a simple cubic lattice (no forces): every grain keeps its velocity,
+// v_x = 40 + 0.5 z (a uniform translation plus a linear shear), v_y = 3. Box 4 x 4 x 10.
+std::string free_streaming(const std::string &extra_head = "") {
+  return "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p f\n" + extra_head +
+         "lattice sc 1.0\nregion box block 0 4 0 4 0 10\ncreate_box 1 box\ncreate_atoms 1 box\n"
+         "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
+         "neigh_modify delay 0 every 1 check yes\n"
+         "variable vx atom 40.0+0.5*z\nvelocity all set v_vx 3.0 0.0\n"
+         "timestep 0.01\nfix nve all nve\nthermo 10000\n";
+}
+
+double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
+
+}  // namespace
+
+TEST(Layer, ExactVelocitiesAfterMoreThan512BoxTraversals) {
+  // 60000 steps of dt 0.01 at v_x >= 40: 6000 box lengths, far past the 10-bit image flags.
+  LmpRun r = run_lmp(free_streaming() +
+                     "compute L all chute/layer every 1 lags 1 100 1000 bulk 5 1.1\n"
+                     "compute T all chute/layer every 1 lags 1000 bulk 5 0.4\n"
+                     "thermo_style custom step c_L[3][2] c_T[1][2]\n"
+                     "run 60000\n"
+                     "print \"RESULT traversals $(40.0*time/4.0)\"\n"
+                     "print \"RESULT n $(c_L[3][1])\"\n"
+                     "print \"RESULT vx $(c_L[3][2]:%.15g)\"\nprint \"RESULT vy $(c_L[3][3]:%.15g)\"\n"
+                     "print \"RESULT u2x $(c_L[3][5]:%.15g)\"\nprint \"RESULT u2y $(c_L[3][6]:%.15g)\"\n"
+                     "print \"RESULT u2x_short $(c_L[1][5]:%.15g)\"\n"
+                     "print \"RESULT tn $(c_T[1][1])\"\nprint \"RESULT tvx $(c_T[1][2]:%.15g)\"\n"
+                     "print \"RESULT tu2x $(c_T[1][5]:%.15g)\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(r.result("traversals"), 512);
+  // layer z in {4, 5, 6}: mean v_x = 40 + 0.5 * 5, <u_x^2> = 0.25 var(z) = 1/6
+  EXPECT_EQ(r.result("n"), 48);
+  EXPECT_LT(rel(r.result("vx"), 42.5), 1e-10);
+  EXPECT_LT(rel(r.result("vy"), 3.0), 1e-10);
+  EXPECT_LT(rel(r.result("u2x"), 1.0 / 6.0), 1e-9);
+  EXPECT_LT(rel(r.result("u2x_short"), 1.0 / 6.0), 1e-9);
+  EXPECT_LT(r.result("u2y"), 1e-16);
+  // a layer with z = 5 only is a rigid translation: u = 0, vbar = the velocity
+  EXPECT_EQ(r.result("tn"), 16);
+  EXPECT_LT(rel(r.result("tvx"), 42.5), 1e-10);
+  EXPECT_LT(r.result("tu2x"), 1e-16);
+}
+
+TEST(Layer, EmptyLayerGivesZeroCountsAndNoNaN) {
+  LmpRun r = run_lmp(free_streaming() +
+                     "compute L all chute/layer every 10 lags 10 bulk 50 0.5\n"
+                     "compute C all chute/corr L dr 0.5\n"
+                     "fix H all chute/h5 10 5 run.h5 corr C\n"
+                     "thermo_style custom step c_L[1][1] c_L[1][2] c_C[1][2]\nthermo 10\n"
+                     "run 100\n"
+                     "print \"RESULT n $(c_L[1][1])\"\nprint \"RESULT v $(c_L[1][2])\"\n"
+                     "print \"RESULT c $(c_C[1][2])\"\nprint \"RESULT valid $(c_L[1][8])\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("n"), 0);
+  EXPECT_EQ(r.result("v"), 0);
+  EXPECT_EQ(r.result("c"), 0);
+  EXPECT_EQ(r.result("valid"), 1);
+  EXPECT_EQ(r.output.find("nan"), std::string::npos) << r.output;
+}
+
+namespace {
+
+const char *kMeasure =
+    "compute L all chute/layer every 10 lags 10 200 bulk 5 1.1\n"
+    "compute C all chute/corr L dr 0.25 components all\n";
+
+chutecorr::Block total_of(const std::string &path) { return chutecorr::read_run_file(path).total(); }
+
+void expect_same_sums(const chutecorr::Block &a, const chutecorr::Block &b, double tol) {
+  ASSERT_EQ(a.corr_numerator.size(), b.corr_numerator.size());
+  EXPECT_EQ(a.samples, b.samples);
+  double scale = 0;
+  for (double v : b.corr_denominator) scale = std::max(scale, std::fabs(v));
+  for (size_t i = 0; i < a.corr_numerator.size(); ++i)
+    EXPECT_NEAR(a.corr_numerator[i], b.corr_numerator[i], tol * scale) << "numerator " << i;
+  for (size_t i = 0; i < a.corr_denominator.size(); ++i)
+    EXPECT_NEAR(a.corr_denominator[i], b.corr_denominator[i], tol * scale) << "denominator " << i;
+  for (size_t i = 0; i < a.layer_u2.size(); ++i) EXPECT_NEAR(a.layer_u2[i], b.layer_u2[i], tol * 1e3);
+  for (size_t i = 0; i < a.layer_count.size(); ++i) EXPECT_EQ(a.layer_count[i], b.layer_count[i]);
+  EXPECT_GT(a.corr_frames[1], 0);
+}
+
+}  // namespace
+
+TEST(RunFileFromLammps, RestartGivesTheSameSumsAsAStraightRun) {
+  LmpRun straight = run_lmp(free_streaming() + kMeasure +
+                            "fix H all chute/h5 10 7 straight.h5 corr C\nrun 2000\n");
+  ASSERT_EQ(straight.exit_code, 0) << straight.output;
+  // the same 2000 steps as 1000 + write_restart + read_restart + 1000; lag 200 spans the cut
+  LmpRun split = run_lmp(free_streaming() + kMeasure +
+                         "fix H all chute/h5 10 7 split.h5 corr C\nrun 1000\n"
+                         "write_restart state.restart\nclear\n"
+                         "plugin load PLUGIN\nread_restart state.restart\n"
+                         "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\ntimestep 0.01\n"
+                         "neigh_modify delay 0 every 1 check yes\n"
+                         "fix nve all nve\n" + kMeasure +
+                         "fix H all chute/h5 10 7 split.h5 corr C mode append\nrun 1000\n");
+  ASSERT_EQ(split.exit_code, 0) << split.output;
+  expect_same_sums(total_of(split.dir + "/split.h5"), total_of(straight.dir + "/straight.h5"), 1e-12);
+}
+
+TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
+  // a granular trajectory, dumped at full precision, then replayed with rerun
+  std::string make =
+      chute_preamble(8, 8, 12) +
+      "group flow type 1\nfix scene flow chute/base 25 btype 2 seed 5 fill 250 bagnold 2\n"
+      "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+      "neigh_modify exclude type 2 2\ntimestep 1.0e-4\nfix nve flow nve/sphere\nrun 3000\n"
+      "write_data start.data nocoeff\n"
+      "dump d all custom 100 traj.dump id type x y z ix iy iz vx vy vz\n"
+      "dump_modify d format float %20.15g\nrun 3000\n";
+  LmpRun traj = run_lmp(make);
+  ASSERT_EQ(traj.exit_code, 0) << traj.output;
+  std::string replay =
+      "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p fm\nnewton off\n"
+      "comm_modify vel yes\nprocessors * * 1\nread_data " + traj.dir + "/start.data\n"
+      "group flow type 1\n"
+      "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+      "timestep 1.0e-4\n"
+      "compute L flow chute/layer every 100 lags 100 500 bulk 3 0.5\n"
+      "compute C flow chute/corr L dr 0.25 METHOD\n"
+      "fix H flow chute/h5 100 4 run.h5 corr C\n"
+      "rerun " + traj.dir + "/traj.dump dump x y z ix iy iz vx vy vz\n";
+  for (const char *method : {"method direct", "method fft"}) {
+    std::string in = replay;
+    in.replace(in.find("METHOD"), 6, method);
+    LmpRun one = run_lmp(in, 1), two = run_lmp(in, 2);
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    ASSERT_EQ(two.exit_code, 0) << two.output;
+    auto a = total_of(one.dir + "/run.h5"), b = total_of(two.dir + "/run.h5");
+    expect_same_sums(b, a, 1e-12);
+    for (size_t i = 0; i < a.profile_volume.size(); ++i)
+      EXPECT_NEAR(a.profile_volume[i], b.profile_volume[i], 1e-9 * (1 + a.profile_volume[i]));
+  }
+}
+
+TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
+  // 5 samples per block every 10 steps; SIGKILL after about two seconds of a long run
+  std::string in = free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C\nrun 100000000\n";
+  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 3");
+  EXPECT_EQ(r.exit_code, 128 + 9) << r.output;
+  chutecorr::RunFile rf = chutecorr::read_run_file(r.dir + "/run.h5");
+  ASSERT_GE(rf.blocks.size(), 1u);
+  for (const auto &b : rf.blocks) EXPECT_EQ(b.samples, 5);
+  EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
+}
+
+// --- bad input ------------------------------------------------------------------------------
+
+struct BadMeasurement {
+  const char *name;
+  std::string lines;
+  const char *message;
+};
+void PrintTo(const BadMeasurement &b, std::ostream *os) { *os << b.name; }
+
+class MeasurementBadInput : public ::testing::TestWithParam<BadMeasurement> {};
+
+TEST_P(MeasurementBadInput, EndsInAnErrorNamingTheKeyword) {
+  LmpRun r = run_lmp(free_streaming() + GetParam().lines + "run 20\n");
+  EXPECT_FALSE(r.crashed()) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Malformed, MeasurementBadInput,
+    ::testing::Values(
+        BadMeasurement{"LayerNoLags", "compute L all chute/layer every 10 bulk 5 1\n", "lags is required"},
+        BadMeasurement{"LayerLagNotMultiple", "compute L all chute/layer every 10 lags 15 bulk 5 1\n", "multiple of every"},
+        BadMeasurement{"LayerUnknownKeyword", "compute L all chute/layer every 10 lags 10 depth 3\n", "unknown keyword depth"},
+        BadMeasurement{"LayerZeroHalf", "compute L all chute/layer every 10 lags 10 bulk 5 0\n", "half-width must be positive"},
+        BadMeasurement{"LayerBadMean", "compute L all chute/layer every 10 lags 10 mean global\n", "mean must be instant or none"},
+        BadMeasurement{"LayerMissingValue", "compute L all chute/layer every 10 lags 10 surface\n", "surface needs 1 value"},
+        BadMeasurement{"LayerWrongStep", "compute L all chute/layer every 7 lags 7\nthermo_style custom step c_L[1][1]\nthermo 5\n", "not a multiple of every"},
+        BadMeasurement{"CorrNoLayer", "compute C all chute/corr nothere\n", "no compute with ID nothere"},
+        BadMeasurement{"CorrNotALayer", "compute K all ke\ncompute C all chute/corr K\n", "not of style chute/layer"},
+        BadMeasurement{"CorrBadComponent", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L components zz\n", "component 'zz'"},
+        BadMeasurement{"CorrRmaxTooLarge", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L rmax 3\n", "exceeds half the box"},
+        BadMeasurement{"CorrNegativeDr", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L dr -1\n", "dr must be positive"},
+        BadMeasurement{"CorrBadMethod", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L method magic\n", "method must be auto, direct or fft"},
+        BadMeasurement{"H5TooFewArgs", "fix H all chute/h5 10 5 x.h5\n", "expected N M file corr ID"},
+        BadMeasurement{"H5MissingCorrKeyword", "fix H all chute/h5 10 5 x.h5 profile 1 hist 10 3\n", "keyword corr"},
+        BadMeasurement{"H5BadEvery", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 15 5 x.h5 corr C\n", "multiple of the layer compute"},
+        BadMeasurement{"H5ExistingFile", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\nunfix H\nfix H2 all chute/h5 10 5 x.h5 corr C\n", "exists"},
+        BadMeasurement{"H5UnwritablePath", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 /nonexistent/dir/x.h5 corr C\n", "cannot create run file"},
+        BadMeasurement{"H5BadMode", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C mode keep\n", "mode must be create, append or overwrite"}),
+    [](const ::testing::TestParamInfo<BadMeasurement> &info) { return std::string(info.param.name); });
