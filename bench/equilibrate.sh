@@ -16,6 +16,8 @@ mkdir -p "$runs" "$here/inputs/states"
 lmp=("$here/build/lmp")
 [ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
 cd "$runs"
+# a private copy of the plugin: rebuilding build/ while this runs must not break a chunk
+cp "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
 while :; do
   done_steps=$(cat steps 2>/dev/null || echo 0)
   [ "$done_steps" -ge "$total" ] && break
@@ -23,7 +25,7 @@ while :; do
   if [ -f last.restart ]; then from=(-var restart last.restart); else from=(); fi
   "${lmp[@]}" -in "$here/inputs/chute.in" -var theta "$theta" -var n "$n" -var h "$h" \
     -var bagnold "$bagnold" -var run "$chunk" -var thermo 10000 -var out "chunk$k" \
-    -var plugin "$here/build/chuteplugin.so" "${from[@]}" -log "log.chunk$k" -screen none \
+    -var plugin "$runs/chuteplugin.so" -var measure 0 "${from[@]}" -log "log.chunk$k" -screen none \
     -var restartevery "$chunk"
   # chute.in wrote chunk$k.data and chunk$k.restart (the end state, contact history included)
   mv "chunk$k.restart" last.restart

@@ -57,6 +57,7 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
   j["vx"] = value_err(a.vx, a.vx_err);
   j["gammadot"] = value_err(a.gammadot, a.gammadot_err);
   j["I"] = value_err(a.inertial, a.inertial_err);
+  j["I_bulk"] = value_err(a.inertial_bulk, a.inertial_bulk_err);
   j["u2"] = {{"value", triple(a.u2)}, {"err", triple(a.u2_err)}};
   j["epsilon"] = a.epsilon;
   j["lambda_yy"] = value_err(a.lambda_yy_eps, a.lambda_yy_eps_err);
@@ -112,6 +113,7 @@ std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
   o << "theta " << fmt(a.theta, 1) << "  z_layer " << fmt(a.z_layer, 2) << "  phi_bulk "
     << fmt_err(a.phi_bulk, a.phi_bulk_err) << "  <v_x> " << fmt_err(a.vx, a.vx_err, 2) << "\n";
   o << "gdot tau0 " << fmt_err(a.gammadot, a.gammadot_err) << "  I " << fmt_err(a.inertial, a.inertial_err)
+    << "  I(P/rho_bulk) " << fmt_err(a.inertial_bulk, a.inertial_bulk_err)
     << "  <u^2> " << fmt(a.u2[0]) << " " << fmt(a.u2[1]) << " " << fmt(a.u2[2]) << "\n";
   o << "lambda_yy at eps = " << a.epsilon << ": " << fmt_err(a.lambda_yy_eps, a.lambda_yy_eps_err)
     << (a.lambda_yy_extrapolated ? " (extrapolated)" : "") << "\n\n";
@@ -146,6 +148,7 @@ std::string table(const std::vector<std::string> &files, const std::vector<chute
       {"vx", "<v_x>", "$\\langle v_x\\rangle$", [](auto &a) { return std::make_pair(a.vx, a.vx_err); }, 2},
       {"gammadot", "gdot tau0", "$\\dot\\gamma\\tau_0$", [](auto &a) { return std::make_pair(a.gammadot, a.gammadot_err); }, 3},
       {"I", "I", "$I$", [](auto &a) { return std::make_pair(a.inertial, a.inertial_err); }, 3},
+      {"I_bulk", "I (P/rho_bulk)", "$I_\\textrm{bulk}$", [](auto &a) { return std::make_pair(a.inertial_bulk, a.inertial_bulk_err); }, 3},
       {"u2x", "<u_x^2>", "$\\langle u_x^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[0], a.u2_err[0]); }, 3},
       {"u2y", "<u_y^2>", "$\\langle u_y^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[1], a.u2_err[1]); }, 3},
       {"u2z", "<u_z^2>", "$\\langle u_z^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[2], a.u2_err[2]); }, 3},
@@ -160,7 +163,8 @@ std::string table(const std::vector<std::string> &files, const std::vector<chute
                    {"z_layer", number(a.z_layer)}, {"phi_bulk", number(a.phi_bulk)},
                    {"phi_bulk_err", number(a.phi_bulk_err)}, {"vx", number(a.vx)}, {"vx_err", number(a.vx_err)},
                    {"gammadot", number(a.gammadot)}, {"gammadot_err", number(a.gammadot_err)},
-                   {"I", number(a.inertial)}, {"I_err", number(a.inertial_err)}, {"u2", triple(a.u2)},
+                   {"I", number(a.inertial)}, {"I_err", number(a.inertial_err)},
+                   {"I_bulk", number(a.inertial_bulk)}, {"I_bulk_err", number(a.inertial_bulk_err)}, {"u2", triple(a.u2)},
                    {"u2_err", triple(a.u2_err)}, {"epsilon", a.epsilon}, {"lambda_yy", number(a.lambda_yy_eps)},
                    {"lambda_yy_err", number(a.lambda_yy_eps_err)}});
     }
@@ -232,12 +236,14 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     p.xlabel = "r / d";
     p.ylabel = "C(r) / C(0)";
     p.log_y = true;
-    for (const auto &c : lag.comps) {
-      Series s{"C_" + c.name, a.r, {}, false, true, false};
+    for (size_t ci = 0; ci < lag.comps.size(); ++ci) {
+      const auto &c = lag.comps[ci];
+      Series s{"C_" + c.name + " (lambda " + fmt(c.lambda, 2) + ")", a.r, {}, false, true, false,
+               static_cast<int>(ci)};
       for (double v : c.c) s.y.push_back(c.c.empty() || !(c.c[0] > 0) ? NAN : v / c.c[0]);
       p.series.push_back(s);
       if (std::isfinite(c.lambda)) {
-        Series f{"fit " + c.name + " (" + fmt(c.lambda, 2) + ")", {}, {}, true, false, true};
+        Series f{"fit", {}, {}, true, false, true, static_cast<int>(ci), false};
         for (double r = 0; r <= std::min(a.r.back(), 4 * c.lambda); r += a.r.back() / 100) {
           f.x.push_back(r);
           f.y.push_back(c.c0_fit * std::exp(-r / c.lambda));

@@ -88,9 +88,10 @@ void Plot::save(const std::string &path) const {
   o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 15 << "\" text-anchor=\"middle\">" << escape(xlabel) << "</text>\n";
   o << "<text transform=\"translate(20," << top + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
     << escape(ylabel + (log_y ? " (log scale)" : "")) << "</text>\n";
+  int legend_row = 0;
   for (size_t k = 0; k < series.size(); ++k) {
     const Series &s = series[k];
-    const char *col = kColours[k % 8];
+    const char *col = kColours[(s.colour >= 0 ? s.colour : static_cast<int>(k)) % 8];
     std::ostringstream path;
     bool pen = false;
     for (size_t i = 0; i < s.x.size(); ++i) {
@@ -107,7 +108,8 @@ void Plot::save(const std::string &path) const {
     if (s.line && !path.str().empty())
       o << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << col << "\" stroke-width=\"1.5\""
         << (s.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n";
-    double ly = top + 10 + 18 * k;
+    if (!s.legend) continue;
+    double ly = top + 10 + 18 * (legend_row++);
     o << "<line x1=\"" << W - right + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - right + 36 << "\" y2=\"" << ly
       << "\" stroke=\"" << col << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>"
       << "<text x=\"" << W - right + 42 << "\" y=\"" << ly + 4 << "\">" << escape(s.label) << "</text>\n";

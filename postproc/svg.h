@@ -11,6 +11,8 @@ struct Series {
   std::vector<double> x, y;
   bool line = true, markers = true;
   bool dashed = false;
+  int colour = -1;  // index into the palette; -1: the series' position
+  bool legend = true;
 };
 
 struct Plot {

@@ -13,7 +13,7 @@ namespace {
 // Everything that is a function of one (summed) block: used for the estimate and, on resampled
 // sums, for the bootstrap.
 struct Point {
-  double phi_bulk = NAN, vx = NAN, gammadot = NAN, inertial = NAN, lambda_eps = NAN;
+  double phi_bulk = NAN, vx = NAN, gammadot = NAN, inertial = NAN, inertial_bulk = NAN, lambda_eps = NAN;
   double u2[3] = {NAN, NAN, NAN};
   std::vector<std::vector<double>> lambda, length;  // [lag][component]
   bool extrapolated = false;
@@ -84,6 +84,7 @@ Point evaluate(const Context &ctx, const Block &b) {
     pt.gammadot = shear_rate(ctx, prof, ctx.z_layer);
     double pressure = ctx.g * std::cos(ctx.theta * M_PI / 180) * overburden(prof, ctx.bin, ctx.zlo, ctx.z_layer);
     pt.inertial = pressure > 0 ? pt.gammadot * ctx.opt.diameter / std::sqrt(pressure) : NAN;
+    pt.inertial_bulk = pt.inertial * std::sqrt(pt.phi_bulk);
   }
   if (b.layer_samples[0] > 0) {
     pt.vx = b.layer_vbar[0] / b.layer_samples[0];
@@ -186,6 +187,8 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   out.gammadot_err = err([](const Point &p) { return p.gammadot; });
   out.inertial = est.inertial;
   out.inertial_err = err([](const Point &p) { return p.inertial; });
+  out.inertial_bulk = est.inertial_bulk;
+  out.inertial_bulk_err = err([](const Point &p) { return p.inertial_bulk; });
   for (int a = 0; a < 3; ++a) {
     out.u2[a] = est.u2[a];
     out.u2_err[a] = err([a](const Point &p) { return p.u2[a]; });

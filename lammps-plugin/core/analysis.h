@@ -51,7 +51,8 @@ struct RunAnalysis {
   double phi_bulk = 0, phi_bulk_err = 0;
   double vx = 0, vx_err = 0;            // <v_x> of the layer (smallest lag)
   double gammadot = 0, gammadot_err = 0;
-  double inertial = 0, inertial_err = 0;
+  double inertial = 0, inertial_err = 0;            // P / rho_g in the denominator
+  double inertial_bulk = 0, inertial_bulk_err = 0;  // P / (phi_bulk rho_g): the paper's Table I
   double u2[3] = {0, 0, 0}, u2_err[3] = {0, 0, 0};  // smallest lag
   double lambda_yy_eps = 0, lambda_yy_eps_err = 0;
   bool lambda_yy_extrapolated = false;
