@@ -37,12 +37,35 @@ static double seconds_per_frame(const CorrelationSpec &s, Kernel k, const LayerF
   return el / reps;
 }
 
+// One sample of 5 lags on the same grains: the fft kernel shares the deposition.
+static double seconds_per_sample_5_lags(const CorrelationSpec &s, const LayerFrame &f) {
+  auto c = make_correlator(s, Kernel::fft);
+  std::vector<std::vector<Vec3>> us(5, f.u);
+  std::vector<CorrelationSums> sums(5);
+  std::vector<const std::vector<Vec3> *> up;
+  std::vector<CorrelationSums *> sp;
+  for (int l = 0; l < 5; ++l) {
+    sums[l].reset(s);
+    up.push_back(&us[l]);
+    sp.push_back(&sums[l]);
+  }
+  int reps = 0;
+  auto t0 = std::chrono::steady_clock::now();
+  double el = 0;
+  do {
+    c->accumulate_many(f.x, f.y, up, sp);
+    ++reps;
+    el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  } while (el < 0.5 && reps < 1000);
+  return el / reps;
+}
+
 int main(int argc, char **argv) {
   std::vector<double> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atof(argv[i]));
   if (sizes.empty()) sizes = {20, 40, 80, 160};
-  std::printf("| L (d) | N | direct ms | fft ms | brute ms | direct err | fft err | auto |\n");
-  std::printf("|---|---|---|---|---|---|---|---|\n");
+  std::printf("| L (d) | N | direct ms | fft ms | fft, 5 lags shared, ms | brute ms | direct err | fft err | auto |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (double l : sizes) {
     int n = static_cast<int>(std::lround(1.05 * l * l));  // ~420 grains in a 20 x 20 layer
     CorrelationSpec s;
@@ -50,6 +73,7 @@ int main(int argc, char **argv) {
     s.dr = 0.25;
     s.nr = 41;  // rmax = 10 d
     s.components = parse_components("all");
+    if (const char *tol = std::getenv("FFTOL")) s.fft_tolerance = std::atof(tol);
     LayerFrame f = layer(l, n, 1);
     CorrelationSums d, ff, b;
     double td = seconds_per_frame(s, Kernel::direct, f, d);
@@ -65,7 +89,8 @@ int main(int argc, char **argv) {
         ef = std::max(ef, std::fabs(ff.numerator[i] / ff.frames - b.numerator[i] / b.frames) / scale);
       }
     }
-    std::printf("| %g | %d | %.3f | %.3f | %.3f | %.1e | %.1e | %s |\n", l, n, td * 1e3, tf * 1e3,
-                tb * 1e3, ed, ef, choose_kernel(s, n) == Kernel::direct ? "direct" : "fft");
+    double t5 = seconds_per_sample_5_lags(s, f);
+    std::printf("| %g | %d | %.3f | %.3f | %.3f | %.3f | %.1e | %.1e | %s |\n", l, n, td * 1e3, tf * 1e3,
+                t5 * 1e3, tb * 1e3, ed, ef, choose_kernel(s, n) == Kernel::direct ? "direct" : "fft");
   }
 }

@@ -62,6 +62,12 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
       if (!(spec_.tolerance > 0 && spec_.tolerance < 1e-3))
         error->all(FLERR, "Compute chute/corr: tol must be in (0, 1e-3)");
       iarg += 2;
+    } else if (strcmp(kw, "fftol") == 0) {
+      need(iarg, 1, kw);
+      spec_.fft_tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(spec_.fft_tolerance > 0 && spec_.fft_tolerance < 1e-3))
+        error->all(FLERR, "Compute chute/corr: fftol must be in (0, 1e-3)");
+      iarg += 2;
     } else if (strcmp(kw, "method") == 0) {
       need(iarg, 1, kw);
       if (strcmp(arg[iarg + 1], "auto") == 0) method_ = Method::automatic;
@@ -159,19 +165,40 @@ void ComputeChuteCorr::compute_array() {
   // compute), and the sums are combined below.
   std::vector<double> local(static_cast<size_t>(nlags) * spec_.nr * per_lag_, 0.0);
   std::vector<double> global(local.size());
+  for (int l = 0; l < nlags; ++l) sums_[l].reset(spec_);
+  // this rank's valid lags, converted to the requested mean subtraction
+  std::vector<int> mine;
+  std::vector<std::vector<chutecorr::Vec3>> u(nlags);
   for (int l = 0; l < nlags; ++l) {
-    sums_[l].reset(spec_);
     if (!layer_->valid(l) || l % comm->nprocs != comm->me) continue;
-    chutecorr::LayerFrame frame = layer_->frame(l);
-    bool layer_subtracted = layer_->subtracts_instant_mean();
+    mine.push_back(l);
+    u[l] = layer_->frame(l).u;
     const auto &mean = layer_->velocities(l).mean;
-    if (mean_ == Mean::none && layer_subtracted)
-      for (auto &u : frame.u)
-        for (int a = 0; a < 3; ++a) u[a] += mean[a];
-    if (mean_ == Mean::instant && !layer_subtracted)
-      for (auto &u : frame.u)
-        for (int a = 0; a < 3; ++a) u[a] -= mean[a];
-    correlator(l, static_cast<long>(frame.x.size())).accumulate(frame, sums_[l]);
+    bool layer_subtracted = layer_->subtracts_instant_mean();
+    double sign = (mean_ == Mean::none && layer_subtracted) ? 1.0
+                  : (mean_ == Mean::instant && !layer_subtracted) ? -1.0 : 0.0;
+    if (sign != 0.0)
+      for (auto &v : u[l])
+        for (int a = 0; a < 3; ++a) v[a] += sign * mean[a];
+  }
+  // lags whose layers hold the same grains share one call (the fft kernel then deposits the
+  // positions once); normally that is all of them
+  while (!mine.empty()) {
+    int first = mine.front();
+    std::vector<int> group, rest;
+    for (int l : mine) (layer_->tags(l) == layer_->tags(first) ? group : rest).push_back(l);
+    std::vector<const std::vector<chutecorr::Vec3> *> us;
+    std::vector<chutecorr::CorrelationSums *> sums;
+    for (int l : group) {
+      us.push_back(&u[l]);
+      sums.push_back(&sums_[l]);
+    }
+    const auto &f = layer_->frame(first);
+    correlator(first, static_cast<long>(f.x.size())).accumulate_many(f.x, f.y, us, sums);
+    mine.swap(rest);
+  }
+  for (int l = 0; l < nlags; ++l) {
+    if (!layer_->valid(l) || l % comm->nprocs != comm->me) continue;
     double *out = &local[static_cast<size_t>(l) * spec_.nr * per_lag_];
     int nc = static_cast<int>(spec_.components.size());
     for (int k = 0; k < spec_.nr; ++k) {

@@ -35,6 +35,7 @@ class ComputeChuteLayer : public Compute {
   int every() const { return every_; }
   bool valid(int l) const { return valid_[l]; }
   const chutecorr::LayerFrame &frame(int l) const { return frames_[l]; }
+  const std::vector<tagint> &tags(int l) const { return tags_[l]; }
   const chutecorr::LayerVelocities &velocities(int l) const { return velocities_[l]; }
   const chutecorr::LayerSpec &layer() const { return layer_; }
   bool subtracts_instant_mean() const { return subtract_mean_; }

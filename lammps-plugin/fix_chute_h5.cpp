@@ -124,6 +124,7 @@ chutecorr::RunMetadata FixChuteH5::metadata() const {
   m.numbers["nr"] = spec.nr;
   m.numbers["width"] = spec.width;
   m.numbers["tolerance"] = spec.tolerance;
+  m.numbers["fft_tolerance"] = spec.fft_tolerance;
   m.numbers["zbase"] = layer_->zbase();
   m.numbers["layer_half"] = layer_->layer().half;
   m.numbers["layer_zcenter"] = layer_->layer().zcenter;

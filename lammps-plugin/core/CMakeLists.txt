@@ -17,3 +17,12 @@ target_include_directories(chutecorr_core PUBLIC
 target_link_libraries(chutecorr_core PUBLIC Eigen3::Eigen PkgConfig::FFTW3 ${HDF5_C_LIBRARIES})
 target_include_directories(chutecorr_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_options(chutecorr_core PRIVATE -Wall -Wextra)
+
+# The deposition loop of the fft kernel vectorises with the machine's full vector width. The core
+# is always built on the machine that runs it (setup.sh), so this is safe by default.
+option(CHUTECORR_NATIVE "Compile the numerical core for this machine's CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native CHUTECORR_HAS_MARCH_NATIVE)
+if(CHUTECORR_NATIVE AND CHUTECORR_HAS_MARCH_NATIVE)
+  target_compile_options(chutecorr_core PRIVATE -march=native)
+endif()

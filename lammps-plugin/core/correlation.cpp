@@ -51,7 +51,8 @@ void CorrelationSpec::validate() const {
     throw std::invalid_argument("rmax = " + std::to_string(rmax()) + " exceeds half the box (" +
                                 std::to_string(half) + ")");
   if (components.empty()) throw std::invalid_argument("no components requested");
-  if (!(tolerance > 0 && tolerance < 1)) throw std::invalid_argument("tolerance must be in (0, 1)");
+  if (!(tolerance > 0 && tolerance < 1) || !(fft_tolerance > 0 && fft_tolerance < 1))
+    throw std::invalid_argument("tolerances must be in (0, 1)");
 }
 
 void CorrelationSums::reset(const CorrelationSpec &spec) {
@@ -73,6 +74,15 @@ double CorrelationSums::correlation(const CorrelationSpec &spec, int c, int k) c
   return den != 0 ? numerator[c * spec.nr + k] / den : NAN;
 }
 
+void Correlator::accumulate_many(const std::vector<double> &x, const std::vector<double> &y,
+                                 const std::vector<const std::vector<Vec3> *> &us,
+                                 const std::vector<CorrelationSums *> &sums) {
+  for (size_t s = 0; s < us.size(); ++s) {
+    LayerFrame f{x, y, *us[s]};
+    accumulate(f, *sums[s]);
+  }
+}
+
 double gaussian_cutoff(double tolerance) { return std::sqrt(2.0 * std::log(1.0 / tolerance)); }
 
 Kernel choose_kernel(const CorrelationSpec &spec, long n) {
@@ -86,7 +96,7 @@ Kernel choose_kernel(const CorrelationSpec &spec, long n) {
   double direct = double(n) * n * strip * nalpha * (1 + bins * (1 + spec.components.size() / 2.0));
   double h = fft_grid_spacing(spec);
   double m = std::ceil(spec.plane.lx / h) * std::ceil(spec.plane.ly / h);
-  double support = 2 * gaussian_cutoff(spec.tolerance) * (spec.width / std::sqrt(2.0)) / h + 1;
+  double support = 2 * gaussian_cutoff(spec.fft_tolerance) * (spec.width / std::sqrt(2.0)) / h + 1;
   double fields = 1 + 3;
   double fft = n * support * support * fields + fields * m * std::log2(m) * 5;
   return direct <= fft ? Kernel::direct : Kernel::fft;

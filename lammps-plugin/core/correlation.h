@@ -35,8 +35,10 @@ struct CorrelationSpec {
   double width = 0.4; // w of the Gaussian D
   std::vector<Component> components;
   // Relative accuracy asked of the kernels: the direct kernel drops pair-bin terms smaller than
-  // tolerance x their peak; the fft grid is chosen so that its aliasing error is below it.
+  // tolerance x their peak; the fft grid is chosen so that its aliasing error is below
+  // fft_tolerance (far below the statistical error of any run; 1e-13 costs 2.8x the time).
   double tolerance = 1e-13;
+  double fft_tolerance = 1e-8;
   double rmax() const { return dr * (nr - 1); }
   // Separation directions used by the components (denominators are needed only for those).
   std::array<bool, 2> alphas_used() const;
@@ -63,6 +65,11 @@ class Correlator {
  public:
   virtual ~Correlator() = default;
   virtual void accumulate(const LayerFrame &frame, CorrelationSums &sums) = 0;
+  // Several velocity sets on the same grains (one per lag): adds set s to *sums[s]. Kernels may
+  // share the work that depends only on positions (the fft kernel does).
+  virtual void accumulate_many(const std::vector<double> &x, const std::vector<double> &y,
+                               const std::vector<const std::vector<Vec3> *> &us,
+                               const std::vector<CorrelationSums *> &sums);
   virtual Kernel kernel() const = 0;
 };
 

@@ -160,6 +160,9 @@ int fft_size(int n) {
   }
 }
 
+// The fields of one or more frames on the same grains are deposited together, interleaved
+// ([ix][iy][field]), and transformed by one FFTW plan over all of them: the grid weights of each
+// grain are computed once, and the density field (the denominators) is shared by all lags.
 class Fft : public Correlator {
  public:
   explicit Fft(const CorrelationSpec &spec) : spec_(spec) {
@@ -173,74 +176,98 @@ class Fft : public Correlator {
     // measured aliasing errors were up to 50x the tolerance at sigma = w/2; at w/sqrt(2) the
     // error of the sums stays at or below the tolerance.)
     sigma_ = spec.width / std::sqrt(2.0);
-    support_ = gaussian_cutoff(spec.tolerance) * sigma_;
+    support_ = gaussian_cutoff(spec.fft_tolerance) * sigma_;
     myc_ = my_ / 2 + 1;
-    // fields: 0 = density (u = 1), then one per velocity component used
-    std::array<bool, 3> beta_used{false, false, false};
-    for (const Component &c : spec.components) beta_used[c.beta] = true;
-    field_of_beta_.fill(-1);
-    int nf = 1;
+    for (const Component &c : spec.components) beta_used_[c.beta] = true;
+    nbeta_ = 0;
     for (int b = 0; b < 3; ++b)
-      if (beta_used[b]) field_of_beta_[b] = nf++;
-    nfields_ = nf;
-    real_ = fftw_alloc_real(static_cast<size_t>(mx_) * my_);
-    spectrum_ = fftw_alloc_complex(static_cast<size_t>(mx_) * myc_);
-    plan_ = fftw_plan_dft_r2c_2d(mx_, my_, real_, spectrum_, FFTW_ESTIMATE);
-    grids_.assign(nfields_, std::vector<double>(static_cast<size_t>(mx_) * my_));
-    power_.assign(nfields_, std::vector<double>(static_cast<size_t>(mx_) * myc_));
-    // Filter exp(-(w^2 - 2 sigma^2) q^2 / 2) and the Hermitian weight of each stored mode.
-    filter_.resize(static_cast<size_t>(mx_) * myc_);
-    double extra = spec.width * spec.width - 2 * sigma_ * sigma_;
+      if (beta_used_[b]) slot_of_beta_[b] = nbeta_++;
+    // Hermitian weight of each stored mode (the r2c output holds half the qy axis).
+    weight_.resize(static_cast<size_t>(mx_) * myc_);
     for (int i = 0; i < mx_; ++i)
-      for (int j = 0; j < myc_; ++j) {
-        double qx = kTwoPi * (i <= mx_ / 2 ? i : i - mx_) / spec.plane.lx;
-        double qy = kTwoPi * j / spec.plane.ly;
-        double weight = (j == 0 || (my_ % 2 == 0 && j == my_ / 2)) ? 1.0 : 2.0;
-        filter_[i * myc_ + j] = weight * std::exp(-0.5 * extra * (qx * qx + qy * qy));
-      }
+      for (int j = 0; j < myc_; ++j)
+        weight_[i * myc_ + j] = (j == 0 || (my_ % 2 == 0 && j == my_ / 2)) ? 1.0 : 2.0;
     build_cos_tables();
   }
-  ~Fft() override {
-    fftw_destroy_plan(plan_);
-    fftw_free(real_);
-    fftw_free(spectrum_);
-  }
+  ~Fft() override { release(); }
   Kernel kernel() const override { return Kernel::fft; }
 
   void accumulate(const LayerFrame &f, CorrelationSums &sums) override {
     check_frame(f);
-    deposit(f);
-    const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
-    for (int fi = 0; fi < nfields_; ++fi) {
-      std::copy(grids_[fi].begin(), grids_[fi].end(), real_);
-      fftw_execute(plan_);
-      for (size_t m = 0; m < power_[fi].size(); ++m)
-        power_[fi][m] = filter_[m] * (spectrum_[m][0] * spectrum_[m][0] + spectrum_[m][1] * spectrum_[m][1]);
+    accumulate_many(f.x, f.y, {&f.u}, {&sums});
+  }
+
+  void accumulate_many(const std::vector<double> &x, const std::vector<double> &y,
+                       const std::vector<const std::vector<Vec3> *> &us,
+                       const std::vector<CorrelationSums *> &sums) override {
+    const int nsets = static_cast<int>(us.size());
+    for (const auto *u : us)
+      if (u->size() != x.size() || y.size() != x.size())
+        throw std::invalid_argument("layer frame arrays differ in length");
+    prepare(1 + nsets * nbeta_);
+    deposit(x, y, us);
+    fftw_execute(plan_);
+    // power spectrum of every field, with the Hermitian weights
+    const size_t modes = static_cast<size_t>(mx_) * myc_;
+    for (size_t m = 0; m < modes; ++m) {
+      const fftw_complex *c = &spectrum_[m * nfields_];
+      double *p = &power_[m * nfields_];
+      for (int f = 0; f < nfields_; ++f) p[f] = weight_[m] * (c[f][0] * c[f][0] + c[f][1] * c[f][1]);
     }
+    const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
     const int nr = spec_.nr;
     for (int a = 0; a < 2; ++a) {
       if (!spec_.alphas_used()[a]) continue;
-      add_along(power_[0], a, scale, &sums.denominator[a * nr]);
-      for (size_t c = 0; c < spec_.components.size(); ++c)
-        if (spec_.components[c].alpha == a)
-          add_along(power_[field_of_beta_[spec_.components[c].beta]], a, scale,
-                    &sums.numerator[c * nr]);
+      std::vector<double> den(nr, 0.0);
+      add_along(0, a, scale, den.data());
+      for (int s = 0; s < nsets; ++s) {
+        for (int k = 0; k < nr; ++k) sums[s]->denominator[a * nr + k] += den[k];
+        for (size_t c = 0; c < spec_.components.size(); ++c)
+          if (spec_.components[c].alpha == a)
+            add_along(1 + s * nbeta_ + slot_of_beta_[spec_.components[c].beta], a, scale,
+                      &sums[s]->numerator[c * nr]);
+      }
     }
-    ++sums.frames;
+    for (auto *s : sums) ++s->frames;
   }
 
  private:
-  void deposit(const LayerFrame &f) {
-    for (auto &g : grids_) std::fill(g.begin(), g.end(), 0.0);
+  // Grids and the FFTW plan for `fields` interleaved fields, kept while the count stays.
+  void prepare(int fields) {
+    if (fields == nfields_) return;
+    release();
+    nfields_ = fields;
+    real_ = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * fields);
+    spectrum_ = fftw_alloc_complex(static_cast<size_t>(mx_) * myc_ * fields);
+    int n[2] = {mx_, my_};
+    plan_ = fftw_plan_many_dft_r2c(2, n, fields, real_, nullptr, fields, 1, spectrum_, nullptr,
+                                   fields, 1, FFTW_ESTIMATE);
+    power_.assign(static_cast<size_t>(mx_) * myc_ * fields, 0.0);
+  }
+  void release() {
+    if (plan_) fftw_destroy_plan(plan_);
+    if (real_) fftw_free(real_);
+    if (spectrum_) fftw_free(spectrum_);
+    plan_ = nullptr;
+    real_ = nullptr;
+    spectrum_ = nullptr;
+    nfields_ = 0;
+  }
+
+  void deposit(const std::vector<double> &xs, const std::vector<double> &ys,
+               const std::vector<const std::vector<Vec3> *> &us) {
+    const int nf = nfields_;
+    std::fill(real_, real_ + static_cast<size_t>(mx_) * my_ * nf, 0.0);
     const int sx = static_cast<int>(std::ceil(support_ / hx_)), sy = static_cast<int>(std::ceil(support_ / hy_));
     wx_.resize(2 * sx + 1);
     wy_.resize(2 * sy + 1);
     iy_.resize(2 * sy + 1);
+    values_.resize(nf);
     const double inv2s2 = 1.0 / (2 * sigma_ * sigma_);
     const double norm = 1.0 / (kTwoPi * sigma_ * sigma_);
-    for (size_t p = 0; p < f.x.size(); ++p) {
-      double x = PeriodicPlane::wrap(f.x[p], spec_.plane.xlo, spec_.plane.lx) - spec_.plane.xlo;
-      double y = PeriodicPlane::wrap(f.y[p], spec_.plane.ylo, spec_.plane.ly) - spec_.plane.ylo;
+    for (size_t p = 0; p < xs.size(); ++p) {
+      double x = PeriodicPlane::wrap(xs[p], spec_.plane.xlo, spec_.plane.lx) - spec_.plane.xlo;
+      double y = PeriodicPlane::wrap(ys[p], spec_.plane.ylo, spec_.plane.ly) - spec_.plane.ylo;
       int cx = static_cast<int>(std::floor(x / hx_)), cy = static_cast<int>(std::floor(y / hy_));
       for (int o = -sx; o <= sx; ++o) {
         double d = (cx + o) * hx_ - x;
@@ -249,36 +276,35 @@ class Fft : public Correlator {
       for (int o = -sy; o <= sy; ++o) {
         double d = (cy + o) * hy_ - y;
         wy_[o + sy] = norm * std::exp(-d * d * inv2s2);
+        iy_[o + sy] = ((cy + o) % my_ + my_) % my_;
       }
-      double values[4] = {1.0, 0, 0, 0};
-      for (int b = 0; b < 3; ++b)
-        if (field_of_beta_[b] > 0) values[field_of_beta_[b]] = f.u[p][b];
-      for (int q = -sy; q <= sy; ++q) iy_[q + sy] = ((cy + q) % my_ + my_) % my_;
-      // rows of the support that wrap around are rare: split the y range into contiguous runs
+      values_[0] = 1.0;
+      for (size_t s = 0; s < us.size(); ++s)
+        for (int b = 0; b < 3; ++b)
+          if (beta_used_[b]) values_[1 + s * nbeta_ + slot_of_beta_[b]] = (*us[s])[p][b];
+      const double *v = values_.data();
       for (int o = -sx; o <= sx; ++o) {
         int ix = ((cx + o) % mx_ + mx_) % mx_;
-        for (int fi = 0; fi < nfields_; ++fi) {
-          double *row = &grids_[fi][static_cast<size_t>(ix) * my_];
-          const double wv = wx_[o + sx] * values[fi];
-          const int *iy = iy_.data();
-          const double *wy = wy_.data();
-          for (int q = 0; q < 2 * sy + 1; ++q) row[iy[q]] += wv * wy[q];
+        double *row = real_ + static_cast<size_t>(ix) * my_ * nf;
+        const double wxo = wx_[o + sx];
+        for (int q = 0; q < 2 * sy + 1; ++q) {
+          double *cell = row + static_cast<size_t>(iy_[q]) * nf;
+          const double w = wxo * wy_[q];
+          for (int f = 0; f < nf; ++f) cell[f] += w * v[f];
         }
       }
     }
   }
 
-  // sum over modes of power * cos(q_a r_k), for r along direction a
-  void add_along(const std::vector<double> &power, int a, double scale, double *out) {
-    int m = a == 0 ? mx_ : my_;
-    marginal_.assign(m, 0.0);
+  // sum over modes of power(field) * cos(q_a r_k), for r along direction a
+  void add_along(int field, int a, double scale, double *out) {
+    const int count = a == 0 ? mx_ : myc_;
+    marginal_.assign(count, 0.0);
     for (int i = 0; i < mx_; ++i)
       for (int j = 0; j < myc_; ++j) {
-        double v = power[static_cast<size_t>(i) * myc_ + j];
-        if (a == 0) marginal_[i] += v;
-        else marginal_[j] += v;  // only j <= my/2 stored; the weight holds the mirror mode
+        double v = power_[(static_cast<size_t>(i) * myc_ + j) * nfields_ + field];
+        marginal_[a == 0 ? i : j] += v;  // only j <= my/2 stored; the weight holds the mirror
       }
-    const int count = a == 0 ? mx_ : myc_;
     const double *table = cos_[a].data();
     for (int k = 0; k < spec_.nr; ++k) {
       double total = 0;
@@ -302,21 +328,21 @@ class Fft : public Correlator {
   }
 
   CorrelationSpec spec_;
-  int mx_, my_, myc_, nfields_;
+  int mx_, my_, myc_, nfields_ = 0, nbeta_ = 0;
   double hx_, hy_, sigma_, support_;
-  std::array<int, 3> field_of_beta_;
+  std::array<bool, 3> beta_used_{false, false, false};
+  std::array<int, 3> slot_of_beta_{-1, -1, -1};
   double *real_ = nullptr;
   fftw_complex *spectrum_ = nullptr;
-  fftw_plan plan_;
-  std::vector<std::vector<double>> grids_, power_;
-  std::vector<double> filter_, marginal_, wx_, wy_, cos_[2];
+  fftw_plan plan_ = nullptr;
+  std::vector<double> power_, weight_, marginal_, wx_, wy_, values_, cos_[2];
   std::vector<int> iy_;
 };
 
 }  // namespace
 
 double fft_grid_spacing(const CorrelationSpec &spec) {
-  return spec.width * 3.141592653589793 / gaussian_cutoff(spec.tolerance);
+  return spec.width * 3.141592653589793 / gaussian_cutoff(spec.fft_tolerance);
 }
 
 std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel) {

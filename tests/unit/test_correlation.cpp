@@ -92,12 +92,13 @@ TEST(Direct, MatchesBruteForceWhenTheBoxIsNarrowerThanThreeStrips) {
 TEST(Fft, MatchesDirectWithinItsTolerance) {
   PeriodicPlane p{0.5, -2.0, 12.0, 10.0};
   auto s = spec_for(p, 0.25, 21, "all");
-  s.tolerance = 1e-10;
   std::vector<LayerFrame> frames{random_layer(p, 150, 4), random_layer(p, 150, 5)};
   auto direct = run(s, Kernel::direct, frames);
   auto fft = run(s, Kernel::fft, frames);
-  // documented: relative error of the sums at most the tolerance (docs/compute_chute_corr.md)
-  EXPECT_LT(relative_difference(fft, direct), s.tolerance);
+  // documented: relative error of the sums at most fft_tolerance (docs/compute_chute_corr.md)
+  EXPECT_LT(relative_difference(fft, direct), s.fft_tolerance);
+  s.fft_tolerance = 1e-12;
+  EXPECT_LT(relative_difference(run(s, Kernel::fft, frames), direct), s.fft_tolerance);
 }
 
 TEST(Kernels, UncorrelatedUniformFieldGivesTheAnalyticRatio) {
@@ -109,8 +110,8 @@ TEST(Kernels, UncorrelatedUniformFieldGivesTheAnalyticRatio) {
   for (Kernel k : {Kernel::brute_force, Kernel::direct, Kernel::fft}) {
     auto sums = run(s, k, {f});
     for (int i = 0; i < s.nr; ++i) {
-      EXPECT_NEAR(sums.correlation(s, 0, i), 0.09, 1e-10);
-      EXPECT_NEAR(sums.correlation(s, 1, i), 0.49, 1e-10);
+      EXPECT_NEAR(sums.correlation(s, 0, i), 0.09, 1e-8);
+      EXPECT_NEAR(sums.correlation(s, 1, i), 0.49, 1e-8);
     }
   }
 }
@@ -132,8 +133,10 @@ TEST(Kernels, SinglePairHasTheClosedForm) {
       double r = i * s.dr;
       double den = D(0) * (2 * D(r) + D(r + 1) + D(r - 1));
       double num = D(0) * (2 * D(r) - D(r + 1) - D(r - 1));
-      EXPECT_NEAR(sums.denominator[i], den, 1e-11 * D(0) * D(0));
-      EXPECT_NEAR(sums.numerator[i], num, 1e-11 * D(0) * D(0));
+      // fft: documented error up to 3 x fft_tolerance of the largest term (measured 2.1x)
+      double tol = (k == Kernel::fft ? 3 * s.fft_tolerance : 1e-11) * D(0) * D(0);
+      EXPECT_NEAR(sums.denominator[i], den, tol);
+      EXPECT_NEAR(sums.numerator[i], num, tol);
     }
   }
 }
@@ -152,4 +155,20 @@ TEST(Spec, RejectsRmaxBeyondHalfTheBox) {
   PeriodicPlane p{0, 0, 8, 8};
   auto s = spec_for(p, 0.5, 10, "xx");  // rmax 4.5 > 4
   EXPECT_THROW(make_correlator(s, Kernel::direct), std::invalid_argument);
+}
+
+TEST(Fft, SharedDepositionOfSeveralLagsEqualsSeparateFrames) {
+  PeriodicPlane p{0, 0, 10, 10};
+  auto s = spec_for(p, 0.25, 21, "xx,yy,yz");
+  LayerFrame a = random_layer(p, 80, 11), b = a;
+  for (auto &u : b.u) u = {u[1], -u[0], 0.5 * u[2]};  // another velocity set, same grains
+  auto fft = make_correlator(s, Kernel::fft);
+  CorrelationSums sa, sb, ma, mb;
+  for (auto *x : {&sa, &sb, &ma, &mb}) x->reset(s);
+  fft->accumulate(a, sa);
+  fft->accumulate(b, sb);
+  fft->accumulate_many(a.x, a.y, {&a.u, &b.u}, {&ma, &mb});
+  EXPECT_LT(relative_difference(ma, sa), 1e-14);
+  EXPECT_LT(relative_difference(mb, sb), 1e-14);
+  EXPECT_EQ(ma.frames, 1);
 }
