@@ -4,11 +4,14 @@
 //   fitcorr plot RUN.h5 -o DIR
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <sys/stat.h>
 
 #include "analysis.h"
 #include "chutecorr_version.h"
+#include "import_text.h"
 #include "report.h"
 #include "runfile.h"
 
@@ -91,9 +94,41 @@ int main(int argc, char **argv) {
   plt->add_option("--format", format, "text or json (the list of figures)")->check(CLI::IsMember({"text", "json"}));
   add_analysis_options(plt, opt);
 
+  auto *imp = app.add_subcommand("import", "a run file from fix ave/time (and fix ave/chunk) text output");
+  fitcorr::TextImport text;
+  std::string lags;
+  imp->add_option("corr", text.corr_file, "fix ave/time ... c_CORR[*] mode vector file")->required();
+  imp->add_option("--lags", lags, "lags of the compute chute/layer in steps, e.g. 200,2000")->required();
+  imp->add_option("--components", text.components, "as given to compute chute/corr (default all)");
+  imp->add_option("--dt", text.dt, "timestep")->check(CLI::PositiveNumber);
+  imp->add_option("--theta", text.theta, "incline angle (degrees)");
+  imp->add_option("--z-layer", text.z_layer, "layer centre above the base");
+  imp->add_option("--area", text.area, "base area Lx Ly")->check(CLI::PositiveNumber);
+  imp->add_option("--profile", text.profile_file, "fix ave/chunk output (bin/1d z): Chunk Coord1 Ncount ... vx");
+  imp->add_option("--vx-column", text.profile_vx_column, "1-based column of v_x in the chunk rows")->check(CLI::Range(3, 1000));
+  imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(CLI::PositiveNumber);
+  imp->add_option("-o,--output", output, "the run file to write")->required();
+
   CLI11_PARSE(app, argc, argv);
   try {
-    if (fit->parsed()) {
+    if (imp->parsed()) {
+      std::stringstream ls(lags);
+      std::string item;
+      while (std::getline(ls, item, ',')) text.lags_steps.push_back(std::stod(item));
+      chutecorr::RunFile rf;
+      try {
+        rf = fitcorr::import_text(text);
+        std::string tmp = output + ".tmp";
+        {
+          chutecorr::RunFileWriter w(tmp, chutecorr::RunFileWriter::Mode::overwrite, rf.shape, rf.meta);
+          for (const auto &b : rf.blocks) w.append(b);
+        }
+        if (std::rename(tmp.c_str(), output.c_str()) != 0) throw Failure{kBadFile, "cannot write " + output};
+      } catch (const chutecorr::RunFileError &e) {
+        throw Failure{kBadFile, e.what()};
+      }
+      std::cout << "wrote " << output << ": " << rf.blocks.size() << " blocks\n";
+    } else if (fit->parsed()) {
       auto a = load(files[0], opt);
       if (format == "json") std::cout << fitcorr::fit_json(files[0], a).dump(2) << "\n";
       else std::cout << fitcorr::fit_text(files[0], a);

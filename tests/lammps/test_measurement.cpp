@@ -157,6 +157,34 @@ TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
   EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
 }
 
+TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations) {
+  // the same sums through fix ave/time (averages, text) and through fix chute/h5 (sums, HDF5);
+  // the shear flow gives non-trivial C(r)
+  LmpRun r = run_lmp(free_streaming() + kMeasure +
+                     "fix A all ave/time 10 5 50 c_C[*] mode vector file corr.txt\n"
+                     "fix H all chute/h5 10 5 run.h5 corr C\nrun 1000\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string imp = std::string(CHUTECORR_FITCORR) + " import " + r.dir + "/corr.txt --lags 10,200 -o " +
+                    r.dir + "/imported.h5 --area 16 > /dev/null";
+  ASSERT_EQ(std::system(imp.c_str()), 0);
+  chutecorr::RunFile a = chutecorr::read_run_file(r.dir + "/run.h5");
+  chutecorr::RunFile b = chutecorr::read_run_file(r.dir + "/imported.h5");
+  chutecorr::Block ta = a.total(), tb = b.total();
+  ASSERT_EQ(a.shape.nr, b.shape.nr);
+  int nr = a.shape.nr, nc = a.shape.ncomp;
+  for (int l = 0; l < 2; ++l)
+    for (int c = 0; c < nc; ++c) {
+      int alpha = c / 3;  // all: xx xy xz yx yy yz
+      for (int k = 0; k < nr; ++k) {
+        double ca = ta.corr_numerator[(l * nc + c) * nr + k] / ta.corr_denominator[(l * 2 + alpha) * nr + k];
+        double cb = tb.corr_numerator[(l * nc + c) * nr + k] / tb.corr_denominator[(l * 2 + alpha) * nr + k];
+        // fix ave/time writes 6 significant digits and averages frames in which a lag is not yet
+        // valid (zeros) into its outputs: the ratios still agree
+        EXPECT_NEAR(ca, cb, 1e-5 * (std::fabs(ca) + 1e-3)) << "lag " << l << " comp " << c << " k " << k;
+      }
+    }
+}
+
 // --- bad input ------------------------------------------------------------------------------
 
 struct BadMeasurement {

@@ -1,0 +1,153 @@
+#include "import_text.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "correlation.h"
+
+namespace fitcorr {
+
+namespace {
+
+std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::string &file, long &line_no) {
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (static_cast<int>(rows.size()) < n && std::getline(f, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::vector<double> v;
+    double x;
+    while (s >> x) v.push_back(x);
+    if (v.empty()) throw chutecorr::RunFileError(file + ":" + std::to_string(line_no) + ": not a row of numbers");
+    rows.push_back(v);
+  }
+  if (static_cast<int>(rows.size()) < n)
+    throw chutecorr::RunFileError(file + ": ends in the middle of an output");
+  return rows;
+}
+
+}  // namespace
+
+chutecorr::RunFile import_text(const TextImport &in) {
+  std::vector<chutecorr::Component> comps;
+  try {
+    comps = chutecorr::parse_components(in.components);
+  } catch (const std::invalid_argument &e) {
+    throw chutecorr::RunFileError(e.what());
+  }
+  bool used[2] = {false, false};
+  for (const auto &c : comps) used[c.alpha] = true;
+  const int nc = static_cast<int>(comps.size()), nl = static_cast<int>(in.lags_steps.size());
+  const int per_lag = nc + used[0] + used[1];
+  if (nl == 0) throw chutecorr::RunFileError("give the lags of the compute chute/layer (--lags)");
+  std::ifstream f(in.corr_file);
+  if (!f) throw chutecorr::RunFileError("cannot open " + in.corr_file + ": no such file");
+
+  chutecorr::RunFile rf;
+  rf.schema = chutecorr::kRunFileSchema;
+  std::string line;
+  long line_no = 0;
+  std::vector<double> r;
+  while (std::getline(f, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream head(line);
+    long step;
+    int nrows;
+    if (!(head >> step >> nrows) || nrows < 1)
+      throw chutecorr::RunFileError(in.corr_file + ":" + std::to_string(line_no) +
+                                    ": expected 'TimeStep Number-of-rows' (fix ave/time mode vector)");
+    auto rows = read_rows(f, nrows, in.corr_file, line_no);
+    if (rf.blocks.empty()) {
+      rf.shape = {nl, nc, nrows, 0, 0};
+      for (const auto &row : rows) r.push_back(row.size() > 1 ? row[1] : NAN);
+    }
+    if (nrows != rf.shape.nr) throw chutecorr::RunFileError(in.corr_file + ": outputs differ in their number of rows");
+    chutecorr::Block b;
+    b.resize(rf.shape);
+    b.step_first = b.step_last = step;
+    b.samples = 1;
+    for (int k = 0; k < nrows; ++k) {
+      const auto &row = rows[k];  // Row, r, then per lag: numerators, denominators
+      if (static_cast<int>(row.size()) != 2 + nl * per_lag)
+        throw chutecorr::RunFileError(in.corr_file + ": a row has " + std::to_string(row.size()) +
+                                      " columns; " + std::to_string(nl) + " lags of " + std::to_string(nc) +
+                                      " components need " + std::to_string(2 + nl * per_lag));
+      for (int l = 0; l < nl; ++l) {
+        const double *v = &row[2 + l * per_lag];
+        for (int c = 0; c < nc; ++c) b.corr_numerator[(l * nc + c) * nrows + k] = v[c];
+        int col = nc;
+        for (int a = 0; a < 2; ++a)
+          if (used[a]) b.corr_denominator[(l * 2 + a) * nrows + k] = v[col++];
+      }
+    }
+    for (int l = 0; l < nl; ++l) b.corr_frames[l] = 1;
+    rf.blocks.push_back(b);
+  }
+  if (rf.blocks.empty()) throw chutecorr::RunFileError(in.corr_file + " holds no output of fix ave/time");
+
+  auto &m = rf.meta;
+  std::string names;
+  for (int c = 0; c < nc; ++c) names += (c ? "," : "") + comps[c].name();
+  m.strings["components"] = names;
+  m.strings["creator"] = "fitcorr import of fix ave/time text";
+  m.numbers["dr"] = r.size() > 1 ? r[1] - r[0] : 1.0;
+  m.numbers["theta"] = in.theta;
+  m.numbers["g"] = in.g;
+  m.numbers["layer_zcenter"] = in.z_layer;
+  m.numbers["area"] = in.area;
+  m.arrays["lags_steps"] = in.lags_steps;
+  std::vector<double> tau;
+  for (double s : in.lags_steps) tau.push_back(s * in.dt);
+  m.arrays["lags_tau"] = tau;
+
+  if (!in.profile_file.empty()) {
+    if (!(in.area > 0)) throw chutecorr::RunFileError("profiles need the base area (--area)");
+    std::ifstream p(in.profile_file);
+    if (!p) throw chutecorr::RunFileError("cannot open " + in.profile_file + ": no such file");
+    std::vector<double> count, vx;
+    int outputs = 0;
+    line_no = 0;
+    while (std::getline(p, line)) {
+      ++line_no;
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream head(line);
+      long step;
+      int nchunks;
+      if (!(head >> step >> nchunks))
+        throw chutecorr::RunFileError(in.profile_file + ":" + std::to_string(line_no) +
+                                      ": expected 'Timestep Number-of-chunks ...' (fix ave/chunk)");
+      auto rows = read_rows(p, nchunks, in.profile_file, line_no);
+      if (outputs == 0) count.assign(nchunks, 0), vx.assign(nchunks, 0);
+      for (int i = 0; i < nchunks && i < static_cast<int>(count.size()); ++i) {
+        if (static_cast<int>(rows[i].size()) < std::max(3, in.profile_vx_column))
+          throw chutecorr::RunFileError(in.profile_file + ": a chunk row lacks the v_x column");
+        count[i] += rows[i][2];
+        vx[i] += rows[i][2] * rows[i][in.profile_vx_column - 1];
+      }
+      ++outputs;
+    }
+    if (outputs == 0) throw chutecorr::RunFileError(in.profile_file + " holds no output of fix ave/chunk");
+    rf.shape.nz = static_cast<int>(count.size());
+    // Centre counting: phi of a bin = (grains with centres in it) x grain volume / bin volume.
+    const double grain = M_PI / 6 * in.diameter * in.diameter * in.diameter;
+    for (auto &b : rf.blocks) {
+      b.profile_volume.assign(rf.shape.nz, 0.0);
+      b.profile_count.assign(rf.shape.nz, 0.0);
+      b.profile_vx.assign(rf.shape.nz, 0.0);
+      b.profile_v2.assign(3 * rf.shape.nz, 0.0);
+      for (int i = 0; i < rf.shape.nz; ++i) {
+        b.profile_count[i] = count[i] / outputs;
+        b.profile_volume[i] = count[i] / outputs * grain;
+        b.profile_vx[i] = vx[i] / outputs;
+      }
+    }
+    m.numbers["profile_bin"] = in.profile_bin;
+    m.numbers["profile_zlo"] = 0;
+  }
+  return rf;
+}
+
+}  // namespace fitcorr
