@@ -27,6 +27,7 @@ struct Failure {
 
 void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
   cmd->add_option("--points", opt.fit_points, "points of the log-linear fit (paper: 4)")->check(CLI::Range(2, 1000));
+  cmd->add_option("--spacing", opt.fit_spacing, "r spacing of the fit's points, a multiple of the file's dr (0: dr); default 0.5")->check(CLI::NonNegativeNumber);
   cmd->add_option("--rmin", opt.fit_rmin, "smallest r of the fit window");
   cmd->add_option("--rmax", opt.fit_rmax, "largest r of the fit window");
   cmd->add_option("--epsilon", opt.epsilon, "strain at which lambda_yy is reported")->check(CLI::PositiveNumber);
@@ -44,9 +45,16 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
   } catch (const chutecorr::RunFileError &e) {
     throw Failure{kBadFile, e.what()};
   }
-  if (run.shape.nr < 2 || opt.fit_points > run.shape.nr)
+  int stride = 1;
+  try {
+    stride = chutecorr::fit_stride(opt, run.meta.number("dr"));
+  } catch (const chutecorr::RunFileError &e) {
+    throw Failure{kBadFile, path + ": " + e.what()};
+  }
+  if (run.shape.nr < 2 || (opt.fit_points - 1) * stride + 1 > run.shape.nr)
     throw Failure{kNoFit, path + ": " + std::to_string(run.shape.nr) + " r points; the fit needs " +
-                              std::to_string(opt.fit_points) + " (lower --points or record more r)"};
+                              std::to_string((opt.fit_points - 1) * stride + 1) +
+                              " (lower --points or --spacing, or record more r)"};
   chutecorr::RunAnalysis a;
   try {
     a = chutecorr::analyse(run, opt);

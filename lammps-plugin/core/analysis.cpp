@@ -10,6 +10,18 @@ namespace chutecorr {
 
 namespace {
 
+// The fit on every stride-th r point (the fit's own r spacing).
+ExponentialFit fit_curve(const std::vector<double> &r, const std::vector<double> &c, const AnalysisOptions &o) {
+  int stride = fit_stride(o, r.size() > 1 ? r[1] - r[0] : 1.0);
+  if (stride <= 1) return fit_exponential(r, c, o.fit_points, o.fit_rmin, o.fit_rmax);
+  std::vector<double> rs, cs;
+  for (size_t k = 0; k < r.size(); k += stride) {
+    rs.push_back(r[k]);
+    cs.push_back(c[k]);
+  }
+  return fit_exponential(rs, cs, o.fit_points, o.fit_rmin, o.fit_rmax);
+}
+
 // Everything that is a function of one (summed) block: used for the estimate and, on resampled
 // sums, for the bootstrap.
 struct Point {
@@ -101,7 +113,7 @@ Point evaluate(const Context &ctx, const Block &b) {
         double den = b.corr_denominator[(l * 2 + alpha) * s.nr + k];
         curve[k] = den > 0 ? b.corr_numerator[(l * s.ncomp + c) * s.nr + k] / den : NAN;
       }
-      ExponentialFit f = fit_exponential(ctx.r, curve, ctx.opt.fit_points, ctx.opt.fit_rmin, ctx.opt.fit_rmax);
+      ExponentialFit f = fit_curve(ctx.r, curve, ctx.opt);
       pt.lambda[l][c] = f.ok ? f.lambda : NAN;
       pt.length[l][c] = decay_length(ctx.r, curve, ctx.opt.decay_fraction);
     }
@@ -125,6 +137,15 @@ double stddev(const std::vector<double> &v) {
 }
 
 }  // namespace
+
+int fit_stride(const AnalysisOptions &opt, double dr) {
+  if (!(opt.fit_spacing > 0)) return 1;
+  int stride = static_cast<int>(std::lround(opt.fit_spacing / dr));
+  if (stride < 1 || std::fabs(stride * dr - opt.fit_spacing) > 1e-9 * opt.fit_spacing)
+    throw RunFileError("fit spacing " + std::to_string(opt.fit_spacing) +
+                       " is not a multiple of the run file's dr " + std::to_string(dr));
+  return stride;
+}
 
 RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   if (run.blocks.empty()) throw RunFileError("the run file holds no finished block yet");
@@ -232,7 +253,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
         double den = total.corr_denominator[(l * 2 + alpha) * run.shape.nr + k];
         cc.c.push_back(den > 0 ? total.corr_numerator[(l * run.shape.ncomp + c) * run.shape.nr + k] / den : NAN);
       }
-      ExponentialFit f = fit_exponential(ctx.r, cc.c, opt.fit_points, opt.fit_rmin, opt.fit_rmax);
+      ExponentialFit f = fit_curve(ctx.r, cc.c, opt);
       cc.lambda = est.lambda[l][c];
       cc.length_L = est.length[l][c];
       cc.c0_fit = f.c0_fit;

@@ -12,6 +12,9 @@ namespace chutecorr {
 
 struct AnalysisOptions {
   int fit_points = 4;           // points of the log-linear fit, from the smallest r in the window
+  // r spacing of the fit's points: a multiple of the file's dr (0: the file's dr). 0.5 d matches
+  // the paper's lambda_yy (docs/validation.md); the recorded grid may be finer.
+  double fit_spacing = 0.5;
   double fit_rmin = 0, fit_rmax = 1e300;
   double decay_fraction = 0.07; // Pouliquen's L: C(L) = 0.07 C(0)
   double epsilon = 0.1;         // strain at which lambda_yy is reported
@@ -64,6 +67,10 @@ struct RunAnalysis {
   ProfileResult profile;
   std::vector<std::string> warnings;
 };
+
+// Every how many recorded r points the fit takes one (fit_spacing / dr); throws RunFileError if
+// the spacing is not a multiple of dr.
+int fit_stride(const AnalysisOptions &opt, double dr);
 
 // Throws RunFileError if the file lacks what the analysis needs (no blocks, no profiles, ...).
 RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt);
