@@ -14,6 +14,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "mpi_gather.h"
 #include "update.h"
 #include "utils.h"
 
@@ -134,12 +135,7 @@ double ComputeChuteLayer::surface_threshold(int count) {
   std::vector<double> mine;
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->mask[i] & groupbit) mine.push_back(history_->unwrapped(i)[2]);
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
-  std::vector<double> all(offsets.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  std::vector<double> all = chutecorr::allgather(mine, world);
   if (all.empty()) return INFINITY;
   int k = std::min<int>(count, static_cast<int>(all.size())) - 1;
   std::nth_element(all.begin(), all.begin() + k, all.end(), std::greater<double>());
@@ -164,12 +160,7 @@ void ComputeChuteLayer::gather_layer(int l, bigint now) {
                              now_r[0], now_r[1], now_r[2], then_r[0], then_r[1], then_r[2]});
   }
   constexpr int kPer = 9;
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
-  std::vector<double> all(offsets.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  std::vector<double> all = chutecorr::allgather(mine, world);
   // Order by atom ID: every rank, and every decomposition, sums in the same order.
   int count = static_cast<int>(all.size()) / kPer;
   std::vector<int> order(count);

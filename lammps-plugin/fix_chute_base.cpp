@@ -12,6 +12,7 @@
 #include "error.h"
 #include "group.h"
 #include "math_const.h"
+#include "mpi_gather.h"
 #include "modify.h"
 #include "update.h"
 #include "utils.h"
@@ -211,13 +212,7 @@ std::vector<chutecorr::Sphere> FixChuteBase::gather_type(int t) const {
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->type[i] == t)
       mine.insert(mine.end(), {atom->x[i][0], atom->x[i][1], atom->x[i][2], 2 * atom->radius[i]});
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
-  std::vector<double> all(offsets.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                 world);
+  std::vector<double> all = chutecorr::allgather(mine, world);
   std::vector<chutecorr::Sphere> out;
   for (size_t k = 0; k + 3 < all.size(); k += 4) out.push_back({all[k], all[k + 1], all[k + 2], all[k + 3]});
   return out;

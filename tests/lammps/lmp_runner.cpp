@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+
+#include <gtest/gtest.h>
 #include <stdexcept>
 
 namespace {
@@ -88,4 +90,11 @@ std::string chute_preamble(double lx, double ly, double zhi) {
     << "region box block 0 " << lx << " 0 " << ly << " -3 " << zhi << "\n"
     << "create_box 2 box\n";
   return s.str();
+}
+
+void expect_lammps_error(const LmpRun &r, const std::string &message) {
+  EXPECT_FALSE(r.crashed()) << r.output;
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << "expected '" << message << "' in\n" << r.output;
 }

@@ -2,6 +2,7 @@
 // what the input printed as "RESULT name value" lines.
 #pragma once
 #include <map>
+#include <ostream>
 #include <string>
 
 // The run's folder is removed with it unless CHUTECORR_KEEP_TEST_DIRS is set.
@@ -28,3 +29,12 @@ LmpRun run_lmp(const std::string &input, int nprocs = 1, const std::string &vars
 
 // The common head of test inputs: plugin, sphere atoms, chute boundaries, x-y decomposition.
 std::string chute_preamble(double lx, double ly, double zhi);
+
+// A malformed input: it must end in a LAMMPS ERROR containing `message`, never in a crash.
+struct BadInput {
+  const char *name;
+  std::string input;
+  const char *message;
+};
+inline void PrintTo(const BadInput &b, std::ostream *os) { *os << b.name; }
+void expect_lammps_error(const LmpRun &r, const std::string &message);

@@ -115,24 +115,10 @@ TEST(ChuteBase, StoppedBelowReposeAndSteadyIndicatorReportsIt) {
 
 // --- bad input: a LAMMPS ERROR naming the problem, never a crash ---------------------------
 
-struct BadInput {
-  const char *name;
-  std::string input;
-  const char *message;
-};
-
-void PrintTo(const BadInput &b, std::ostream *os) { *os << b.name; }
-
 class ChuteBaseBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(ChuteBaseBadInput, EndsInAnErrorThatNamesTheProblem) {
-  const BadInput &b = GetParam();
-  LmpRun r = run_lmp(b.input);
-  EXPECT_FALSE(r.crashed()) << r.output;
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(b.message), std::string::npos) << "expected '" << b.message << "' in\n"
-                                                         << r.output;
+  expect_lammps_error(run_lmp(GetParam().input), GetParam().message);
 }
 
 namespace {

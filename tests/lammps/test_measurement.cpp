@@ -187,43 +187,32 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
 
 // --- bad input ------------------------------------------------------------------------------
 
-struct BadMeasurement {
-  const char *name;
-  std::string lines;
-  const char *message;
-};
-void PrintTo(const BadMeasurement &b, std::ostream *os) { *os << b.name; }
-
-class MeasurementBadInput : public ::testing::TestWithParam<BadMeasurement> {};
+class MeasurementBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(MeasurementBadInput, EndsInAnErrorNamingTheKeyword) {
-  LmpRun r = run_lmp(free_streaming() + GetParam().lines + "run 20\n");
-  EXPECT_FALSE(r.crashed()) << r.output;
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
+  expect_lammps_error(run_lmp(free_streaming() + GetParam().input + "run 20\n"), GetParam().message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Malformed, MeasurementBadInput,
     ::testing::Values(
-        BadMeasurement{"LayerNoLags", "compute L all chute/layer every 10 bulk 5 1\n", "lags is required"},
-        BadMeasurement{"LayerLagNotMultiple", "compute L all chute/layer every 10 lags 15 bulk 5 1\n", "multiple of every"},
-        BadMeasurement{"LayerUnknownKeyword", "compute L all chute/layer every 10 lags 10 depth 3\n", "unknown keyword depth"},
-        BadMeasurement{"LayerZeroHalf", "compute L all chute/layer every 10 lags 10 bulk 5 0\n", "half-width must be positive"},
-        BadMeasurement{"LayerBadMean", "compute L all chute/layer every 10 lags 10 mean global\n", "mean must be instant or none"},
-        BadMeasurement{"LayerMissingValue", "compute L all chute/layer every 10 lags 10 surface\n", "surface needs 1 value"},
-        BadMeasurement{"LayerWrongStep", "compute L all chute/layer every 7 lags 7\nthermo_style custom step c_L[1][1]\nthermo 5\n", "not a multiple of every"},
-        BadMeasurement{"CorrNoLayer", "compute C all chute/corr nothere\n", "no compute with ID nothere"},
-        BadMeasurement{"CorrNotALayer", "compute K all ke\ncompute C all chute/corr K\n", "not of style chute/layer"},
-        BadMeasurement{"CorrBadComponent", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L components zz\n", "component 'zz'"},
-        BadMeasurement{"CorrRmaxTooLarge", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L rmax 3\n", "exceeds half the box"},
-        BadMeasurement{"CorrNegativeDr", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L dr -1\n", "dr must be positive"},
-        BadMeasurement{"CorrBadMethod", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L method magic\n", "method must be auto, direct or fft"},
-        BadMeasurement{"H5TooFewArgs", "fix H all chute/h5 10 5 x.h5\n", "expected N M file corr ID"},
-        BadMeasurement{"H5MissingCorrKeyword", "fix H all chute/h5 10 5 x.h5 profile 1 hist 10 3\n", "keyword corr"},
-        BadMeasurement{"H5BadEvery", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 15 5 x.h5 corr C\n", "multiple of the layer compute"},
-        BadMeasurement{"H5ExistingFile", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\nunfix H\nfix H2 all chute/h5 10 5 x.h5 corr C\n", "exists"},
-        BadMeasurement{"H5UnwritablePath", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 /nonexistent/dir/x.h5 corr C\n", "cannot create run file"},
-        BadMeasurement{"H5BadMode", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C mode keep\n", "mode must be create, append or overwrite"}),
-    [](const ::testing::TestParamInfo<BadMeasurement> &info) { return std::string(info.param.name); });
+        BadInput{"LayerNoLags", "compute L all chute/layer every 10 bulk 5 1\n", "lags is required"},
+        BadInput{"LayerLagNotMultiple", "compute L all chute/layer every 10 lags 15 bulk 5 1\n", "multiple of every"},
+        BadInput{"LayerUnknownKeyword", "compute L all chute/layer every 10 lags 10 depth 3\n", "unknown keyword depth"},
+        BadInput{"LayerZeroHalf", "compute L all chute/layer every 10 lags 10 bulk 5 0\n", "half-width must be positive"},
+        BadInput{"LayerBadMean", "compute L all chute/layer every 10 lags 10 mean global\n", "mean must be instant or none"},
+        BadInput{"LayerMissingValue", "compute L all chute/layer every 10 lags 10 surface\n", "surface needs 1 value"},
+        BadInput{"LayerWrongStep", "compute L all chute/layer every 7 lags 7\nthermo_style custom step c_L[1][1]\nthermo 5\n", "not a multiple of every"},
+        BadInput{"CorrNoLayer", "compute C all chute/corr nothere\n", "no compute with ID nothere"},
+        BadInput{"CorrNotALayer", "compute K all ke\ncompute C all chute/corr K\n", "not of style chute/layer"},
+        BadInput{"CorrBadComponent", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L components zz\n", "component 'zz'"},
+        BadInput{"CorrRmaxTooLarge", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L rmax 3\n", "exceeds half the box"},
+        BadInput{"CorrNegativeDr", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L dr -1\n", "dr must be positive"},
+        BadInput{"CorrBadMethod", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L method magic\n", "method must be auto, direct or fft"},
+        BadInput{"H5TooFewArgs", "fix H all chute/h5 10 5 x.h5\n", "expected N M file corr ID"},
+        BadInput{"H5MissingCorrKeyword", "fix H all chute/h5 10 5 x.h5 profile 1 hist 10 3\n", "keyword corr"},
+        BadInput{"H5BadEvery", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 15 5 x.h5 corr C\n", "multiple of the layer compute"},
+        BadInput{"H5ExistingFile", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\nunfix H\nfix H2 all chute/h5 10 5 x.h5 corr C\n", "exists"},
+        BadInput{"H5UnwritablePath", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 /nonexistent/dir/x.h5 corr C\n", "cannot create run file"},
+        BadInput{"H5BadMode", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C mode keep\n", "mode must be create, append or overwrite"}),
+    [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
