@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <numeric>
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -36,6 +37,7 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   if (domain->triclinic) error->all(FLERR, "Fix chute/base does not support triclinic boxes");
 
   density_ = 6.0 / MathConst::MY_PI;  // m = 1 for d = 1
+  box_height_ = domain->boxhi[2] - domain->boxlo[2];  // as defined: a shrink-wrapped top grows
   parse(narg, arg);
 
   const double rad = theta_deg_ * MathConst::MY_PI / 180.0;
@@ -51,7 +53,10 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   size_vector = kVectorSize;
   global_freq = 1;
   extvector = 0;
-  nevery = nevery > 0 ? nevery : 1000;
+  // end_of_step runs every 100 steps (or a divisor of the monitor's interval) for the
+  // stability check; the flow-state monitor samples every steady_every_ steps
+  steady_every_ = nevery;
+  nevery = std::gcd(steady_every_, 100);
 }
 
 void FixChuteBase::parse(int narg, char **arg) {
@@ -152,6 +157,10 @@ void FixChuteBase::parse(int narg, char **arg) {
       if (nevery <= 0 || window_ < 2 || !(tolerance_ > 0.0))
         error->all(FLERR, "Fix chute/base: steady needs Nevery > 0, Nwindow >= 2, tol > 0");
       iarg += 4;
+    } else if (strcmp(kw, "vunstable") == 0) {
+      need(iarg, 1, kw);
+      unstable_speed_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
+      iarg += 2;
     } else if (strcmp(kw, "vstop") == 0) {
       need(iarg, 1, kw);
       stop_speed_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
@@ -345,7 +354,7 @@ void FixChuteBase::post_force(int /*vflag*/) {
 }
 
 FixChuteBase::Diagnostics FixChuteBase::measure() const {
-  double sum[4] = {0, 0, 0, 0}, all[4];
+  double sum[5] = {0, 0, 0, 0, 0}, all[5];
   double **x = atom->x, **v = atom->v;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -353,10 +362,15 @@ FixChuteBase::Diagnostics FixChuteBase::measure() const {
       sum[0] += 1.0;
       sum[1] += x[i][2] - zbase_;
       sum[2] += v[i][0];
-      sum[3] += 0.5 * atom->rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+      sum[3] += 0.5 * atom->rmass[i] * v2;
+      // transverse speed: a grain flying off across the flow marks an unstable integration
+      double vt2 = v[i][1] * v[i][1] + v[i][2] * v[i][2];
+      if (!(vt2 <= sum[4])) sum[4] = std::isfinite(vt2) ? vt2 : INFINITY;
     }
   }
   MPI_Allreduce(sum, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&sum[4], &all[4], 1, MPI_DOUBLE, MPI_MAX, world);
   Diagnostics d;
   d.nflow = all[0];
   if (all[0] > 0) {
@@ -365,15 +379,34 @@ FixChuteBase::Diagnostics FixChuteBase::measure() const {
     d.ke = all[3] / all[0];
     d.froude = d.height > 0 ? d.vx / std::sqrt(g_ * d.height) : 0.0;
   }
+  d.max_transverse = std::sqrt(all[4]);
+  d.finite = std::isfinite(all[1]) && std::isfinite(all[2]) && std::isfinite(all[3]) && std::isfinite(all[4]);
   return d;
+}
+
+// Grains of a stable dense flow move across it (y, z) at a few sqrt(g d); an integration that
+// resolves contacts too coarsely (timestep too large for the stiffness) throws grains off at
+// speeds far beyond any free fall in the box. Stop before such states reach any output.
+void FixChuteBase::check_stability(const Diagnostics &d) const {
+  if (!d.finite)
+    error->all(FLERR, "Fix chute/base: non-finite positions or velocities at step {}: the "
+               "integration is unstable; lower the timestep (or the stiffness)", update->ntimestep);
+  double limit = unstable_speed_ > 0 ? unstable_speed_
+                                     : 10.0 * std::sqrt(2.0 * g_ * box_height_);
+  if (d.max_transverse > limit)
+    error->all(FLERR, "Fix chute/base: a grain moves across the flow at {:.4g} (limit {:.4g}, keyword "
+               "vunstable) at step {}: the integration is unstable; lower the timestep (or the "
+               "stiffness)", d.max_transverse, limit, update->ntimestep);
 }
 
 void FixChuteBase::end_of_step() {
   if (update->ntimestep % nevery) return;
   Diagnostics d = measure();
-  monitor_->add({d.vx, d.ke});
+  check_stability(d);
   diag_ = d;
   diag_step_ = update->ntimestep;
+  if (update->ntimestep % steady_every_) return;
+  monitor_->add({d.vx, d.ke});
 }
 
 double FixChuteBase::compute_vector(int n) {

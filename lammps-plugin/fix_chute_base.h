@@ -44,7 +44,10 @@ class FixChuteBase : public Fix {
  private:
   struct Diagnostics {
     double nflow = 0, height = 0, vx = 0, froude = 0, ke = 0;
+    double max_transverse = 0;  // largest |(v_y, v_z)| of a flowing grain
+    bool finite = true;
   };
+  void check_stability(const Diagnostics &d) const;
   void parse(int narg, char **arg);
   void create_scene();
   bigint count_type(int t) const;
@@ -70,7 +73,8 @@ class FixChuteBase : public Fix {
 
   // flow-state monitor
   int window_ = 50;
-  double tolerance_ = 0.02, stop_speed_ = -1;
+  int steady_every_ = 1000;
+  double tolerance_ = 0.02, stop_speed_ = -1, unstable_speed_ = -1, box_height_ = 0;
   std::unique_ptr<chutecorr::SteadyStateMonitor> monitor_;
   bigint diag_step_ = -1;
   Diagnostics diag_;

@@ -203,6 +203,14 @@ void FixChuteH5::sample() {
   for (int l = 0; l < shape_.nlags; ++l) {
     if (!layer_->valid(l)) continue;
     const auto &s = corr_->sums(l);
+    bool finite = true;
+    for (double v : s.numerator) finite = finite && std::isfinite(v);
+    for (double v : s.denominator) finite = finite && std::isfinite(v);
+    if (!finite) {
+      block_.samples = 0;  // nothing of this block reaches the file
+      error->all(FLERR, "Fix chute/h5: non-finite correlation sums at step {}: the integration is "
+                 "unstable; the unfinished block is discarded", now);
+    }
     for (int i = 0; i < nc * nr; ++i) block_.corr_numerator[l * nc * nr + i] += s.numerator[i];
     for (int i = 0; i < 2 * nr; ++i) block_.corr_denominator[l * 2 * nr + i] += s.denominator[i];
     block_.corr_frames[l] += 1;

@@ -171,3 +171,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "run 0\n",
                  "another fix freeze"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
+
+TEST(ChuteBase, AnUnstableTimestepStopsWithAClearError) {
+  // dt = 1e-2 is 100 x the paper's for k_n = 2e5: contacts are not resolved and grains fly off
+  std::string in = small_scene(25);
+  in.replace(in.find("timestep 1.0e-4"), 15, "timestep 1.0e-2");
+  expect_lammps_error(run_lmp(in + "run 20000\n"), "the integration is unstable");
+}
