@@ -4,7 +4,9 @@
 # NAME e.g. t25h20; N flowing grains (9089 for h=20, 17889 for h=40); BAGNOLD the surface speed
 # of the start profile. Restart files and logs go to $CHUTECORR_RUNS/NAME (outside git); after each
 # chunk the state is written as inputs/states/NAME.data.gz, which later runs and tests start from.
-# Rerunning the same command resumes after the last finished chunk.
+# Rerunning the same command resumes after the last finished chunk: from the restart file in
+# $CHUTECORR_RUNS/NAME if there is one (contact history included), else from the committed state
+# inputs/states/NAME.data.gz and its step count inputs/states/NAME.steps (another machine).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 name=$1 theta=$2 n=$3 bagnold=$4 total=${5:-10000000} np=${6:-1}
@@ -16,13 +18,19 @@ mkdir -p "$runs" "$here/inputs/states"
 lmp=("$here/build/lmp")
 [ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
 cd "$runs"
+if [ ! -f last.restart ] && [ -f "$here/inputs/states/$name.data.gz" ] && [ -f "$here/inputs/states/$name.steps" ]; then
+  cp "$here/inputs/states/$name.steps" steps
+  resume_data="$here/inputs/states/$name.data.gz"
+fi
 # a private copy of the plugin: rebuilding build/ while this runs must not break a chunk
 cp "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
 while :; do
   done_steps=$(cat steps 2>/dev/null || echo 0)
   [ "$done_steps" -ge "$total" ] && break
   k=$(( done_steps / chunk ))
-  if [ -f last.restart ]; then from=(-var restart last.restart); else from=(); fi
+  if [ -f last.restart ]; then from=(-var restart last.restart)
+  elif [ -n "${resume_data:-}" ]; then from=(-var start "$resume_data")
+  else from=(); fi
   "${lmp[@]}" -in "$here/inputs/chute.in" -var theta "$theta" -var n "$n" -var h "$h" \
     -var bagnold "$bagnold" -var run "$chunk" -var thermo 10000 -var out "chunk$k" \
     -var plugin "$runs/chuteplugin.so" -var measure 0 "${from[@]}" -log "log.chunk$k" -screen none \
@@ -32,4 +40,5 @@ while :; do
   gzip -c "chunk$k.data" > "$here/inputs/states/$name.data.gz"
   rm -f "chunk$k.data" chunk$k.restart.*
   echo $(( done_steps + chunk )) > steps
+  cp steps "$here/inputs/states/$name.steps"
 done

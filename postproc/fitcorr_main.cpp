@@ -116,6 +116,7 @@ int main(int argc, char **argv) {
   imp->add_option("--vx-column", text.profile_vx_column, "1-based column of v_x in the chunk rows")->check(CLI::Range(3, 1000));
   imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(CLI::PositiveNumber);
   imp->add_option("-o,--output", output, "the run file to write")->required();
+  imp->add_option("--format", format, "text or json (what was written)")->check(CLI::IsMember({"text", "json"}));
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -135,7 +136,12 @@ int main(int argc, char **argv) {
       } catch (const chutecorr::RunFileError &e) {
         throw Failure{kBadFile, e.what()};
       }
-      std::cout << "wrote " << output << ": " << rf.blocks.size() << " blocks\n";
+      if (format == "json")
+        std::cout << nlohmann::json{{"file", output}, {"blocks", rf.blocks.size()}, {"lags", rf.shape.nlags},
+                                    {"components", rf.meta.string("components")}, {"nr", rf.shape.nr},
+                                    {"profiles", rf.shape.nz > 0}}.dump(2) << "\n";
+      else
+        std::cout << "wrote " << output << ": " << rf.blocks.size() << " blocks\n";
     } else if (fit->parsed()) {
       auto a = load(files[0], opt);
       if (format == "json") std::cout << fitcorr::fit_json(files[0], a).dump(2) << "\n";
