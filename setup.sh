@@ -113,7 +113,10 @@ build_lammps() {
       -DCMAKE_INSTALL_RPATH="$prefix/install/lib" >"$prefix/cmake.log" 2>&1 &&
     make -j"$jobs" >"$prefix/make.log" 2>&1 && make install >>"$prefix/make.log" 2>&1) ||
     die "LAMMPS build failed; see $prefix/cmake.log and $prefix/make.log"
-  "$prefix/install/bin/lmp" -h | grep -q PLUGIN || die "the LAMMPS build lacks the PLUGIN package"
+  # (not `lmp -h | grep -q`: grep's early exit kills lmp with SIGPIPE, which pipefail reports)
+  "$prefix/install/bin/lmp" -h > "$prefix/lmp-help.txt" 2>&1 ||
+    die "the installed lmp does not run; see $prefix/lmp-help.txt"
+  grep -q PLUGIN "$prefix/lmp-help.txt" || die "the LAMMPS build lacks the PLUGIN package"
   echo "$src" > "$prefix/source-dir"
   touch "$prefix/.complete"
   echo "$prefix"
