@@ -28,7 +28,7 @@ for kn in "${kns[@]}"; do
       printf " unstable (%s) |" "${why:-error}"
     else
       # largest overlap delta/d over the thermo steps
-      ov=$(awk '/^ *Step/{on=1; next} /^Loop/{on=0} on && NF==2 {if ($2>m) m=$2} END{printf "%.2g", m}' map.log)
+      ov=$(awk '/^ *Step/{on=1; next} /^Loop/{on=0} on && NF==2 && $1>0 {if ($2>m) m=$2} END{printf "%.2g", m}' map.log)
       printf " stable, overlap %s |" "$ov"
     fi
   done

@@ -23,6 +23,7 @@ using namespace FixConst;
 
 namespace {
 constexpr int kVectorSize = 8;
+constexpr int kStabilityEvery = 10;
 }
 
 FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
@@ -53,10 +54,8 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   size_vector = kVectorSize;
   global_freq = 1;
   extvector = 0;
-  // end_of_step runs every 100 steps (or a divisor of the monitor's interval) for the
-  // stability check; the flow-state monitor samples every steady_every_ steps
+  // end_of_step runs every steady_every_ steps for the flow-state monitor
   steady_every_ = nevery;
-  nevery = std::gcd(steady_every_, 100);
 }
 
 void FixChuteBase::parse(int narg, char **arg) {
@@ -336,12 +335,14 @@ void FixChuteBase::setup(int vflag) {
 }
 
 void FixChuteBase::post_force(int /*vflag*/) {
-  // One pass: zero force and torque on the base, add m g to every other grain of the group.
-  double **f = atom->f, **torque = atom->torque;
+  // One pass: zero force and torque on the base, add m g to every other grain of the group, and
+  // note the fastest motion across the flow for the stability guard.
+  double **f = atom->f, **torque = atom->torque, **v = atom->v;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double gx = gvec_[0], gz = gvec_[2];
+  double vt2max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (mask[i] & base_groupbit_) {
       f[i][0] = f[i][1] = f[i][2] = 0.0;
@@ -349,7 +350,18 @@ void FixChuteBase::post_force(int /*vflag*/) {
     } else if (mask[i] & groupbit) {
       f[i][0] += rmass[i] * gx;
       f[i][2] += rmass[i] * gz;
+      double vt2 = v[i][1] * v[i][1] + v[i][2] * v[i][2];
+      if (!(vt2 <= vt2max)) vt2max = std::isfinite(vt2) ? vt2 : INFINITY;
     }
+  }
+  local_vt2max_ = std::max(local_vt2max_, vt2max);
+  // every 10 steps, one all-reduce of one number: cheap, and soon enough to stop a blow-up
+  // before grains leave the box
+  if (update->ntimestep % kStabilityEvery == 0) {
+    double all = 0.0;
+    MPI_Allreduce(&local_vt2max_, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    local_vt2max_ = 0.0;
+    check_stability(std::sqrt(all));
   }
 }
 
@@ -387,25 +399,23 @@ FixChuteBase::Diagnostics FixChuteBase::measure() const {
 // Grains of a stable dense flow move across it (y, z) at a few sqrt(g d); an integration that
 // resolves contacts too coarsely (timestep too large for the stiffness) throws grains off at
 // speeds far beyond any free fall in the box. Stop before such states reach any output.
-void FixChuteBase::check_stability(const Diagnostics &d) const {
-  if (!d.finite)
-    error->all(FLERR, "Fix chute/base: non-finite positions or velocities at step {}: the "
-               "integration is unstable; lower the timestep (or the stiffness)", update->ntimestep);
-  double limit = unstable_speed_ > 0 ? unstable_speed_
-                                     : 10.0 * std::sqrt(2.0 * g_ * box_height_);
-  if (d.max_transverse > limit)
+void FixChuteBase::check_stability(double max_transverse) const {
+  if (!std::isfinite(max_transverse))
+    error->all(FLERR, "Fix chute/base: non-finite velocities at step {}: the integration is "
+               "unstable; lower the timestep (or the stiffness)", update->ntimestep);
+  double limit = unstable_speed_ > 0 ? unstable_speed_ : 10.0 * std::sqrt(2.0 * g_ * box_height_);
+  if (max_transverse > limit)
     error->all(FLERR, "Fix chute/base: a grain moves across the flow at {:.4g} (limit {:.4g}, keyword "
                "vunstable) at step {}: the integration is unstable; lower the timestep (or the "
-               "stiffness)", d.max_transverse, limit, update->ntimestep);
+               "stiffness)", max_transverse, limit, update->ntimestep);
 }
 
 void FixChuteBase::end_of_step() {
   if (update->ntimestep % nevery) return;
   Diagnostics d = measure();
-  check_stability(d);
+  if (!d.finite) check_stability(NAN);
   diag_ = d;
   diag_step_ = update->ntimestep;
-  if (update->ntimestep % steady_every_) return;
   monitor_->add({d.vx, d.ke});
 }
 

@@ -47,7 +47,7 @@ class FixChuteBase : public Fix {
     double max_transverse = 0;  // largest |(v_y, v_z)| of a flowing grain
     bool finite = true;
   };
-  void check_stability(const Diagnostics &d) const;
+  void check_stability(double max_transverse) const;
   void parse(int narg, char **arg);
   void create_scene();
   bigint count_type(int t) const;
@@ -74,6 +74,7 @@ class FixChuteBase : public Fix {
   // flow-state monitor
   int window_ = 50;
   int steady_every_ = 1000;
+  double local_vt2max_ = 0.0;
   double tolerance_ = 0.02, stop_speed_ = -1, unstable_speed_ = -1, box_height_ = 0;
   std::unique_ptr<chutecorr::SteadyStateMonitor> monitor_;
   bigint diag_step_ = -1;
