@@ -86,20 +86,30 @@ void Correlator::accumulate_many(const std::vector<double> &x, const std::vector
 double gaussian_cutoff(double tolerance) { return std::sqrt(2.0 * std::log(1.0 / tolerance)); }
 
 Kernel choose_kernel(const CorrelationSpec &spec, long n) {
-  // Direct: ordered pairs inside the transverse strip, times the bins each pair reaches.
-  // FFT: deposition of each grain on (2 c_d + 1)^2 grid points per field plus the transforms.
-  double cw = gaussian_cutoff(spec.tolerance) * spec.width;
-  double l = std::min(spec.plane.lx, spec.plane.ly);
-  double strip = std::min(1.0, 2 * cw / l);
-  int nalpha = spec.alphas_used()[0] + spec.alphas_used()[1];
-  double bins = std::min<double>(spec.nr, 2 * cw / spec.dr + 1);
-  double direct = double(n) * n * strip * nalpha * (1 + bins * (1 + spec.components.size() / 2.0));
-  double h = fft_grid_spacing(spec);
-  double m = std::ceil(spec.plane.lx / h) * std::ceil(spec.plane.ly / h);
-  double support = 2 * gaussian_cutoff(spec.fft_tolerance) * (spec.width / std::sqrt(2.0)) / h + 1;
-  double fields = 1 + 3;
-  double fft = n * support * support * fields + fields * m * std::log2(m) * 5;
-  return direct <= fft ? Kernel::direct : Kernel::fft;
+  // Operation counts, weighted by the time per operation measured with bench/kernel_bench at
+  // N = 420 on 20 d x 20 d with all six components (direct 17 ms, fft 0.74 ms per frame):
+  // direct: ordered pairs inside the transverse strip x bins each pair reaches x (1 + components
+  // of that direction); fft: deposition of each grain on S^2 grid points per field, plus the
+  // transforms of the fields (density + one per velocity component used).
+  const double cut = gaussian_cutoff(spec.tolerance) * spec.width;
+  const double bins = std::min<double>(spec.nr, 2 * cut / spec.dr + 1);
+  double direct = 0;
+  for (int a = 0; a < 2; ++a) {
+    int comps = 0;
+    for (const Component &c : spec.components) comps += c.alpha == a;
+    if (!comps) continue;
+    double across = a == 0 ? spec.plane.ly : spec.plane.lx;
+    double strip = std::min(1.0, 3.0 / std::max(1.0, std::floor(across / cut)));
+    direct += double(n) * n * strip * bins * (1 + comps);
+  }
+  std::array<bool, 3> beta{false, false, false};
+  for (const Component &c : spec.components) beta[c.beta] = true;
+  const double fields = 1 + beta[0] + beta[1] + beta[2];
+  const double h = fft_grid_spacing(spec);
+  const double m = std::ceil(spec.plane.lx / h) * std::ceil(spec.plane.ly / h);
+  const double support = 2 * gaussian_cutoff(spec.fft_tolerance) * (spec.width / std::sqrt(2.0)) / h + 1;
+  const double fft = n * support * support * fields + fields * m * std::log2(m) * 5;
+  return 1.0 * direct <= 0.23 * fft ? Kernel::direct : Kernel::fft;
 }
 
 }  // namespace chutecorr

@@ -172,3 +172,13 @@ TEST(Fft, SharedDepositionOfSeveralLagsEqualsSeparateFrames) {
   EXPECT_LT(relative_difference(mb, sb), 1e-14);
   EXPECT_EQ(ma.frames, 1);
 }
+
+TEST(Kernels, AutoPicksFftForPaperSizedLayersAndDirectForTinyOnes) {
+  // measured (docs/benchmarks.md): at 420 grains on 20 x 20 the fft kernel is 23x faster, for
+  // every component set; a handful of grains is cheaper pair by pair
+  for (const char *comps : {"all", "yy", "xx,yz"}) {
+    auto s = spec_for(PeriodicPlane{0, 0, 20, 20}, 0.25, 41, comps);
+    EXPECT_EQ(choose_kernel(s, 420), Kernel::fft) << comps;
+    EXPECT_EQ(choose_kernel(s, 5), Kernel::direct) << comps;
+  }
+}
