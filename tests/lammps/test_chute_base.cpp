@@ -178,3 +178,12 @@ TEST(ChuteBase, AnUnstableTimestepStopsWithAClearError) {
   in.replace(in.find("timestep 1.0e-4"), 15, "timestep 1.0e-2");
   expect_lammps_error(run_lmp(in + "run 20000\n"), "the integration is unstable");
 }
+
+TEST(ChuteBase, FarAboveReposeTheIndicatorSaysAccelerating) {
+  // At 40 degrees no steady flow exists: the state must read "accelerating" (2).
+  LmpRun r = run_lmp(small_scene(40, "", 9) + "run 60000\nprint \"RESULT state $(f_scene[8])\"\n"
+                                             "print \"RESULT drift $(f_scene[7])\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("state"), 2);
+  EXPECT_GT(r.result("drift"), 0.02);
+}
