@@ -64,7 +64,9 @@ int main(int argc, char **argv) {
   std::vector<double> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atof(argv[i]));
   if (sizes.empty()) sizes = {20, 40, 80, 160};
-  std::printf("| L (d) | N | direct ms | fft ms | fft, 5 lags shared, ms | brute ms | direct err | fft err | auto |\n");
+  std::printf(
+      "| L (d) | N | direct ms | fft ms | fft, 5 lags shared, ms | brute ms | direct err | fft err "
+      "| auto |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
   for (double l : sizes) {
     int n = static_cast<int>(std::lround(1.05 * l * l));  // ~420 grains in a 20 x 20 layer
@@ -86,11 +88,13 @@ int main(int argc, char **argv) {
       ed = ef = 0;
       for (size_t i = 0; i < b.numerator.size(); ++i) {
         ed = std::max(ed, std::fabs(d.numerator[i] / d.frames - b.numerator[i] / b.frames) / scale);
-        ef = std::max(ef, std::fabs(ff.numerator[i] / ff.frames - b.numerator[i] / b.frames) / scale);
+        ef = std::max(ef,
+                      std::fabs(ff.numerator[i] / ff.frames - b.numerator[i] / b.frames) / scale);
       }
     }
     double t5 = seconds_per_sample_5_lags(s, f);
-    std::printf("| %g | %d | %.3f | %.3f | %.3f | %.3f | %.1e | %.1e | %s |\n", l, n, td * 1e3, tf * 1e3,
-                t5 * 1e3, tb * 1e3, ed, ef, choose_kernel(s, n) == Kernel::direct ? "direct" : "fft");
+    std::printf("| %g | %d | %.3f | %.3f | %.3f | %.3f | %.1e | %.1e | %s |\n", l, n, td * 1e3,
+                tf * 1e3, t5 * 1e3, tb * 1e3, ed, ef,
+                choose_kernel(s, n) == Kernel::direct ? "direct" : "fft");
   }
 }

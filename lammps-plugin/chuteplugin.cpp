@@ -1,9 +1,9 @@
 // Registers chutecorr's styles with LAMMPS: `plugin load chuteplugin.so`.
 #include "chutecorr_version.h"
-#include "fix_chute_base.h"
 #include "compute.h"
 #include "compute_chute_corr.h"
 #include "compute_chute_layer.h"
+#include "fix_chute_base.h"
 #include "fix_chute_h5.h"
 #include "fix_chute_history.h"
 #include "fix_freeze_chute.h"
@@ -43,7 +43,8 @@ void register_style(void *lmp, void *handle, void *regfunc, const char *style, c
 }  // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
-  register_style(lmp, handle, regfunc, "fix", "chute/base", CHUTECORR_INFO("rough-base chute scene"),
+  register_style(lmp, handle, regfunc, "fix", "chute/base",
+                 CHUTECORR_INFO("rough-base chute scene"),
                  (lammpsplugin_factory2 *)&make_fix<FixChuteBase>);
   register_style(lmp, handle, regfunc, "fix", "freeze/chute",
                  CHUTECORR_INFO("internal: marks the base of fix chute/base"),

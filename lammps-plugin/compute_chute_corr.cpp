@@ -21,14 +21,16 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
   int ilayer = modify->find_compute(layer_id_);
   if (ilayer < 0) error->all(FLERR, "Compute chute/corr: no compute with ID {}", layer_id_);
   layer_ = dynamic_cast<ComputeChuteLayer *>(modify->compute[ilayer]);
-  if (!layer_) error->all(FLERR, "Compute chute/corr: compute {} is not of style chute/layer", layer_id_);
+  if (!layer_)
+    error->all(FLERR, "Compute chute/corr: compute {} is not of style chute/layer", layer_id_);
 
   spec_.plane = {domain->boxlo[0], domain->boxlo[1], domain->xprd, domain->yprd};
   std::string components = "all";
   double rmax = -1;
   int nr = -1;
   auto need = [&](int iarg, int n, const char *kw) {
-    if (iarg + n >= narg) error->all(FLERR, "Compute chute/corr: keyword {} needs {} value(s)", kw, n);
+    if (iarg + n >= narg)
+      error->all(FLERR, "Compute chute/corr: keyword {} needs {} value(s)", kw, n);
   };
   for (int iarg = 4; iarg < narg;) {
     const char *kw = arg[iarg];
@@ -70,16 +72,25 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
       iarg += 2;
     } else if (strcmp(kw, "method") == 0) {
       need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "auto") == 0) method_ = Method::automatic;
-      else if (strcmp(arg[iarg + 1], "direct") == 0) method_ = Method::direct;
-      else if (strcmp(arg[iarg + 1], "fft") == 0) method_ = Method::fft;
-      else error->all(FLERR, "Compute chute/corr: method must be auto, direct or fft, got {}", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "auto") == 0)
+        method_ = Method::automatic;
+      else if (strcmp(arg[iarg + 1], "direct") == 0)
+        method_ = Method::direct;
+      else if (strcmp(arg[iarg + 1], "fft") == 0)
+        method_ = Method::fft;
+      else
+        error->all(FLERR, "Compute chute/corr: method must be auto, direct or fft, got {}",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "mean") == 0) {
       need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "instant") == 0) mean_ = Mean::instant;
-      else if (strcmp(arg[iarg + 1], "none") == 0) mean_ = Mean::none;
-      else error->all(FLERR, "Compute chute/corr: mean must be instant or none, got {}", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "instant") == 0)
+        mean_ = Mean::instant;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        mean_ = Mean::none;
+      else
+        error->all(FLERR, "Compute chute/corr: mean must be instant or none, got {}",
+                   arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, "Compute chute/corr: unknown keyword {}", kw);
@@ -117,16 +128,20 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
     for (int c = 0; c < size_array_cols; ++c) array[k][c] = c == 0 ? k * spec_.dr : 0.0;
 }
 
-ComputeChuteCorr::~ComputeChuteCorr() { memory->destroy(array_storage_); }
+ComputeChuteCorr::~ComputeChuteCorr() {
+  memory->destroy(array_storage_);
+}
 
 void ComputeChuteCorr::init() {
   int ilayer = modify->find_compute(layer_id_);
   if (ilayer < 0) error->all(FLERR, "Compute chute/corr: compute {} no longer exists", layer_id_);
   layer_ = dynamic_cast<ComputeChuteLayer *>(modify->compute[ilayer]);
-  if (!layer_) error->all(FLERR, "Compute chute/corr: compute {} is not of style chute/layer", layer_id_);
+  if (!layer_)
+    error->all(FLERR, "Compute chute/corr: compute {} is not of style chute/layer", layer_id_);
   if (std::fabs(domain->xprd - spec_.plane.lx) > 1e-12 * spec_.plane.lx ||
       std::fabs(domain->yprd - spec_.plane.ly) > 1e-12 * spec_.plane.ly)
-    error->all(FLERR, "Compute chute/corr: the box changed in x or y since the compute was defined");
+    error->all(FLERR,
+               "Compute chute/corr: the box changed in x or y since the compute was defined");
 }
 
 int ComputeChuteCorr::column_of_denominator(int lag, int a) const {
@@ -138,9 +153,12 @@ int ComputeChuteCorr::column_of_denominator(int lag, int a) const {
 
 std::string ComputeChuteCorr::method_name() const {
   switch (method_) {
-    case Method::direct: return "direct";
-    case Method::fft: return "fft";
-    default: return "auto";
+    case Method::direct:
+      return "direct";
+    case Method::fft:
+      return "fft";
+    default:
+      return "auto";
   }
 }
 
@@ -175,8 +193,9 @@ void ComputeChuteCorr::compute_array() {
     u[l] = layer_->frame(l).u;
     const auto &mean = layer_->velocities(l).mean;
     bool layer_subtracted = layer_->subtracts_instant_mean();
-    double sign = (mean_ == Mean::none && layer_subtracted) ? 1.0
-                  : (mean_ == Mean::instant && !layer_subtracted) ? -1.0 : 0.0;
+    double sign = (mean_ == Mean::none && layer_subtracted)       ? 1.0
+                  : (mean_ == Mean::instant && !layer_subtracted) ? -1.0
+                                                                  : 0.0;
     if (sign != 0.0)
       for (auto &v : u[l])
         for (int a = 0; a < 3; ++a) v[a] += sign * mean[a];
@@ -205,10 +224,12 @@ void ComputeChuteCorr::compute_array() {
       for (int c = 0; c < nc; ++c) out[k * per_lag_ + c] = sums_[l].numerator[c * spec_.nr + k];
       int col = nc;
       for (int a = 0; a < 2; ++a)
-        if (spec_.alphas_used()[a]) out[k * per_lag_ + col++] = sums_[l].denominator[a * spec_.nr + k];
+        if (spec_.alphas_used()[a])
+          out[k * per_lag_ + col++] = sums_[l].denominator[a * spec_.nr + k];
     }
   }
-  MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM,
+                world);
   int nc = static_cast<int>(spec_.components.size());
   for (int l = 0; l < nlags; ++l) {
     const double *in = &global[static_cast<size_t>(l) * spec_.nr * per_lag_];

@@ -31,7 +31,9 @@ class ComputeChuteCorr : public Compute {
   // For fix chute/h5: this step's sums per lag, valid after compute_array().
   const chutecorr::CorrelationSpec &spec() const { return spec_; }
   const chutecorr::CorrelationSums &sums(int lag) const { return sums_[lag]; }
-  class ComputeChuteLayer *layer() const { return layer_; }
+  class ComputeChuteLayer *layer() const {
+    return layer_;
+  }
   std::string method_name() const;
   void ensure_current();
 

@@ -26,7 +26,8 @@ constexpr int kColumns = 8;
 
 ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg) {
   auto need = [&](int iarg, int n, const char *kw) {
-    if (iarg + n >= narg) error->all(FLERR, "Compute chute/layer: keyword {} needs {} value(s)", kw, n);
+    if (iarg + n >= narg)
+      error->all(FLERR, "Compute chute/layer: keyword {} needs {} value(s)", kw, n);
   };
   for (int iarg = 3; iarg < narg;) {
     const char *kw = arg[iarg];
@@ -42,19 +43,22 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
         bigint lag = utils::bnumeric(FLERR, arg[iarg++], false, lmp);
         lags_.push_back(lag);
       }
-      if (lags_.empty()) error->all(FLERR, "Compute chute/layer: keyword lags needs at least one lag");
+      if (lags_.empty())
+        error->all(FLERR, "Compute chute/layer: keyword lags needs at least one lag");
     } else if (strcmp(kw, "bulk") == 0) {
       need(iarg, 2, kw);
       layer_.kind = chutecorr::LayerSpec::Kind::bulk;
       layer_.zcenter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       layer_.half = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(layer_.half > 0)) error->all(FLERR, "Compute chute/layer: bulk half-width must be positive");
+      if (!(layer_.half > 0))
+        error->all(FLERR, "Compute chute/layer: bulk half-width must be positive");
       iarg += 3;
     } else if (strcmp(kw, "surface") == 0) {
       need(iarg, 1, kw);
       layer_.kind = chutecorr::LayerSpec::Kind::surface;
       layer_.surface_count = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (layer_.surface_count <= 0) error->all(FLERR, "Compute chute/layer: surface count must be positive");
+      if (layer_.surface_count <= 0)
+        error->all(FLERR, "Compute chute/layer: surface count must be positive");
       iarg += 2;
     } else if (strcmp(kw, "zbase") == 0) {
       need(iarg, 1, kw);
@@ -67,15 +71,22 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
       iarg += 2;
     } else if (strcmp(kw, "mean") == 0) {
       need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "instant") == 0) subtract_mean_ = true;
-      else if (strcmp(arg[iarg + 1], "none") == 0) subtract_mean_ = false;
-      else error->all(FLERR, "Compute chute/layer: mean must be instant or none, got {}", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "instant") == 0)
+        subtract_mean_ = true;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        subtract_mean_ = false;
+      else
+        error->all(FLERR, "Compute chute/layer: mean must be instant or none, got {}",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "peratom") == 0) {
       need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "yes") == 0) peratom_ = true;
-      else if (strcmp(arg[iarg + 1], "no") == 0) peratom_ = false;
-      else error->all(FLERR, "Compute chute/layer: peratom must be yes or no, got {}", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        peratom_ = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        peratom_ = false;
+      else
+        error->all(FLERR, "Compute chute/layer: peratom must be yes or no, got {}", arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, "Compute chute/layer: unknown keyword {}", kw);
@@ -84,9 +95,11 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
   if (lags_.empty()) error->all(FLERR, "Compute chute/layer: keyword lags is required");
   for (bigint lag : lags_)
     if (lag <= 0 || lag % every_)
-      error->all(FLERR, "Compute chute/layer: lag {} must be a positive multiple of every ({})", lag, every_);
+      error->all(FLERR, "Compute chute/layer: lag {} must be a positive multiple of every ({})",
+                 lag, every_);
   if (domain->triclinic) error->all(FLERR, "Compute chute/layer does not support triclinic boxes");
-  if (domain->zperiodic) error->all(FLERR, "Compute chute/layer requires a non-periodic z boundary");
+  if (domain->zperiodic)
+    error->all(FLERR, "Compute chute/layer requires a non-periodic z boundary");
 
   array_flag = 1;
   size_array_rows = nlags();
@@ -108,7 +121,8 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
   // The history fix is made here (like compute msd's store) with an ID derived from ours, so a
   // restart file brings its arrays back.
   history_id_ = std::string(id) + "_CHUTE_HISTORY";
-  std::string cmd = fmt::format("{} {} chute/history {}", history_id_, group->names[igroup], every_);
+  std::string cmd =
+      fmt::format("{} {} chute/history {}", history_id_, group->names[igroup], every_);
   for (bigint lag : lags_) cmd += " " + std::to_string(lag);
   cmd += " snapshots " + std::to_string(snapshots_);
   history_ = dynamic_cast<FixChuteHistory *>(modify->add_fix(cmd));
@@ -165,7 +179,8 @@ void ComputeChuteLayer::gather_layer(int l, bigint now) {
   int count = static_cast<int>(all.size()) / kPer;
   std::vector<int> order(count);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return all[a * kPer] < all[b * kPer]; });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return all[a * kPer] < all[b * kPer]; });
   std::vector<chutecorr::Vec3> now_r(count), then_r(count);
   chutecorr::LayerFrame &f = frames_[l];
   f.x.resize(count);
@@ -188,7 +203,8 @@ void ComputeChuteLayer::compute_array() {
   invoked_array = update->ntimestep;
   const bigint now = update->ntimestep;
   if (now % every_)
-    error->all(FLERR, "Compute chute/layer {} invoked at step {}, not a multiple of every {}", id, now, every_);
+    error->all(FLERR, "Compute chute/layer {} invoked at step {}, not a multiple of every {}", id,
+               now, every_);
   for (int l = 0; l < nlags(); ++l) {
     valid_[l] = history_->lag_ready(l, now);
     double *row = array[l];
@@ -216,7 +232,8 @@ void ComputeChuteLayer::compute_peratom() {
     memory->create(peratom_u_, nmax_, 3, "chute/layer:u");
     array_atom = peratom_u_;
   }
-  for (int i = 0; i < atom->nlocal; ++i) peratom_u_[i][0] = peratom_u_[i][1] = peratom_u_[i][2] = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    peratom_u_[i][0] = peratom_u_[i][1] = peratom_u_[i][2] = 0.0;
   ensure_current();
   if (!valid_[0]) return;
   // u of the first lag for the local grains of the layer, matched by atom ID

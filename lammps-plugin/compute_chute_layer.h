@@ -59,7 +59,7 @@ class ComputeChuteLayer : public Compute {
 
   std::vector<bool> valid_;
   std::vector<chutecorr::LayerFrame> frames_;
-  std::vector<std::vector<tagint>> tags_;  // atom IDs of each frame, in frame order
+  std::vector<std::vector<tagint> > tags_;  // atom IDs of each frame, in frame order
   std::vector<chutecorr::LayerVelocities> velocities_;
   double **array_storage_ = nullptr;
   double **peratom_u_ = nullptr;

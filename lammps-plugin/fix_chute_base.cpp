@@ -13,8 +13,8 @@
 #include "error.h"
 #include "group.h"
 #include "math_const.h"
-#include "mpi_gather.h"
 #include "modify.h"
+#include "mpi_gather.h"
 #include "update.h"
 #include "utils.h"
 
@@ -24,7 +24,7 @@ using namespace FixConst;
 namespace {
 constexpr int kVectorSize = 8;
 constexpr int kStabilityEvery = 10;
-}
+}  // namespace
 
 FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
   if (narg < 4) error->all(FLERR, "Illegal fix chute/base command: expected the angle theta");
@@ -34,10 +34,11 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   if (!domain->xperiodic || !domain->yperiodic)
     error->all(FLERR, "Fix chute/base requires periodic boundaries in x and y");
   if (domain->zperiodic)
-    error->all(FLERR, "Fix chute/base requires a non-periodic z boundary (z is normal to the base)");
+    error->all(FLERR,
+               "Fix chute/base requires a non-periodic z boundary (z is normal to the base)");
   if (domain->triclinic) error->all(FLERR, "Fix chute/base does not support triclinic boxes");
 
-  density_ = 6.0 / MathConst::MY_PI;  // m = 1 for d = 1
+  density_ = 6.0 / MathConst::MY_PI;                  // m = 1 for d = 1
   box_height_ = domain->boxhi[2] - domain->boxlo[2];  // as defined: a shrink-wrapped top grows
   parse(narg, arg);
 
@@ -187,7 +188,9 @@ FixChuteBase::~FixChuteBase() {
   if (modify->nfix && modify->find_fix(freeze_id_) >= 0) modify->delete_fix(freeze_id_);
 }
 
-int FixChuteBase::setmask() { return POST_FORCE | END_OF_STEP; }
+int FixChuteBase::setmask() {
+  return POST_FORCE | END_OF_STEP;
+}
 
 void FixChuteBase::post_constructor() {
   // The granular pair styles give base contacts infinite mass only for the group of a fix whose
@@ -222,7 +225,8 @@ std::vector<chutecorr::Sphere> FixChuteBase::gather_type(int t) const {
       mine.insert(mine.end(), {atom->x[i][0], atom->x[i][1], atom->x[i][2], 2 * atom->radius[i]});
   std::vector<double> all = chutecorr::allgather(mine, world);
   std::vector<chutecorr::Sphere> out;
-  for (size_t k = 0; k + 3 < all.size(); k += 4) out.push_back({all[k], all[k + 1], all[k + 2], all[k + 3]});
+  for (size_t k = 0; k + 3 < all.size(); k += 4)
+    out.push_back({all[k], all[k + 1], all[k + 2], all[k + 3]});
   return out;
 }
 
@@ -248,12 +252,15 @@ void FixChuteBase::create_scene() {
       double lowest = zbase_;
       for (const auto &s : base) lowest = std::min(lowest, s.z - 0.5 * s.diameter);
       if (lowest < domain->boxlo[2])
-        error->all(FLERR, "Fix chute/base: the base reaches down to z = {:.4g}; box zlo {} is too high",
+        error->all(FLERR,
+                   "Fix chute/base: the base reaches down to z = {:.4g}; box zlo {} is too high",
                    lowest, domain->boxlo[2]);
       insert_local(base, base_type_, base_groupbit_, density_, false, 0, 0);
       if (comm->me == 0)
-        utils::logmesg(lmp, "Fix chute/base: created {} base grains ({:.3f} per unit area), sealed "
-                       "against a probe of diameter {}\n", base.size(), base.size() / plane.area(), probe_);
+        utils::logmesg(lmp,
+                       "Fix chute/base: created {} base grains ({:.3f} per unit area), sealed "
+                       "against a probe of diameter {}\n",
+                       base.size(), base.size() / plane.area(), probe_);
     } else {
       // From a data or restart file: the base grains are there; make them the base group.
       for (int i = 0; i < atom->nlocal; ++i)
@@ -270,14 +277,17 @@ void FixChuteBase::create_scene() {
       spec.seed = static_cast<std::uint64_t>(seed_) * 7919u + 17u;
       const double grain_volume = MathConst::MY_PI / 6.0 * diameter_ * diameter_ * diameter_;
       double needed = zbase_ + 0.5 * diameter_ + fill_count_ * grain_volume / (0.3 * plane.area());
-      if (spec.zhi <= spec.zlo || fill_count_ * grain_volume / (plane.area() * (spec.zhi - spec.zlo)) > 0.3)
-        error->all(FLERR, "Fix chute/base: {} grains need a box up to z = {:.4g} for a loose random "
-                   "fill (volume fraction 0.3); box zhi is {}", fill_count_, needed + 0.5 * diameter_,
-                   domain->boxhi[2]);
+      if (spec.zhi <= spec.zlo ||
+          fill_count_ * grain_volume / (plane.area() * (spec.zhi - spec.zlo)) > 0.3)
+        error->all(FLERR,
+                   "Fix chute/base: {} grains need a box up to z = {:.4g} for a loose random "
+                   "fill (volume fraction 0.3); box zhi is {}",
+                   fill_count_, needed + 0.5 * diameter_, domain->boxhi[2]);
       auto grains = chutecorr::fill_grains(spec, base);
       insert_local(grains, flow_type_, groupbit, density_, bagnold_speed_ > 0, spec.zlo, spec.zhi);
       if (comm->me == 0)
-        utils::logmesg(lmp, "Fix chute/base: created {} flowing grains between z = {:.4g} and {:.4g}\n",
+        utils::logmesg(lmp,
+                       "Fix chute/base: created {} flowing grains between z = {:.4g} and {:.4g}\n",
                        grains.size(), spec.zlo, spec.zhi);
     }
   } catch (const chutecorr::PackingError &e) {
@@ -392,7 +402,8 @@ FixChuteBase::Diagnostics FixChuteBase::measure() const {
     d.froude = d.height > 0 ? d.vx / std::sqrt(g_ * d.height) : 0.0;
   }
   d.max_transverse = std::sqrt(all[4]);
-  d.finite = std::isfinite(all[1]) && std::isfinite(all[2]) && std::isfinite(all[3]) && std::isfinite(all[4]);
+  d.finite = std::isfinite(all[1]) && std::isfinite(all[2]) && std::isfinite(all[3]) &&
+             std::isfinite(all[4]);
   return d;
 }
 
@@ -401,13 +412,17 @@ FixChuteBase::Diagnostics FixChuteBase::measure() const {
 // speeds far beyond any free fall in the box. Stop before such states reach any output.
 void FixChuteBase::check_stability(double max_transverse) const {
   if (!std::isfinite(max_transverse))
-    error->all(FLERR, "Fix chute/base: non-finite velocities at step {}: the integration is "
-               "unstable; lower the timestep (or the stiffness)", update->ntimestep);
+    error->all(FLERR,
+               "Fix chute/base: non-finite velocities at step {}: the integration is "
+               "unstable; lower the timestep (or the stiffness)",
+               update->ntimestep);
   double limit = unstable_speed_ > 0 ? unstable_speed_ : 10.0 * std::sqrt(2.0 * g_ * box_height_);
   if (max_transverse > limit)
-    error->all(FLERR, "Fix chute/base: a grain moves across the flow at {:.4g} (limit {:.4g}, keyword "
+    error->all(FLERR,
+               "Fix chute/base: a grain moves across the flow at {:.4g} (limit {:.4g}, keyword "
                "vunstable) at step {}: the integration is unstable; lower the timestep (or the "
-               "stiffness)", max_transverse, limit, update->ntimestep);
+               "stiffness)",
+               max_transverse, limit, update->ntimestep);
 }
 
 void FixChuteBase::end_of_step() {
@@ -425,14 +440,27 @@ double FixChuteBase::compute_vector(int n) {
     diag_step_ = update->ntimestep;
   }
   switch (n) {
-    case 0: return diag_.height;
-    case 1: return diag_.nflow;
-    case 2: return diag_.vx;
-    case 3: return diag_.froude;
-    case 4: return diag_.ke;
-    case 5: { double d = monitor_->drift_ke(); return std::isnan(d) ? 0.0 : d; }
-    case 6: { double d = monitor_->drift_vx(); return std::isnan(d) ? 0.0 : d; }
-    case 7: return static_cast<double>(monitor_->state());
-    default: return 0.0;
+    case 0:
+      return diag_.height;
+    case 1:
+      return diag_.nflow;
+    case 2:
+      return diag_.vx;
+    case 3:
+      return diag_.froude;
+    case 4:
+      return diag_.ke;
+    case 5: {
+      double d = monitor_->drift_ke();
+      return std::isnan(d) ? 0.0 : d;
+    }
+    case 6: {
+      double d = monitor_->drift_vx();
+      return std::isnan(d) ? 0.0 : d;
+    }
+    case 7:
+      return static_cast<double>(monitor_->state());
+    default:
+      return 0.0;
   }
 }

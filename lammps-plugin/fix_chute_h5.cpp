@@ -46,19 +46,25 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
       iarg += 3;
     } else if (strcmp(kw, "profile") == 0) {
       need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "none") == 0) profile_bin_ = 0;
+      if (strcmp(arg[iarg + 1], "none") == 0)
+        profile_bin_ = 0;
       else {
         profile_bin_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (!(profile_bin_ > 0)) error->all(FLERR, "Fix chute/h5: profile bin must be positive (or none)");
+        if (!(profile_bin_ > 0))
+          error->all(FLERR, "Fix chute/h5: profile bin must be positive (or none)");
       }
       iarg += 2;
     } else if (strcmp(kw, "mode") == 0) {
       need(iarg, 1, kw);
       std::string m = arg[iarg + 1];
-      if (m == "create") mode_ = chutecorr::RunFileWriter::Mode::create;
-      else if (m == "append") mode_ = chutecorr::RunFileWriter::Mode::append;
-      else if (m == "overwrite") mode_ = chutecorr::RunFileWriter::Mode::overwrite;
-      else error->all(FLERR, "Fix chute/h5: mode must be create, append or overwrite, got {}", m);
+      if (m == "create")
+        mode_ = chutecorr::RunFileWriter::Mode::create;
+      else if (m == "append")
+        mode_ = chutecorr::RunFileWriter::Mode::append;
+      else if (m == "overwrite")
+        mode_ = chutecorr::RunFileWriter::Mode::overwrite;
+      else
+        error->all(FLERR, "Fix chute/h5: mode must be create, append or overwrite, got {}", m);
       iarg += 2;
     } else if (strcmp(kw, "attr") == 0) {
       need(iarg, 2, kw);
@@ -68,7 +74,8 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
       error->all(FLERR, "Fix chute/h5: unknown keyword {}", kw);
     }
   }
-  if (corr_id_.empty()) error->all(FLERR, "Fix chute/h5: keyword corr (a compute chute/corr ID) is required");
+  if (corr_id_.empty())
+    error->all(FLERR, "Fix chute/h5: keyword corr (a compute chute/corr ID) is required");
   int ic = modify->find_compute(corr_id_);
   if (ic < 0) error->all(FLERR, "Fix chute/h5: no compute with ID {}", corr_id_);
   corr_ = dynamic_cast<ComputeChuteCorr *>(modify->compute[ic]);
@@ -81,7 +88,8 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   if (profile_bin_ > 0) {
     grid_.zlo = 0.0;
     grid_.bin = profile_bin_;
-    grid_.nbins = std::max(1, static_cast<int>(std::ceil((domain->boxhi[2] - layer_->zbase()) / profile_bin_)));
+    grid_.nbins = std::max(
+        1, static_cast<int>(std::ceil((domain->boxhi[2] - layer_->zbase()) / profile_bin_)));
   }
   shape_.nlags = layer_->nlags();
   shape_.ncomp = static_cast<int>(corr_->spec().components.size());
@@ -102,7 +110,9 @@ FixChuteH5::~FixChuteH5() {
   }
 }
 
-int FixChuteH5::setmask() { return END_OF_STEP; }
+int FixChuteH5::setmask() {
+  return END_OF_STEP;
+}
 
 chutecorr::RunMetadata FixChuteH5::metadata() const {
   chutecorr::RunMetadata m = user_attrs_;
@@ -208,8 +218,10 @@ void FixChuteH5::sample() {
     for (double v : s.denominator) finite = finite && std::isfinite(v);
     if (!finite) {
       block_.samples = 0;  // nothing of this block reaches the file
-      error->all(FLERR, "Fix chute/h5: non-finite correlation sums at step {}: the integration is "
-                 "unstable; the unfinished block is discarded", now);
+      error->all(FLERR,
+                 "Fix chute/h5: non-finite correlation sums at step {}: the integration is "
+                 "unstable; the unfinished block is discarded",
+                 now);
     }
     for (int i = 0; i < nc * nr; ++i) block_.corr_numerator[l * nc * nr + i] += s.numerator[i];
     for (int i = 0; i < 2 * nr; ++i) block_.corr_denominator[l * 2 * nr + i] += s.denominator[i];
@@ -229,7 +241,8 @@ void FixChuteH5::sample() {
         if (!(sigma > 0)) continue;
         for (const auto &u : f.u) {
           double s = u[a] / sigma;
-          int b = static_cast<int>(std::floor((s + hist_range_) / (2 * hist_range_) * shape_.nhist));
+          int b =
+              static_cast<int>(std::floor((s + hist_range_) / (2 * hist_range_) * shape_.nhist));
           if (b >= 0 && b < shape_.nhist) block_.hist[(l * 3 + a) * shape_.nhist + b] += 1;
         }
       }
@@ -238,9 +251,11 @@ void FixChuteH5::sample() {
   if (shape_.nz > 0) {
     chutecorr::ProfileSample p(grid_);
     for (int i = 0; i < atom->nlocal; ++i)
-      if (atom->mask[i] & groupbit) p.add(atom->x[i][2] - layer_->zbase(), atom->radius[i], atom->v[i]);
+      if (atom->mask[i] & groupbit)
+        p.add(atom->x[i][2] - layer_->zbase(), atom->radius[i], atom->v[i]);
     std::vector<double> total(p.raw().size());
-    MPI_Reduce(p.raw().data(), total.data(), static_cast<int>(total.size()), MPI_DOUBLE, MPI_SUM, 0, world);
+    MPI_Reduce(p.raw().data(), total.data(), static_cast<int>(total.size()), MPI_DOUBLE, MPI_SUM, 0,
+               world);
     if (comm->me == 0) {
       p.raw() = total;
       p.finish(block_.profile_volume, block_.profile_count, block_.profile_vx, block_.profile_v2);

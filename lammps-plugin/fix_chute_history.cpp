@@ -53,7 +53,9 @@ FixChuteHistory::~FixChuteHistory() {
   memory->destroy(store_);
 }
 
-int FixChuteHistory::setmask() { return END_OF_STEP; }
+int FixChuteHistory::setmask() {
+  return END_OF_STEP;
+}
 
 void FixChuteHistory::set_arrays(int i) {
   // a new atom: its unwrapped position starts from its image-unwrapped one; no snapshots yet
@@ -65,7 +67,9 @@ void FixChuteHistory::setup(int) {
   if (update->ntimestep % every_ == 0) advance(update->ntimestep);
 }
 
-void FixChuteHistory::end_of_step() { advance(update->ntimestep); }
+void FixChuteHistory::end_of_step() {
+  advance(update->ntimestep);
+}
 
 void FixChuteHistory::advance(bigint now) {
   if (now == last_update_) return;
@@ -86,8 +90,10 @@ void FixChuteHistory::advance(bigint now) {
   int any = 0;
   MPI_Allreduce(&too_far, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
-    error->all(FLERR, "Compute chute/layer: a grain moved more than a quarter box length in {} "
-               "steps; sample more often (keyword every)", every_);
+    error->all(FLERR,
+               "Compute chute/layer: a grain moved more than a quarter box length in {} "
+               "steps; sample more often (keyword every)",
+               every_);
   for (int l = 0; l < nlags(); ++l) {
     if (now % stride_[l]) continue;
     int slot = static_cast<int>((now / stride_[l]) % slots_[l]);
@@ -118,7 +124,9 @@ const double *FixChuteHistory::snapshot_before(int i, int l, bigint now) const {
   return std::isnan(s[0]) ? nullptr : s;
 }
 
-void FixChuteHistory::grow_arrays(int nmax) { memory->grow(store_, nmax, ncols_, "chute/history:store"); }
+void FixChuteHistory::grow_arrays(int nmax) {
+  memory->grow(store_, nmax, ncols_, "chute/history:store");
+}
 
 void FixChuteHistory::copy_arrays(int i, int j, int) {
   std::memcpy(store_[j], store_[i], sizeof(double) * ncols_);
@@ -153,8 +161,12 @@ void FixChuteHistory::unpack_restart(int nlocal, int nth) {
   std::memcpy(store_[nlocal], &extra[nlocal][m + 1], sizeof(double) * ncols_);
 }
 
-int FixChuteHistory::size_restart(int) { return ncols_ + 1; }
-int FixChuteHistory::maxsize_restart() { return ncols_ + 1; }
+int FixChuteHistory::size_restart(int) {
+  return ncols_ + 1;
+}
+int FixChuteHistory::maxsize_restart() {
+  return ncols_ + 1;
+}
 
 void FixChuteHistory::write_restart(FILE *fp) {
   // layout: n, every, then per lag: lag, slots, stamps...
@@ -189,10 +201,13 @@ void FixChuteHistory::restart(char *raw) {
   if (!same) {
     for (auto &st : stamp_) std::fill(st.begin(), st.end(), -1);
     if (comm->me == 0)
-      error->warning(FLERR, "Compute chute/layer: restart file has other lags; snapshots start anew");
+      error->warning(FLERR,
+                     "Compute chute/layer: restart file has other lags; snapshots start anew");
     return;
   }
   last_update_ = last;
 }
 
-double FixChuteHistory::memory_usage() { return static_cast<double>(atom->nmax) * ncols_ * sizeof(double); }
+double FixChuteHistory::memory_usage() {
+  return static_cast<double>(atom->nmax) * ncols_ * sizeof(double);
+}

@@ -60,7 +60,7 @@ class FixChuteHistory : public Fix {
   int every_;
   std::vector<bigint> lags_, stride_;
   std::vector<int> slots_, offset_;
-  std::vector<std::vector<bigint>> stamp_;  // time stamp of each slot, -1 if empty
+  std::vector<std::vector<bigint> > stamp_;  // time stamp of each slot, -1 if empty
   int ncols_;
   bigint last_update_ = -1;
   double **store_ = nullptr;

@@ -2,12 +2,13 @@
 //   fitcorr fit RUN.h5 [--format json]
 //   fitcorr table RUN.h5 ... [--format md|csv|tex|json] [-o FILE]
 //   fitcorr plot RUN.h5 -o DIR
+#include <sys/stat.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
-#include <sys/stat.h>
 
 #include "analysis.h"
 #include "chutecorr_version.h"
@@ -26,16 +27,24 @@ struct Failure {
 };
 
 void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
-  cmd->add_option("--points", opt.fit_points, "points of the log-linear fit (paper: 4)")->check(CLI::Range(2, 1000));
-  cmd->add_option("--spacing", opt.fit_spacing, "r spacing of the fit's points, a multiple of the file's dr (0: dr); default 0.5")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--points", opt.fit_points, "points of the log-linear fit (paper: 4)")
+      ->check(CLI::Range(2, 1000));
+  cmd->add_option("--spacing", opt.fit_spacing,
+                  "r spacing of the fit's points, a multiple of the file's dr (0: dr); default 0.5")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--rmin", opt.fit_rmin, "smallest r of the fit window");
   cmd->add_option("--rmax", opt.fit_rmax, "largest r of the fit window");
-  cmd->add_option("--epsilon", opt.epsilon, "strain at which lambda_yy is reported")->check(CLI::PositiveNumber);
-  cmd->add_option("--bootstrap", opt.bootstrap, "block-bootstrap resamples (0: none)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--epsilon", opt.epsilon, "strain at which lambda_yy is reported")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--bootstrap", opt.bootstrap, "block-bootstrap resamples (0: none)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", opt.seed, "seed of the bootstrap");
-  cmd->add_option("--gdot-window", opt.gdot_window, "half-width of the local fit of v_x(z)")->check(CLI::PositiveNumber);
-  cmd->add_option("--phi-window", opt.phi_window, "half-width of the bins averaged into phi_bulk")->check(CLI::PositiveNumber);
-  cmd->add_option("--fraction", opt.decay_fraction, "C(L)/C(0) for the decay length L")->check(CLI::Range(1e-6, 0.999));
+  cmd->add_option("--gdot-window", opt.gdot_window, "half-width of the local fit of v_x(z)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--phi-window", opt.phi_window, "half-width of the bins averaged into phi_bulk")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--fraction", opt.decay_fraction, "C(L)/C(0) for the decay length L")
+      ->check(CLI::Range(1e-6, 0.999));
 }
 
 chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOptions &opt) {
@@ -64,13 +73,17 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
   bool any = false;
   for (const auto &l : a.lags)
     for (const auto &c : l.comps) {
-      if (std::isfinite(c.lambda)) any = true;
+      if (std::isfinite(c.lambda))
+        any = true;
       else
-        std::cerr << "fitcorr: " << path << ": no exponential fit for C_" << c.name << " at dt = "
-                  << l.lag_tau << " (C(0) <= 0, a non-positive C among the first " << opt.fit_points
-                  << " points, or no decay)\n";
+        std::cerr << "fitcorr: " << path << ": no exponential fit for C_" << c.name
+                  << " at dt = " << l.lag_tau << " (C(0) <= 0, a non-positive C among the first "
+                  << opt.fit_points << " points, or no decay)\n";
     }
-  if (!any) throw Failure{kNoFit, path + ": no correlation function could be fitted (non-positive C or too few points)"};
+  if (!any)
+    throw Failure{
+        kNoFit,
+        path + ": no correlation function could be fitted (non-positive C or too few points)"};
   return a;
 }
 
@@ -92,31 +105,39 @@ int main(int argc, char **argv) {
   auto *tab = app.add_subcommand("table", "the paper's Table I, one column per run file");
   tab->add_option("files", files, "run files")->required();
   std::string table_format = "md";
-  tab->add_option("--format", table_format, "md, csv, tex or json")->check(CLI::IsMember({"md", "csv", "tex", "json"}));
+  tab->add_option("--format", table_format, "md, csv, tex or json")
+      ->check(CLI::IsMember({"md", "csv", "tex", "json"}));
   tab->add_option("-o,--output", output, "write to this file instead of standard output");
   add_analysis_options(tab, opt);
 
   auto *plt = app.add_subcommand("plot", "SVG figures like the paper's");
   plt->add_option("file", files, "run file")->required()->expected(1);
   plt->add_option("-o,--output", output, "folder for the figures")->required();
-  plt->add_option("--format", format, "text or json (the list of figures)")->check(CLI::IsMember({"text", "json"}));
+  plt->add_option("--format", format, "text or json (the list of figures)")
+      ->check(CLI::IsMember({"text", "json"}));
   add_analysis_options(plt, opt);
 
-  auto *imp = app.add_subcommand("import", "a run file from fix ave/time (and fix ave/chunk) text output");
+  auto *imp =
+      app.add_subcommand("import", "a run file from fix ave/time (and fix ave/chunk) text output");
   fitcorr::TextImport text;
   std::string lags;
-  imp->add_option("corr", text.corr_file, "fix ave/time ... c_CORR[*] mode vector file")->required();
-  imp->add_option("--lags", lags, "lags of the compute chute/layer in steps, e.g. 200,2000")->required();
+  imp->add_option("corr", text.corr_file, "fix ave/time ... c_CORR[*] mode vector file")
+      ->required();
+  imp->add_option("--lags", lags, "lags of the compute chute/layer in steps, e.g. 200,2000")
+      ->required();
   imp->add_option("--components", text.components, "as given to compute chute/corr (default all)");
   imp->add_option("--dt", text.dt, "timestep")->check(CLI::PositiveNumber);
   imp->add_option("--theta", text.theta, "incline angle (degrees)");
   imp->add_option("--z-layer", text.z_layer, "layer centre above the base");
   imp->add_option("--area", text.area, "base area Lx Ly")->check(CLI::PositiveNumber);
-  imp->add_option("--profile", text.profile_file, "fix ave/chunk output (bin/1d z): Chunk Coord1 Ncount ... vx");
-  imp->add_option("--vx-column", text.profile_vx_column, "1-based column of v_x in the chunk rows")->check(CLI::Range(3, 1000));
+  imp->add_option("--profile", text.profile_file,
+                  "fix ave/chunk output (bin/1d z): Chunk Coord1 Ncount ... vx");
+  imp->add_option("--vx-column", text.profile_vx_column, "1-based column of v_x in the chunk rows")
+      ->check(CLI::Range(3, 1000));
   imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(CLI::PositiveNumber);
   imp->add_option("-o,--output", output, "the run file to write")->required();
-  imp->add_option("--format", format, "text or json (what was written)")->check(CLI::IsMember({"text", "json"}));
+  imp->add_option("--format", format, "text or json (what was written)")
+      ->check(CLI::IsMember({"text", "json"}));
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -129,29 +150,40 @@ int main(int argc, char **argv) {
         rf = fitcorr::import_text(text);
         std::string tmp = output + ".tmp";
         {
-          chutecorr::RunFileWriter w(tmp, chutecorr::RunFileWriter::Mode::overwrite, rf.shape, rf.meta);
+          chutecorr::RunFileWriter w(tmp, chutecorr::RunFileWriter::Mode::overwrite, rf.shape,
+                                     rf.meta);
           for (const auto &b : rf.blocks) w.append(b);
         }
-        if (std::rename(tmp.c_str(), output.c_str()) != 0) throw Failure{kBadFile, "cannot write " + output};
+        if (std::rename(tmp.c_str(), output.c_str()) != 0)
+          throw Failure{kBadFile, "cannot write " + output};
       } catch (const chutecorr::RunFileError &e) {
         throw Failure{kBadFile, e.what()};
       }
       if (format == "json")
-        std::cout << nlohmann::json{{"file", output}, {"blocks", rf.blocks.size()}, {"lags", rf.shape.nlags},
-                                    {"components", rf.meta.string("components")}, {"nr", rf.shape.nr},
-                                    {"profiles", rf.shape.nz > 0}}.dump(2) << "\n";
+        std::cout << nlohmann::json{{"file", output},
+                                    {"blocks", rf.blocks.size()},
+                                    {"lags", rf.shape.nlags},
+                                    {"components", rf.meta.string("components")},
+                                    {"nr", rf.shape.nr},
+                                    {"profiles", rf.shape.nz > 0}}
+                         .dump(2)
+                  << "\n";
       else
         std::cout << "wrote " << output << ": " << rf.blocks.size() << " blocks\n";
     } else if (fit->parsed()) {
       auto a = load(files[0], opt);
-      if (format == "json") std::cout << fitcorr::fit_json(files[0], a).dump(2) << "\n";
-      else std::cout << fitcorr::fit_text(files[0], a);
+      if (format == "json")
+        std::cout << fitcorr::fit_json(files[0], a).dump(2) << "\n";
+      else
+        std::cout << fitcorr::fit_text(files[0], a);
     } else if (tab->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
       for (const auto &f : files) runs.push_back(load(f, opt));
       std::string text = fitcorr::table(files, runs, table_format);
-      if (output.empty()) std::cout << text;
-      else fitcorr::write_atomically(output, text);
+      if (output.empty())
+        std::cout << text;
+      else
+        fitcorr::write_atomically(output, text);
     } else if (plt->parsed()) {
       auto a = load(files[0], opt);
       mkdir(output.c_str(), 0755);
@@ -159,7 +191,8 @@ int main(int argc, char **argv) {
       if (stat(output.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
         throw Failure{kBadFile, "cannot make the folder " + output};
       auto written = fitcorr::plot(a, output);
-      if (format == "json") std::cout << nlohmann::json{{"figures", written}}.dump(2) << "\n";
+      if (format == "json")
+        std::cout << nlohmann::json{{"figures", written}}.dump(2) << "\n";
       else
         for (const auto &w : written) std::cout << w << "\n";
     }

@@ -10,7 +10,8 @@ namespace fitcorr {
 
 namespace {
 
-std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::string &file, long &line_no) {
+std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::string &file,
+                                           long &line_no) {
   std::vector<std::vector<double>> rows;
   std::string line;
   while (static_cast<int>(rows.size()) < n && std::getline(f, line)) {
@@ -20,7 +21,9 @@ std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::s
     std::vector<double> v;
     double x;
     while (s >> x) v.push_back(x);
-    if (v.empty()) throw chutecorr::RunFileError(file + ":" + std::to_string(line_no) + ": not a row of numbers");
+    if (v.empty())
+      throw chutecorr::RunFileError(file + ":" + std::to_string(line_no) +
+                                    ": not a row of numbers");
     rows.push_back(v);
   }
   if (static_cast<int>(rows.size()) < n)
@@ -57,14 +60,16 @@ chutecorr::RunFile import_text(const TextImport &in) {
     long step;
     int nrows;
     if (!(head >> step >> nrows) || nrows < 1)
-      throw chutecorr::RunFileError(in.corr_file + ":" + std::to_string(line_no) +
-                                    ": expected 'TimeStep Number-of-rows' (fix ave/time mode vector)");
+      throw chutecorr::RunFileError(
+          in.corr_file + ":" + std::to_string(line_no) +
+          ": expected 'TimeStep Number-of-rows' (fix ave/time mode vector)");
     auto rows = read_rows(f, nrows, in.corr_file, line_no);
     if (rf.blocks.empty()) {
       rf.shape = {nl, nc, nrows, 0, 0};
       for (const auto &row : rows) r.push_back(row.size() > 1 ? row[1] : NAN);
     }
-    if (nrows != rf.shape.nr) throw chutecorr::RunFileError(in.corr_file + ": outputs differ in their number of rows");
+    if (nrows != rf.shape.nr)
+      throw chutecorr::RunFileError(in.corr_file + ": outputs differ in their number of rows");
     chutecorr::Block b;
     b.resize(rf.shape);
     b.step_first = b.step_last = step;
@@ -73,8 +78,9 @@ chutecorr::RunFile import_text(const TextImport &in) {
       const auto &row = rows[k];  // Row, r, then per lag: numerators, denominators
       if (static_cast<int>(row.size()) != 2 + nl * per_lag)
         throw chutecorr::RunFileError(in.corr_file + ": a row has " + std::to_string(row.size()) +
-                                      " columns; " + std::to_string(nl) + " lags of " + std::to_string(nc) +
-                                      " components need " + std::to_string(2 + nl * per_lag));
+                                      " columns; " + std::to_string(nl) + " lags of " +
+                                      std::to_string(nc) + " components need " +
+                                      std::to_string(2 + nl * per_lag));
       for (int l = 0; l < nl; ++l) {
         const double *v = &row[2 + l * per_lag];
         for (int c = 0; c < nc; ++c) b.corr_numerator[(l * nc + c) * nrows + k] = v[c];
@@ -86,7 +92,8 @@ chutecorr::RunFile import_text(const TextImport &in) {
     for (int l = 0; l < nl; ++l) b.corr_frames[l] = 1;
     rf.blocks.push_back(b);
   }
-  if (rf.blocks.empty()) throw chutecorr::RunFileError(in.corr_file + " holds no output of fix ave/time");
+  if (rf.blocks.empty())
+    throw chutecorr::RunFileError(in.corr_file + " holds no output of fix ave/time");
 
   auto &m = rf.meta;
   std::string names;
@@ -129,7 +136,8 @@ chutecorr::RunFile import_text(const TextImport &in) {
       }
       ++outputs;
     }
-    if (outputs == 0) throw chutecorr::RunFileError(in.profile_file + " holds no output of fix ave/chunk");
+    if (outputs == 0)
+      throw chutecorr::RunFileError(in.profile_file + " holds no output of fix ave/chunk");
     rf.shape.nz = static_cast<int>(count.size());
     // Centre counting: phi of a bin = (grains with centres in it) x grain volume / bin volume.
     const double grain = M_PI / 6 * in.diameter * in.diameter * in.diameter;

@@ -9,13 +9,13 @@
 namespace fitcorr {
 
 struct TextImport {
-  std::string corr_file;              // fix ave/time ... c_CORR[*] mode vector file FILE
-  std::vector<double> lags_steps;     // the lags of the compute chute/layer, in steps
-  std::string components = "all";     // as given to compute chute/corr
+  std::string corr_file;           // fix ave/time ... c_CORR[*] mode vector file FILE
+  std::vector<double> lags_steps;  // the lags of the compute chute/layer, in steps
+  std::string components = "all";  // as given to compute chute/corr
   double dt = 1e-4;
   double theta = 0, z_layer = 0, area = 0, g = 1;
-  std::string profile_file;           // optional: fix ave/chunk over bin/1d z with Ncount and vx
-  int profile_vx_column = 4;          // 1-based column of v_x in the chunk rows
+  std::string profile_file;   // optional: fix ave/chunk over bin/1d z with Ncount and vx
+  int profile_vx_column = 4;  // 1-based column of v_x in the chunk rows
   double profile_bin = 0.9, diameter = 1.0;
 };
 

@@ -17,9 +17,15 @@ namespace fitcorr {
 
 namespace {
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-json value_err(double v, double e) { return {{"value", number(v)}, {"err", number(e)}}; }
-json triple(const double *v) { return json::array({number(v[0]), number(v[1]), number(v[2])}); }
+json number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+json value_err(double v, double e) {
+  return {{"value", number(v)}, {"err", number(e)}};
+}
+json triple(const double *v) {
+  return json::array({number(v[0]), number(v[1]), number(v[2])});
+}
 
 std::string fmt(double v, int digits = 3) {
   if (!std::isfinite(v)) return "-";
@@ -112,9 +118,10 @@ std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
   o << "run file " << file << ": " << a.blocks << " blocks, " << a.samples << " samples\n";
   o << "theta " << fmt(a.theta, 1) << "  z_layer " << fmt(a.z_layer, 2) << "  phi_bulk "
     << fmt_err(a.phi_bulk, a.phi_bulk_err) << "  <v_x> " << fmt_err(a.vx, a.vx_err, 2) << "\n";
-  o << "gdot tau0 " << fmt_err(a.gammadot, a.gammadot_err) << "  I " << fmt_err(a.inertial, a.inertial_err)
-    << "  I(P/rho_bulk) " << fmt_err(a.inertial_bulk, a.inertial_bulk_err)
-    << "  <u^2> " << fmt(a.u2[0]) << " " << fmt(a.u2[1]) << " " << fmt(a.u2[2]) << "\n";
+  o << "gdot tau0 " << fmt_err(a.gammadot, a.gammadot_err) << "  I "
+    << fmt_err(a.inertial, a.inertial_err) << "  I(P/rho_bulk) "
+    << fmt_err(a.inertial_bulk, a.inertial_bulk_err) << "  <u^2> " << fmt(a.u2[0]) << " "
+    << fmt(a.u2[1]) << " " << fmt(a.u2[2]) << "\n";
   o << "lambda_yy at eps = " << a.epsilon << ": " << fmt_err(a.lambda_yy_eps, a.lambda_yy_eps_err)
     << (a.lambda_yy_extrapolated ? " (extrapolated)" : "") << "\n\n";
   o << "| lag (tau) | strain |";
@@ -133,39 +140,60 @@ std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
   return o.str();
 }
 
-std::string table(const std::vector<std::string> &files, const std::vector<chutecorr::RunAnalysis> &runs,
-                  const std::string &format) {
+std::string table(const std::vector<std::string> &files,
+                  const std::vector<chutecorr::RunAnalysis> &runs, const std::string &format) {
   struct Row {
     std::string key, label, tex;
     std::function<std::pair<double, double>(const chutecorr::RunAnalysis &)> get;
     int digits;
   };
   std::vector<Row> rows = {
-      {"theta", "theta (deg)", "$\\theta$", [](auto &a) { return std::make_pair(a.theta, NAN); }, 1},
+      {"theta", "theta (deg)", "$\\theta$", [](auto &a) { return std::make_pair(a.theta, NAN); },
+       1},
       {"h", "h/d", "$h/d$", [](auto &a) { return std::make_pair(a.h_nominal, NAN); }, 1},
-      {"phi_bulk", "phi_bulk", "$\\phi_\\textrm{bulk}$", [](auto &a) { return std::make_pair(a.phi_bulk, a.phi_bulk_err); }, 3},
-      {"z_layer", "z_layer/d", "$z_\\textrm{layer}/d$", [](auto &a) { return std::make_pair(a.z_layer, NAN); }, 1},
-      {"vx", "<v_x>", "$\\langle v_x\\rangle$", [](auto &a) { return std::make_pair(a.vx, a.vx_err); }, 2},
-      {"gammadot", "gdot tau0", "$\\dot\\gamma\\tau_0$", [](auto &a) { return std::make_pair(a.gammadot, a.gammadot_err); }, 3},
+      {"phi_bulk", "phi_bulk", "$\\phi_\\textrm{bulk}$",
+       [](auto &a) { return std::make_pair(a.phi_bulk, a.phi_bulk_err); }, 3},
+      {"z_layer", "z_layer/d", "$z_\\textrm{layer}/d$",
+       [](auto &a) { return std::make_pair(a.z_layer, NAN); }, 1},
+      {"vx", "<v_x>", "$\\langle v_x\\rangle$",
+       [](auto &a) { return std::make_pair(a.vx, a.vx_err); }, 2},
+      {"gammadot", "gdot tau0", "$\\dot\\gamma\\tau_0$",
+       [](auto &a) { return std::make_pair(a.gammadot, a.gammadot_err); }, 3},
       {"I", "I", "$I$", [](auto &a) { return std::make_pair(a.inertial, a.inertial_err); }, 3},
-      {"I_bulk", "I (P/rho_bulk)", "$I_\\textrm{bulk}$", [](auto &a) { return std::make_pair(a.inertial_bulk, a.inertial_bulk_err); }, 3},
-      {"u2x", "<u_x^2>", "$\\langle u_x^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[0], a.u2_err[0]); }, 3},
-      {"u2y", "<u_y^2>", "$\\langle u_y^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[1], a.u2_err[1]); }, 3},
-      {"u2z", "<u_z^2>", "$\\langle u_z^2\\rangle$", [](auto &a) { return std::make_pair(a.u2[2], a.u2_err[2]); }, 3},
-      {"lambda_yy", "lambda_yy(eps)/d", "$\\lambda_{yy}^{\\epsilon}/d$", [](auto &a) { return std::make_pair(a.lambda_yy_eps, a.lambda_yy_eps_err); }, 2},
+      {"I_bulk", "I (P/rho_bulk)", "$I_\\textrm{bulk}$",
+       [](auto &a) { return std::make_pair(a.inertial_bulk, a.inertial_bulk_err); }, 3},
+      {"u2x", "<u_x^2>", "$\\langle u_x^2\\rangle$",
+       [](auto &a) { return std::make_pair(a.u2[0], a.u2_err[0]); }, 3},
+      {"u2y", "<u_y^2>", "$\\langle u_y^2\\rangle$",
+       [](auto &a) { return std::make_pair(a.u2[1], a.u2_err[1]); }, 3},
+      {"u2z", "<u_z^2>", "$\\langle u_z^2\\rangle$",
+       [](auto &a) { return std::make_pair(a.u2[2], a.u2_err[2]); }, 3},
+      {"lambda_yy", "lambda_yy(eps)/d", "$\\lambda_{yy}^{\\epsilon}/d$",
+       [](auto &a) { return std::make_pair(a.lambda_yy_eps, a.lambda_yy_eps_err); }, 2},
   };
   std::ostringstream o;
   if (format == "json") {
     json j = json::array();
     for (size_t i = 0; i < runs.size(); ++i) {
       const auto &a = runs[i];
-      j.push_back({{"file", files[i]}, {"theta", number(a.theta)}, {"h", number(a.h_nominal)},
-                   {"z_layer", number(a.z_layer)}, {"phi_bulk", number(a.phi_bulk)},
-                   {"phi_bulk_err", number(a.phi_bulk_err)}, {"vx", number(a.vx)}, {"vx_err", number(a.vx_err)},
-                   {"gammadot", number(a.gammadot)}, {"gammadot_err", number(a.gammadot_err)},
-                   {"I", number(a.inertial)}, {"I_err", number(a.inertial_err)},
-                   {"I_bulk", number(a.inertial_bulk)}, {"I_bulk_err", number(a.inertial_bulk_err)}, {"u2", triple(a.u2)},
-                   {"u2_err", triple(a.u2_err)}, {"epsilon", a.epsilon}, {"lambda_yy", number(a.lambda_yy_eps)},
+      j.push_back({{"file", files[i]},
+                   {"theta", number(a.theta)},
+                   {"h", number(a.h_nominal)},
+                   {"z_layer", number(a.z_layer)},
+                   {"phi_bulk", number(a.phi_bulk)},
+                   {"phi_bulk_err", number(a.phi_bulk_err)},
+                   {"vx", number(a.vx)},
+                   {"vx_err", number(a.vx_err)},
+                   {"gammadot", number(a.gammadot)},
+                   {"gammadot_err", number(a.gammadot_err)},
+                   {"I", number(a.inertial)},
+                   {"I_err", number(a.inertial_err)},
+                   {"I_bulk", number(a.inertial_bulk)},
+                   {"I_bulk_err", number(a.inertial_bulk_err)},
+                   {"u2", triple(a.u2)},
+                   {"u2_err", triple(a.u2_err)},
+                   {"epsilon", a.epsilon},
+                   {"lambda_yy", number(a.lambda_yy_eps)},
                    {"lambda_yy_err", number(a.lambda_yy_eps_err)}});
     }
     return j.dump(2) + "\n";
@@ -194,14 +222,16 @@ std::string table(const std::vector<std::string> &files, const std::vector<chute
       o << r.tex;
       for (const auto &a : runs) {
         auto [v, e] = r.get(a);
-        o << " & $" << fmt(v, r.digits) << (std::isfinite(e) ? "\\pm" + fmt(e, r.digits) : "") << "$";
+        o << " & $" << fmt(v, r.digits) << (std::isfinite(e) ? "\\pm" + fmt(e, r.digits) : "")
+          << "$";
       }
       o << " \\\\ \\hline\n";
     }
     o << "\\end{tabular}\n";
     return o.str();
   }
-  if (format != "md") throw std::invalid_argument("unknown table format '" + format + "' (md, csv, tex, json)");
+  if (format != "md")
+    throw std::invalid_argument("unknown table format '" + format + "' (md, csv, tex, json)");
   o << "| quantity |";
   for (const auto &f : files) o << " " << f << " |";
   o << "\n|---|";
@@ -224,7 +254,8 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     std::string path = dir + "/" + name;
     std::string tmp = path + ".tmp";
     p.save(tmp);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw std::runtime_error("cannot write " + path);
     written.push_back(path);
   };
   std::string run = "theta " + fmt(a.theta, 1) + ", z_layer " + fmt(a.z_layer, 1);
@@ -232,13 +263,19 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   for (size_t l = 0; l < a.lags.size(); ++l) {
     const auto &lag = a.lags[l];
     Plot p;
-    p.title = "C_ab(r)/C_ab(0), dt = " + fmt(lag.lag_tau, 3) + " tau0 (eps = " + fmt(lag.strain, 3) + "), " + run;
+    p.title = "C_ab(r)/C_ab(0), dt = " + fmt(lag.lag_tau, 3) +
+              " tau0 (eps = " + fmt(lag.strain, 3) + "), " + run;
     p.xlabel = "r / d";
     p.ylabel = "C(r) / C(0)";
     p.log_y = true;
     for (size_t ci = 0; ci < lag.comps.size(); ++ci) {
       const auto &c = lag.comps[ci];
-      Series s{"C_" + c.name + " (lambda " + fmt(c.lambda, 2) + ")", a.r, {}, false, true, false,
+      Series s{"C_" + c.name + " (lambda " + fmt(c.lambda, 2) + ")",
+               a.r,
+               {},
+               false,
+               true,
+               false,
                static_cast<int>(ci)};
       for (double v : c.c) s.y.push_back(c.c.empty() || !(c.c[0] > 0) ? NAN : v / c.c[0]);
       p.series.push_back(s);
@@ -280,8 +317,13 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   save(ps, "sigma2_vs_strain.svg");
   // velocity PDFs (inset of Fig. cyy0_epsilon)
   if (!a.lags.empty() && !a.lags[0].hist_centres.empty()) {
-    Plot pp{"PDF of u_y / sqrt(<u_y^2>), " + run, "u_y / sqrt(<u_y^2>)", "probability density", true, {}};
-    for (const auto &l : a.lags) pp.series.push_back({"dt = " + fmt(l.lag_tau, 3), l.hist_centres, l.hist[1]});
+    Plot pp{"PDF of u_y / sqrt(<u_y^2>), " + run,
+            "u_y / sqrt(<u_y^2>)",
+            "probability density",
+            true,
+            {}};
+    for (const auto &l : a.lags)
+      pp.series.push_back({"dt = " + fmt(l.lag_tau, 3), l.hist_centres, l.hist[1]});
     Series gauss{"Gaussian", {}, {}, true, false, true};
     for (double x : a.lags[0].hist_centres) {
       gauss.x.push_back(x);
@@ -291,9 +333,24 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     save(pp, "velocity_pdf.svg");
   }
   if (!a.profile.z.empty()) {
-    save(Plot{"volume fraction phi(z), " + run, "z / d", "phi", false, {{"phi", a.profile.z, a.profile.phi}}}, "profile_phi.svg");
-    save(Plot{"velocity v_x(z), " + run, "z / d", "v_x / sqrt(g d)", false, {{"v_x", a.profile.z, a.profile.vx}}}, "profile_vx.svg");
-    save(Plot{"inertial number I(z), " + run, "z / d", "I", false, {{"I", a.profile.z, a.profile.inertial}}}, "profile_I.svg");
+    save(Plot{"volume fraction phi(z), " + run,
+              "z / d",
+              "phi",
+              false,
+              {{"phi", a.profile.z, a.profile.phi}}},
+         "profile_phi.svg");
+    save(Plot{"velocity v_x(z), " + run,
+              "z / d",
+              "v_x / sqrt(g d)",
+              false,
+              {{"v_x", a.profile.z, a.profile.vx}}},
+         "profile_vx.svg");
+    save(Plot{"inertial number I(z), " + run,
+              "z / d",
+              "I",
+              false,
+              {{"I", a.profile.z, a.profile.inertial}}},
+         "profile_I.svg");
   }
   return written;
 }

@@ -12,8 +12,8 @@ nlohmann::json fit_json(const std::string &file, const chutecorr::RunAnalysis &a
 std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a);
 
 // One column per run, rows as in the paper's Table I.
-std::string table(const std::vector<std::string> &files, const std::vector<chutecorr::RunAnalysis> &runs,
-                  const std::string &format);
+std::string table(const std::vector<std::string> &files,
+                  const std::vector<chutecorr::RunAnalysis> &runs, const std::string &format);
 
 // Writes the figures into dir; returns the paths written.
 std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string &dir);

@@ -11,7 +11,8 @@ namespace fitcorr {
 
 namespace {
 
-const char *kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+const char *kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                          "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
 // "Nice" tick positions covering [lo, hi].
 std::vector<double> ticks(double lo, double hi) {
@@ -24,17 +25,22 @@ std::vector<double> ticks(double lo, double hi) {
       break;
     }
   std::vector<double> t;
-  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) t.push_back(std::fabs(v) < 1e-12 * span ? 0 : v);
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step)
+    t.push_back(std::fabs(v) < 1e-12 * span ? 0 : v);
   return t;
 }
 
 std::string escape(const std::string &s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
@@ -70,24 +76,31 @@ void Plot::save(const std::string &path) const {
   auto py = [&](double y) { return top + (1 - (ty(y) - ylo) / (yhi - ylo)) * ph; };
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-    << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << escape(title) << "</text>\n";
+    << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
+       "fill=\"white\"/>\n";
+  o << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
+    << escape(title) << "</text>\n";
   o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double t : ticks(xlo, xhi)) {
     double x = px(t);
-    o << "<line x1=\"" << x << "\" y1=\"" << top + ph << "\" x2=\"" << x << "\" y2=\"" << top + ph + 5 << "\" stroke=\"black\"/>"
-      << "<text x=\"" << x << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">" << num(t) << "</text>\n";
+    o << "<line x1=\"" << x << "\" y1=\"" << top + ph << "\" x2=\"" << x << "\" y2=\""
+      << top + ph + 5 << "\" stroke=\"black\"/>"
+      << "<text x=\"" << x << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">" << num(t)
+      << "</text>\n";
   }
   for (double t : ticks(ylo, yhi)) {
     double y = top + (1 - (t - ylo) / (yhi - ylo)) * ph;
-    o << "<line x1=\"" << left - 5 << "\" y1=\"" << y << "\" x2=\"" << left << "\" y2=\"" << y << "\" stroke=\"black\"/>"
+    o << "<line x1=\"" << left - 5 << "\" y1=\"" << y << "\" x2=\"" << left << "\" y2=\"" << y
+      << "\" stroke=\"black\"/>"
       << "<text x=\"" << left - 8 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">"
       << (log_y ? num(std::pow(10.0, t)) : num(t)) << "</text>\n";
   }
-  o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 15 << "\" text-anchor=\"middle\">" << escape(xlabel) << "</text>\n";
-  o << "<text transform=\"translate(20," << top + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-    << escape(ylabel + (log_y ? " (log scale)" : "")) << "</text>\n";
+  o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 15 << "\" text-anchor=\"middle\">"
+    << escape(xlabel) << "</text>\n";
+  o << "<text transform=\"translate(20," << top + ph / 2
+    << ") rotate(-90)\" text-anchor=\"middle\">" << escape(ylabel + (log_y ? " (log scale)" : ""))
+    << "</text>\n";
   int legend_row = 0;
   for (size_t k = 0; k < series.size(); ++k) {
     const Series &s = series[k];
@@ -103,16 +116,19 @@ void Plot::save(const std::string &path) const {
       path << (pen ? " L" : " M") << px(s.x[i]) << "," << py(s.y[i]);
       pen = true;
       if (s.markers)
-        o << "<circle cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i]) << "\" r=\"3\" fill=\"" << col << "\"/>\n";
+        o << "<circle cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i]) << "\" r=\"3\" fill=\""
+          << col << "\"/>\n";
     }
     if (s.line && !path.str().empty())
-      o << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << col << "\" stroke-width=\"1.5\""
-        << (s.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n";
+      o << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << col
+        << "\" stroke-width=\"1.5\"" << (s.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>\n";
     if (!s.legend) continue;
     double ly = top + 10 + 18 * (legend_row++);
-    o << "<line x1=\"" << W - right + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - right + 36 << "\" y2=\"" << ly
-      << "\" stroke=\"" << col << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>"
-      << "<text x=\"" << W - right + 42 << "\" y=\"" << ly + 4 << "\">" << escape(s.label) << "</text>\n";
+    o << "<line x1=\"" << W - right + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - right + 36
+      << "\" y2=\"" << ly << "\" stroke=\"" << col << "\" stroke-width=\"2\""
+      << (s.dashed ? " stroke-dasharray=\"5,4\"" : "") << "/>"
+      << "<text x=\"" << W - right + 42 << "\" y=\"" << ly + 4 << "\">" << escape(s.label)
+      << "</text>\n";
   }
   o << "</svg>\n";
   std::ofstream f(path);

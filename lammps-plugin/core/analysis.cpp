@@ -11,7 +11,8 @@ namespace chutecorr {
 namespace {
 
 // The fit on every stride-th r point (the fit's own r spacing).
-ExponentialFit fit_curve(const std::vector<double> &r, const std::vector<double> &c, const AnalysisOptions &o) {
+ExponentialFit fit_curve(const std::vector<double> &r, const std::vector<double> &c,
+                         const AnalysisOptions &o) {
   int stride = fit_stride(o, r.size() > 1 ? r[1] - r[0] : 1.0);
   if (stride <= 1) return fit_exponential(r, c, o.fit_points, o.fit_rmin, o.fit_rmax);
   std::vector<double> rs, cs;
@@ -25,7 +26,8 @@ ExponentialFit fit_curve(const std::vector<double> &r, const std::vector<double>
 // Everything that is a function of one (summed) block: used for the estimate and, on resampled
 // sums, for the bootstrap.
 struct Point {
-  double phi_bulk = NAN, vx = NAN, gammadot = NAN, inertial = NAN, inertial_bulk = NAN, lambda_eps = NAN;
+  double phi_bulk = NAN, vx = NAN, gammadot = NAN, inertial = NAN, inertial_bulk = NAN,
+         lambda_eps = NAN;
   double u2[3] = {NAN, NAN, NAN};
   std::vector<std::vector<double>> lambda, length;  // [lag][component]
   bool extrapolated = false;
@@ -94,7 +96,8 @@ Point evaluate(const Context &ctx, const Block &b) {
       }
     pt.phi_bulk = n ? sum / n : NAN;
     pt.gammadot = shear_rate(ctx, prof, ctx.z_layer);
-    double pressure = ctx.g * std::cos(ctx.theta * M_PI / 180) * overburden(prof, ctx.bin, ctx.zlo, ctx.z_layer);
+    double pressure =
+        ctx.g * std::cos(ctx.theta * M_PI / 180) * overburden(prof, ctx.bin, ctx.zlo, ctx.z_layer);
     pt.inertial = pressure > 0 ? pt.gammadot * ctx.opt.diameter / std::sqrt(pressure) : NAN;
     pt.inertial_bulk = pt.inertial * std::sqrt(pt.phi_bulk);
   }
@@ -217,7 +220,8 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   out.lambda_yy_eps = est.lambda_eps;
   out.lambda_yy_eps_err = err([](const Point &p) { return p.lambda_eps; });
   out.lambda_yy_extrapolated = est.extrapolated;
-  if (ctx.yy < 0) out.warnings.push_back("no yy component: no lambda_yy");
+  if (ctx.yy < 0)
+    out.warnings.push_back("no yy component: no lambda_yy");
   else if (est.extrapolated)
     out.warnings.push_back("lambda_yy at the requested strain is extrapolated beyond the lags");
 
@@ -251,7 +255,9 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
       int alpha = cc.name[0] - 'x';
       for (int k = 0; k < run.shape.nr; ++k) {
         double den = total.corr_denominator[(l * 2 + alpha) * run.shape.nr + k];
-        cc.c.push_back(den > 0 ? total.corr_numerator[(l * run.shape.ncomp + c) * run.shape.nr + k] / den : NAN);
+        cc.c.push_back(
+            den > 0 ? total.corr_numerator[(l * run.shape.ncomp + c) * run.shape.nr + k] / den
+                    : NAN);
       }
       ExponentialFit f = fit_curve(ctx.r, cc.c, opt);
       cc.lambda = est.lambda[l][c];
@@ -266,12 +272,15 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
     if (run.shape.nhist > 0) {
       double range = m.numbers.count("hist_range") ? m.number("hist_range") : 6.0;
       double width = 2 * range / run.shape.nhist;
-      for (int i = 0; i < run.shape.nhist; ++i) lr.hist_centres.push_back(-range + (i + 0.5) * width);
+      for (int i = 0; i < run.shape.nhist; ++i)
+        lr.hist_centres.push_back(-range + (i + 0.5) * width);
       for (int a = 0; a < 3; ++a) {
         double n = 0;
-        for (int i = 0; i < run.shape.nhist; ++i) n += total.hist[(l * 3 + a) * run.shape.nhist + i];
         for (int i = 0; i < run.shape.nhist; ++i)
-          lr.hist[a].push_back(n > 0 ? total.hist[(l * 3 + a) * run.shape.nhist + i] / (n * width) : 0);
+          n += total.hist[(l * 3 + a) * run.shape.nhist + i];
+        for (int i = 0; i < run.shape.nhist; ++i)
+          lr.hist[a].push_back(n > 0 ? total.hist[(l * 3 + a) * run.shape.nhist + i] / (n * width)
+                                     : 0);
       }
     }
     out.lags.push_back(lr);

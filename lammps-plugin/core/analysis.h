@@ -11,24 +11,24 @@
 namespace chutecorr {
 
 struct AnalysisOptions {
-  int fit_points = 4;           // points of the log-linear fit, from the smallest r in the window
+  int fit_points = 4;  // points of the log-linear fit, from the smallest r in the window
   // r spacing of the fit's points: a multiple of the file's dr (0: the file's dr). 0.5 d matches
   // the paper's lambda_yy (docs/validation.md); the recorded grid may be finer.
   double fit_spacing = 0.5;
   double fit_rmin = 0, fit_rmax = 1e300;
-  double decay_fraction = 0.07; // Pouliquen's L: C(L) = 0.07 C(0)
-  double epsilon = 0.1;         // strain at which lambda_yy is reported
-  double gdot_window = 2.5;     // half-width (d) of the local quadratic fit of v_x(z)
-  double phi_window = 2.5;      // half-width (d) of the bins averaged into phi_bulk
-  int bootstrap = 200;          // block-bootstrap resamples (0: no error bars)
+  double decay_fraction = 0.07;  // Pouliquen's L: C(L) = 0.07 C(0)
+  double epsilon = 0.1;          // strain at which lambda_yy is reported
+  double gdot_window = 2.5;      // half-width (d) of the local quadratic fit of v_x(z)
+  double phi_window = 2.5;       // half-width (d) of the bins averaged into phi_bulk
+  int bootstrap = 200;           // block-bootstrap resamples (0: no error bars)
   std::uint64_t seed = 1;
   double diameter = 1.0;
 };
 
 struct ComponentCurve {
   std::string name;
-  std::vector<double> c;        // C(r) (not normalised)
-  double lambda = 0, lambda_err = 0;   // NaN if the fit failed
+  std::vector<double> c;              // C(r) (not normalised)
+  double lambda = 0, lambda_err = 0;  // NaN if the fit failed
   double length_L = 0, length_L_err = 0;
   double c0_fit = 0, residual = 0;
   int points = 0;
@@ -42,7 +42,7 @@ struct LagResult {
   double sigma2[3] = {0, 0, 0};  // <u^2> / (gdot d)^2
   std::vector<ComponentCurve> comps;
   std::vector<double> hist_centres;
-  std::vector<double> hist[3];   // probability density of u / sqrt(<u^2>)
+  std::vector<double> hist[3];  // probability density of u / sqrt(<u^2>)
 };
 
 struct ProfileResult {
@@ -52,7 +52,7 @@ struct ProfileResult {
 struct RunAnalysis {
   double theta = 0, z_layer = 0, h_nominal = 0, h_effective = 0;
   double phi_bulk = 0, phi_bulk_err = 0;
-  double vx = 0, vx_err = 0;            // <v_x> of the layer (smallest lag)
+  double vx = 0, vx_err = 0;  // <v_x> of the layer (smallest lag)
   double gammadot = 0, gammadot_err = 0;
   double inertial = 0, inertial_err = 0;            // P / rho_g in the denominator
   double inertial_bulk = 0, inertial_bulk_err = 0;  // P / (phi_bulk rho_g): the paper's Table I

@@ -45,7 +45,8 @@ void CorrelationSpec::validate() const {
   if (!(dr > 0)) throw std::invalid_argument("dr must be positive");
   if (nr < 1) throw std::invalid_argument("the r grid needs at least one point");
   if (!(width > 0)) throw std::invalid_argument("width must be positive");
-  if (!(plane.lx > 0 && plane.ly > 0)) throw std::invalid_argument("the plane must have positive size");
+  if (!(plane.lx > 0 && plane.ly > 0))
+    throw std::invalid_argument("the plane must have positive size");
   double half = 0.5 * std::min(plane.lx, plane.ly);
   if (rmax() > half * (1 + 1e-12))
     throw std::invalid_argument("rmax = " + std::to_string(rmax()) + " exceeds half the box (" +
@@ -83,7 +84,9 @@ void Correlator::accumulate_many(const std::vector<double> &x, const std::vector
   }
 }
 
-double gaussian_cutoff(double tolerance) { return std::sqrt(2.0 * std::log(1.0 / tolerance)); }
+double gaussian_cutoff(double tolerance) {
+  return std::sqrt(2.0 * std::log(1.0 / tolerance));
+}
 
 Kernel choose_kernel(const CorrelationSpec &spec, long n) {
   // Operation counts, weighted by the time per operation measured with bench/kernel_bench at
@@ -107,7 +110,8 @@ Kernel choose_kernel(const CorrelationSpec &spec, long n) {
   const double fields = 1 + beta[0] + beta[1] + beta[2];
   const double h = fft_grid_spacing(spec);
   const double m = std::ceil(spec.plane.lx / h) * std::ceil(spec.plane.ly / h);
-  const double support = 2 * gaussian_cutoff(spec.fft_tolerance) * (spec.width / std::sqrt(2.0)) / h + 1;
+  const double support =
+      2 * gaussian_cutoff(spec.fft_tolerance) * (spec.width / std::sqrt(2.0)) / h + 1;
   const double fft = n * support * support * fields + fields * m * std::log2(m) * 5;
   return 1.0 * direct <= 0.23 * fft ? Kernel::direct : Kernel::fft;
 }

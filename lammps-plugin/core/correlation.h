@@ -18,8 +18,8 @@
 namespace chutecorr {
 
 struct Component {
-  int alpha = 0;  // separation direction: 0 = x, 1 = y
-  int beta = 0;   // velocity component: 0 = x, 1 = y, 2 = z
+  int alpha = 0;             // separation direction: 0 = x, 1 = y
+  int beta = 0;              // velocity component: 0 = x, 1 = y, 2 = z
   std::string name() const;  // "xx", "xy", ... as C_{alpha beta}
 };
 
@@ -30,9 +30,9 @@ enum class Kernel { direct, fft, brute_force };
 
 struct CorrelationSpec {
   PeriodicPlane plane;
-  double dr = 0.25;   // r grid: r_k = k dr, k = 0 .. nr-1
+  double dr = 0.25;  // r grid: r_k = k dr, k = 0 .. nr-1
   int nr = 41;
-  double width = 0.4; // w of the Gaussian D
+  double width = 0.4;  // w of the Gaussian D
   std::vector<Component> components;
   // Relative accuracy asked of the kernels: the direct kernel drops pair-bin terms smaller than
   // tolerance x their peak; the fft grid is chosen so that its aliasing error is below

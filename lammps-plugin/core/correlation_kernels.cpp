@@ -83,7 +83,8 @@ class Direct : public Correlator {
     // components of this direction, and their velocity index
     comps_.clear();
     for (size_t c = 0; c < spec_.components.size(); ++c)
-      if (spec_.components[c].alpha == a) comps_.push_back({static_cast<int>(c), spec_.components[c].beta});
+      if (spec_.components[c].alpha == a)
+        comps_.push_back({static_cast<int>(c), spec_.components[c].beta});
 
     // 1-d cell list across: strips at least one cut-off wide; neighbours are the strip and the
     // two beside it (all strips when there are fewer than three).
@@ -98,7 +99,8 @@ class Direct : public Correlator {
       int reach = nstrip >= 3 ? 1 : 0;
       for (int i : strips_[s]) {
         for (int ds = -reach; ds <= reach; ++ds) {
-          const std::vector<int> &other = nstrip >= 3 ? strips_[(s + ds + nstrip) % nstrip] : all(n);
+          const std::vector<int> &other =
+              nstrip >= 3 ? strips_[(s + ds + nstrip) % nstrip] : all(n);
           for (int j : other) {
             double dt = PeriodicPlane::minimum_image(across[i] - across[j], l_across);
             if (std::fabs(dt) >= cut_) continue;
@@ -110,8 +112,12 @@ class Direct : public Correlator {
               int k0 = std::max(0, static_cast<int>(std::ceil((-cut_ - shift) / spec_.dr)));
               int k1 = std::min(nr - 1, static_cast<int>(std::floor((cut_ - shift) / spec_.dr)));
               // keep each bin once: its minimum image decides whether m = 0 or m = 1 owns it
-              if (m == 0) k1 = std::min(k1, static_cast<int>(std::floor((0.5 * l_along - shift) / spec_.dr)));
-              else k0 = std::max(k0, static_cast<int>(std::floor((0.5 * l_along - shift - l_along) / spec_.dr)) + 1);
+              if (m == 0)
+                k1 = std::min(k1, static_cast<int>(std::floor((0.5 * l_along - shift) / spec_.dr)));
+              else
+                k0 = std::max(
+                    k0,
+                    static_cast<int>(std::floor((0.5 * l_along - shift - l_along) / spec_.dr)) + 1);
               if (k0 > k1) continue;
               // exp(-(s0 + k dr)^2 / 2w^2) by recurrence: g_{k+1} = g_k a_k, a_{k+1} = a_k b
               double s0 = shift + k0 * spec_.dr;
@@ -212,7 +218,8 @@ class Fft : public Correlator {
     for (size_t m = 0; m < modes; ++m) {
       const fftw_complex *c = &spectrum_[m * nfields_];
       double *p = &power_[m * nfields_];
-      for (int f = 0; f < nfields_; ++f) p[f] = weight_[m] * (c[f][0] * c[f][0] + c[f][1] * c[f][1]);
+      for (int f = 0; f < nfields_; ++f)
+        p[f] = weight_[m] * (c[f][0] * c[f][0] + c[f][1] * c[f][1]);
     }
     const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
     const int nr = spec_.nr;
@@ -258,7 +265,8 @@ class Fft : public Correlator {
                const std::vector<const std::vector<Vec3> *> &us) {
     const int nf = nfields_;
     std::fill(real_, real_ + static_cast<size_t>(mx_) * my_ * nf, 0.0);
-    const int sx = static_cast<int>(std::ceil(support_ / hx_)), sy = static_cast<int>(std::ceil(support_ / hy_));
+    const int sx = static_cast<int>(std::ceil(support_ / hx_)),
+              sy = static_cast<int>(std::ceil(support_ / hy_));
     wx_.resize(2 * sx + 1);
     wy_.resize(2 * sy + 1);
     iy_.resize(2 * sy + 1);
@@ -348,9 +356,12 @@ double fft_grid_spacing(const CorrelationSpec &spec) {
 std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel) {
   spec.validate();
   switch (kernel) {
-    case Kernel::brute_force: return std::make_unique<BruteForce>(spec);
-    case Kernel::direct: return std::make_unique<Direct>(spec);
-    case Kernel::fft: return std::make_unique<Fft>(spec);
+    case Kernel::brute_force:
+      return std::make_unique<BruteForce>(spec);
+    case Kernel::direct:
+      return std::make_unique<Direct>(spec);
+    case Kernel::fft:
+      return std::make_unique<Fft>(spec);
   }
   throw std::invalid_argument("unknown kernel");
 }

@@ -6,11 +6,11 @@
 namespace chutecorr {
 
 struct ExponentialFit {
-  double lambda = 0;     // correlation length: C(r) = C0 exp(-r / lambda)
-  double c0_fit = 0;     // C0 from the intercept, relative to the measured C(0)
-  double residual = 0;   // rms residual of ln(C/C(0)) over the fitted points
+  double lambda = 0;    // correlation length: C(r) = C0 exp(-r / lambda)
+  double c0_fit = 0;    // C0 from the intercept, relative to the measured C(0)
+  double residual = 0;  // rms residual of ln(C/C(0)) over the fitted points
   int points = 0;
-  bool ok = false;       // false: too few points, or a non-positive C among them
+  bool ok = false;  // false: too few points, or a non-positive C among them
 };
 
 // Least-squares line through (r_k, ln(C_k / C_0)) for the points with r in [rmin, rmax] and

@@ -12,9 +12,9 @@ using Vec3 = std::array<double, 3>;
 struct LayerSpec {
   enum class Kind { bulk, surface };
   Kind kind = Kind::bulk;
-  double zcenter = 0;       // bulk: centre of the layer (relative to the base top)
-  double half = 0.5;        // bulk: grains whose centres lie within +-half of zcenter
-  long surface_count = 400; // surface: the grains with the largest z
+  double zcenter = 0;        // bulk: centre of the layer (relative to the base top)
+  double half = 0.5;         // bulk: grains whose centres lie within +-half of zcenter
+  long surface_count = 400;  // surface: the grains with the largest z
   std::string describe() const;
 };
 
@@ -24,9 +24,9 @@ std::vector<int> select_layer(const std::vector<double> &z, const LayerSpec &spe
 
 struct LayerVelocities {
   long count = 0;
-  Vec3 mean{0, 0, 0};       // vbar
+  Vec3 mean{0, 0, 0};         // vbar
   Vec3 mean_square{0, 0, 0};  // <u_alpha^2> over the layer
-  std::vector<Vec3> u;      // per grain, in the order given
+  std::vector<Vec3> u;        // per grain, in the order given
 };
 
 // From unwrapped positions now and dt earlier (same grains, same order). Mean subtraction:

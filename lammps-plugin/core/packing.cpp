@@ -14,7 +14,8 @@ namespace chutecorr {
 namespace {
 
 void check_plane(const PeriodicPlane &p, double diameter) {
-  if (!(p.lx > 0) || !(p.ly > 0)) throw PackingError("the periodic x-y plane must have positive size");
+  if (!(p.lx > 0) || !(p.ly > 0))
+    throw PackingError("the periodic x-y plane must have positive size");
   if (p.lx < 3 * diameter || p.ly < 3 * diameter)
     throw PackingError("the periodic x and y lengths must be at least 3 grain diameters");
 }
@@ -85,8 +86,8 @@ class ProbeVoxels {
       queue.pop_front();
       int i = v % nx_, j = (v / nx_) % ny_, k = v / (nx_ * ny_);
       if (k == 0) leak = true;
-      const int nb[6] = {index((i + 1) % nx_, j, k), index((i + nx_ - 1) % nx_, j, k),
-                         index(i, (j + 1) % ny_, k), index(i, (j + ny_ - 1) % ny_, k),
+      const int nb[6] = {index((i + 1) % nx_, j, k),      index((i + nx_ - 1) % nx_, j, k),
+                         index(i, (j + 1) % ny_, k),      index(i, (j + ny_ - 1) % ny_, k),
                          k > 0 ? index(i, j, k - 1) : -1, k + 1 < nz_ ? index(i, j, k + 1) : -1};
       for (int w : nb)
         if (w >= 0 && !blocked_[w] && !seen[w]) {

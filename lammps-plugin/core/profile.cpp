@@ -18,7 +18,8 @@ ProfileSample::ProfileSample(const ProfileGrid &g) : grid_(g), raw_(8 * g.nbins,
 void ProfileSample::add(double z, double radius, const double v[3]) {
   if (grid_.nbins <= 0) return;
   int first = std::max(0, static_cast<int>(std::floor((z - radius - grid_.zlo) / grid_.bin)));
-  int last = std::min(grid_.nbins - 1, static_cast<int>(std::floor((z + radius - grid_.zlo) / grid_.bin)));
+  int last =
+      std::min(grid_.nbins - 1, static_cast<int>(std::floor((z + radius - grid_.zlo) / grid_.bin)));
   for (int i = first; i <= last; ++i) {
     double a = grid_.zlo + i * grid_.bin;
     raw_[8 * i] += sphere_slab_volume(radius, z, a, a + grid_.bin);

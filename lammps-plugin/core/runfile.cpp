@@ -64,7 +64,9 @@ size_t product(const std::vector<hsize_t> &d) {
 
 void write_attr_number(hid_t obj, const std::string &name, double v) {
   hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a = checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  hid_t a =
+      checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+              "attribute " + name);
   H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
   H5Aclose(a);
   H5Sclose(space);
@@ -73,7 +75,9 @@ void write_attr_number(hid_t obj, const std::string &name, double v) {
 void write_attr_array(hid_t obj, const std::string &name, const std::vector<double> &v) {
   hsize_t n = v.size();
   hid_t space = H5Screate_simple(1, &n, nullptr);
-  hid_t a = checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  hid_t a =
+      checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+              "attribute " + name);
   if (n) H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());
   H5Aclose(a);
   H5Sclose(space);
@@ -83,7 +87,8 @@ void write_attr_string(hid_t obj, const std::string &name, const std::string &v)
   hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, std::max<size_t>(1, v.size()));
   hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a = checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute " + name);
+  hid_t a = checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
+                    "attribute " + name);
   H5Awrite(a, type, v.c_str());
   H5Aclose(a);
   H5Sclose(space);
@@ -135,7 +140,9 @@ void create_extendible(hid_t file, const std::string &name, const std::vector<hs
   H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data());
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
-  hid_t d = checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT), "create " + name);
+  hid_t d =
+      checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT),
+              "create " + name);
   H5Dclose(d);
   H5Pclose(lcpl);
   H5Pclose(plist);
@@ -145,7 +152,8 @@ void create_extendible(hid_t file, const std::string &name, const std::vector<hs
 void append_row(hid_t file, const std::string &name, const std::vector<hsize_t> &tail, long row,
                 const double *data) {
   hid_t d = checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name);
-  std::vector<hsize_t> size{static_cast<hsize_t>(row + 1)}, start{static_cast<hsize_t>(row)}, count{1};
+  std::vector<hsize_t> size{static_cast<hsize_t>(row + 1)}, start{static_cast<hsize_t>(row)},
+      count{1};
   for (hsize_t t : tail) {
     size.push_back(t);
     start.push_back(0);
@@ -231,8 +239,9 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
     for (const auto &[k, v] : meta.numbers) write_attr_number(file, k, v);
     for (const auto &[k, v] : meta.arrays) write_attr_array(file, k, v);
     for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
-    write_attr_array(file, "shape", {double(shape.nlags), double(shape.ncomp), double(shape.nr),
-                                     double(shape.nhist), double(shape.nz)});
+    write_attr_array(file, "shape",
+                     {double(shape.nlags), double(shape.ncomp), double(shape.nr),
+                      double(shape.nhist), double(shape.nz)});
     create_steps(file);
     for (const Field &f : fields(shape_)) create_extendible(file, f.name, f.dims);
   }
@@ -254,7 +263,8 @@ void RunFileWriter::append(const Block &b) {
     if ((b.*f.member).size() != product(f.dims))
       throw RunFileError(std::string("block field ") + f.name + " has the wrong size");
   // data first, the step index last: a reader sees a block only once its data are there
-  for (const Field &f : fields(shape_)) append_row(file, f.name, f.dims, nblocks_, (b.*f.member).data());
+  for (const Field &f : fields(shape_))
+    append_row(file, f.name, f.dims, nblocks_, (b.*f.member).data());
   append_row(file, "blocks/samples", {}, nblocks_, &b.samples);
   append_row(file, "blocks/step_first", {}, nblocks_, &first);
   append_row(file, "blocks/step_last", {}, nblocks_, &last);
@@ -285,7 +295,8 @@ RunFile read_run_file(const std::string &path) {
     hsize_t idx = 0;
     H5Aiterate2(file, H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_attr, &col);
     auto it = rf.meta.numbers.find("schema_version");
-    if (it == rf.meta.numbers.end()) throw RunFileError(path + " is not a chutecorr run file (no schema_version)");
+    if (it == rf.meta.numbers.end())
+      throw RunFileError(path + " is not a chutecorr run file (no schema_version)");
     rf.schema = static_cast<int>(it->second);
     if (rf.schema != kRunFileSchema)
       throw RunFileError(path + " has run-file schema version " + std::to_string(rf.schema) +
@@ -302,9 +313,12 @@ RunFile read_run_file(const std::string &path) {
       H5Sget_simple_extent_dims(space, dims.data(), nullptr);
       size_t row = 1;
       for (int i = 1; i < rank; ++i) row *= dims[i];
-      if (row != per_row) throw RunFileError(path + ": dataset " + name + " does not match the shape attribute");
+      if (row != per_row)
+        throw RunFileError(path + ": dataset " + name + " does not match the shape attribute");
       out.resize(dims[0] * row);
-      if (!out.empty()) check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+      if (!out.empty())
+        check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
+              "read " + name);
       H5Sclose(space);
       H5Dclose(d);
       return static_cast<long>(dims[0]);
@@ -325,9 +339,11 @@ RunFile read_run_file(const std::string &path) {
       std::vector<double> all;
       size_t per = product(f.dims);
       long rows = read_all(f.name, per, all);
-      if (rows < nb) throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
+      if (rows < nb)
+        throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
       for (long b = 0; b < nb; ++b)
-        std::copy(all.begin() + b * per, all.begin() + (b + 1) * per, (rf.blocks[b].*f.member).begin());
+        std::copy(all.begin() + b * per, all.begin() + (b + 1) * per,
+                  (rf.blocks[b].*f.member).begin());
     }
   } catch (...) {
     H5Fclose(file);

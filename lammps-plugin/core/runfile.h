@@ -21,11 +21,11 @@ struct RunFileError : std::runtime_error {
 
 // Sizes of everything a block holds.
 struct BlockShape {
-  int nlags = 1;     // lags
-  int ncomp = 1;     // correlation components
-  int nr = 1;        // r grid points
-  int nhist = 0;     // velocity-histogram bins (0: none)
-  int nz = 0;        // depth-profile bins (0: none)
+  int nlags = 1;  // lags
+  int ncomp = 1;  // correlation components
+  int nr = 1;     // r grid points
+  int nhist = 0;  // velocity-histogram bins (0: none)
+  int nz = 0;     // depth-profile bins (0: none)
   bool operator==(const BlockShape &o) const {
     return nlags == o.nlags && ncomp == o.ncomp && nr == o.nr && nhist == o.nhist && nz == o.nz;
   }
@@ -43,24 +43,24 @@ struct RunMetadata {
 
 struct Block {
   std::int64_t step_first = 0, step_last = 0;
-  double samples = 0;                 // samples taken in the block
+  double samples = 0;  // samples taken in the block
   // correlation sums over the block's frames
-  std::vector<double> corr_numerator;   // [nlags][ncomp][nr]
-  std::vector<double> corr_denominator; // [nlags][2][nr]  (alpha = x, y)
-  std::vector<double> corr_frames;      // [nlags] frames with a valid layer
+  std::vector<double> corr_numerator;    // [nlags][ncomp][nr]
+  std::vector<double> corr_denominator;  // [nlags][2][nr]  (alpha = x, y)
+  std::vector<double> corr_frames;       // [nlags] frames with a valid layer
   // layer statistics, summed over the valid samples
-  std::vector<double> layer_samples;    // [nlags] valid samples
-  std::vector<double> layer_count;      // [nlags] sum of N_layer
-  std::vector<double> layer_vbar;       // [nlags][3] sum of vbar
-  std::vector<double> layer_u2;         // [nlags][3] sum of <u^2>
-  std::vector<double> hist;             // [nlags][3][nhist] counts of u in bins
+  std::vector<double> layer_samples;  // [nlags] valid samples
+  std::vector<double> layer_count;    // [nlags] sum of N_layer
+  std::vector<double> layer_vbar;     // [nlags][3] sum of vbar
+  std::vector<double> layer_u2;       // [nlags][3] sum of <u^2>
+  std::vector<double> hist;           // [nlags][3][nhist] counts of u in bins
   // depth profiles, summed over samples
-  std::vector<double> profile_volume;   // [nz] grain volume inside each bin
-  std::vector<double> profile_count;    // [nz] grain centres in each bin
-  std::vector<double> profile_vx;       // [nz] sum of v_x of those grains
-  std::vector<double> profile_v2;       // [nz][3] sum of (v_a - <v_a>_bin,sample)^2 (temperature)
-  void resize(const BlockShape &s);     // zero-filled
-  void add(const Block &o);             // sums; steps span both
+  std::vector<double> profile_volume;  // [nz] grain volume inside each bin
+  std::vector<double> profile_count;   // [nz] grain centres in each bin
+  std::vector<double> profile_vx;      // [nz] sum of v_x of those grains
+  std::vector<double> profile_v2;      // [nz][3] sum of (v_a - <v_a>_bin,sample)^2 (temperature)
+  void resize(const BlockShape &s);    // zero-filled
+  void add(const Block &o);            // sums; steps span both
 };
 
 class RunFileWriter {
@@ -68,7 +68,8 @@ class RunFileWriter {
   enum class Mode { create, append, overwrite };
   // create: error if the file exists; append: continue an existing file of the same shape
   // (new metadata is ignored) or create it; overwrite: replace.
-  RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape, const RunMetadata &meta);
+  RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
+                const RunMetadata &meta);
   ~RunFileWriter();
   RunFileWriter(const RunFileWriter &) = delete;
   RunFileWriter &operator=(const RunFileWriter &) = delete;

@@ -5,11 +5,17 @@
 
 namespace chutecorr {
 
-enum class FlowState { undetermined = 0, steady = 1, accelerating = 2, decelerating = 3, stopped = 4 };
+enum class FlowState {
+  undetermined = 0,
+  steady = 1,
+  accelerating = 2,
+  decelerating = 3,
+  stopped = 4
+};
 
 struct FlowSample {
-  double vx_mean = 0;          // mean downslope velocity of the flowing grains
-  double ke_per_grain = 0;     // translational kinetic energy per flowing grain
+  double vx_mean = 0;       // mean downslope velocity of the flowing grains
+  double ke_per_grain = 0;  // translational kinetic energy per flowing grain
 };
 
 class SteadyStateMonitor {

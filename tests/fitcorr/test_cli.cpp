@@ -68,7 +68,8 @@ TEST_F(FitcorrCli, FitJsonParsesWithStableKeys) {
   Result r = run("fit " + file + " --format json --bootstrap 20");
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
-  for (const char *key : {"theta", "phi_bulk", "vx", "gammadot", "I", "u2", "lambda_yy", "lags", "profile", "r"})
+  for (const char *key :
+       {"theta", "phi_bulk", "vx", "gammadot", "I", "u2", "lambda_yy", "lags", "profile", "r"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["lags"].size(), 4u);
   EXPECT_EQ(j["lags"][0]["components"].size(), 6u);

@@ -1,5 +1,6 @@
 #include "lmp_runner.h"
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,8 +10,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-
-#include <gtest/gtest.h>
 #include <stdexcept>
 
 namespace {
@@ -31,7 +30,9 @@ std::string make_temp_dir() {
 }  // namespace
 
 LmpRun::LmpRun(LmpRun &&o) noexcept
-    : exit_code(o.exit_code), output(std::move(o.output)), dir(std::move(o.dir)),
+    : exit_code(o.exit_code),
+      output(std::move(o.output)),
+      dir(std::move(o.dir)),
       results(std::move(o.results)) {
   o.dir.clear();
 }
@@ -68,8 +69,10 @@ LmpRun run_lmp(const std::string &input, int nprocs, const std::string &vars,
   size_t n;
   while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
   int status = pclose(pipe);
-  if (WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  else if (WIFSIGNALED(status)) run.exit_code = 128 + WTERMSIG(status);
+  if (WIFEXITED(status))
+    run.exit_code = WEXITSTATUS(status);
+  else if (WIFSIGNALED(status))
+    run.exit_code = 128 + WTERMSIG(status);
   // sh reports a child killed by a signal as exit status 128 + signal, too
   std::istringstream lines(run.output);
   std::string line;
@@ -96,5 +99,6 @@ void expect_lammps_error(const LmpRun &r, const std::string &message) {
   EXPECT_FALSE(r.crashed()) << r.output;
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(message), std::string::npos) << "expected '" << message << "' in\n" << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << "expected '" << message << "' in\n"
+                                                       << r.output;
 }

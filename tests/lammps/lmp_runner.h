@@ -13,9 +13,9 @@ struct LmpRun {
   LmpRun &operator=(const LmpRun &) = delete;
   ~LmpRun();
 
-  int exit_code = -1;      // exit status; 128 + signal if killed by a signal
-  std::string output;      // screen output (stdout and stderr)
-  std::string dir;         // the folder it ran in
+  int exit_code = -1;  // exit status; 128 + signal if killed by a signal
+  std::string output;  // screen output (stdout and stderr)
+  std::string dir;     // the folder it ran in
   std::map<std::string, double> results;
   bool crashed() const { return exit_code >= 128; }
   double result(const std::string &name) const;
@@ -36,5 +36,7 @@ struct BadInput {
   std::string input;
   const char *message;
 };
-inline void PrintTo(const BadInput &b, std::ostream *os) { *os << b.name; }
+inline void PrintTo(const BadInput &b, std::ostream *os) {
+  *os << b.name;
+}
 void expect_lammps_error(const LmpRun &r, const std::string &message);

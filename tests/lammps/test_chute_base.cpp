@@ -11,8 +11,9 @@ namespace {
 std::string small_scene(double theta, const std::string &extra = "", double zhi = 16) {
   return chute_preamble(8, 8, zhi) +
          "group flow type 1\n"
-         "fix scene flow chute/base " + std::to_string(theta) +
-         " btype 2 seed 4242 fill 200 steady 500 8 0.02 " + extra + "\n"
+         "fix scene flow chute/base " +
+         std::to_string(theta) + " btype 2 seed 4242 fill 200 steady 500 8 0.02 " + extra +
+         "\n"
          "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
          "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2\n"
          "timestep 1.0e-4\nfix integrate flow nve/sphere\n"
@@ -63,12 +64,12 @@ namespace {
 // 2e4 steps of a settled pile: no atom lost, none through the base.
 void check_no_loss(int nprocs) {
   LmpRun r = run_lmp(small_scene(24) +
-                     "variable zmin equal bound(flow,zmin)\n"
-                     "variable natoms0 equal $(atoms)\n"
-                     "run 20000\n"
-                     "print \"RESULT lost $(v_natoms0-atoms)\"\n"
-                     "print \"RESULT zmin ${zmin}\"\n"
-                     "print \"RESULT vx $(f_scene[3])\"\n",
+                         "variable zmin equal bound(flow,zmin)\n"
+                         "variable natoms0 equal $(atoms)\n"
+                         "run 20000\n"
+                         "print \"RESULT lost $(v_natoms0-atoms)\"\n"
+                         "print \"RESULT zmin ${zmin}\"\n"
+                         "print \"RESULT vx $(f_scene[3])\"\n",
                      nprocs);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.result("lost"), 0);
@@ -77,8 +78,12 @@ void check_no_loss(int nprocs) {
 }
 }  // namespace
 
-TEST(ChuteBase, NoAtomLostOver20000StepsSerial) { check_no_loss(1); }
-TEST(ChuteBase, NoAtomLostOver20000StepsTwoRanks) { check_no_loss(2); }
+TEST(ChuteBase, NoAtomLostOver20000StepsSerial) {
+  check_no_loss(1);
+}
+TEST(ChuteBase, NoAtomLostOver20000StepsTwoRanks) {
+  check_no_loss(2);
+}
 
 TEST(ChuteBase, SameSceneOnOneAndTwoRanks) {
   // The scene is generated identically on every rank, whatever the decomposition.
@@ -107,7 +112,8 @@ TEST(ChuteBase, NotCreatedAgainFromADataFile) {
 
 TEST(ChuteBase, StoppedBelowReposeAndSteadyIndicatorReportsIt) {
   // At 5 degrees a pile on a rough base cannot flow: the state must become "stopped" (4).
-  LmpRun r = run_lmp(small_scene(5, "", 9) + "thermo 5000\nthermo_style custom step f_scene[3] f_scene[8]\n"
+  LmpRun r = run_lmp(small_scene(5, "", 9) +
+                     "thermo 5000\nthermo_style custom step f_scene[3] f_scene[8]\n"
                      "run 150000\nprint \"RESULT state $(f_scene[8])\"\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.result("state"), 4);
@@ -134,14 +140,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ThetaNotANumber", fix_line("steep btype 2 seed 1"), "Expected floating point"},
         BadInput{"Theta90", fix_line("90 btype 2 seed 1"), "theta must be in [0, 90)"},
         BadInput{"NegativeTheta", fix_line("-5 btype 2 seed 1"), "theta must be in [0, 90)"},
-        BadInput{"UnknownKeyword", fix_line("25 btype 2 seed 1 colour red"), "unknown keyword colour"},
+        BadInput{"UnknownKeyword", fix_line("25 btype 2 seed 1 colour red"),
+                 "unknown keyword colour"},
         BadInput{"MissingValue", fix_line("25 btype 2 seed"), "keyword seed needs 1 value"},
-        BadInput{"NegativeDiameter", fix_line("25 btype 2 seed 1 diameter -1"), "diameter must be positive"},
+        BadInput{"NegativeDiameter", fix_line("25 btype 2 seed 1 diameter -1"),
+                 "diameter must be positive"},
         BadInput{"ZeroCoverage", fix_line("25 btype 2 seed 1 bcover 0"), "bcover must be positive"},
         BadInput{"ZeroGravity", fix_line("25 btype 2 seed 1 g 0"), "g must be positive"},
         BadInput{"BadType", fix_line("25 btype 7 seed 1"), "btype 7 is not an atom type"},
         BadInput{"SameTypes", fix_line("25 btype 1 seed 1"), "type and btype must differ"},
-        BadInput{"FillAndHeight", fix_line("25 btype 2 seed 1 fill 10 height 3"), "either fill or height"},
+        BadInput{"FillAndHeight", fix_line("25 btype 2 seed 1 fill 10 height 3"),
+                 "either fill or height"},
         BadInput{"NoSeed", fix_line("25 btype 2"), "seed is required"},
         BadInput{"TooManyGrains", fix_line("25 btype 2 seed 1 fill 5000"), "need a box up to z"},
         BadInput{"BaseBelowBox",
@@ -165,10 +174,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "fix s all chute/base 25 btype 2 seed 1\n",
                  "non-periodic z boundary"},
         BadInput{"SecondFreezeFix",
-                 chute_preamble(8, 8, 16) + "group g type 1\nfix f g freeze\n"
-                 "fix s all chute/base 25 btype 2 seed 1 fill 10\n"
-                 "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
-                 "run 0\n",
+                 chute_preamble(8, 8, 16) +
+                     "group g type 1\nfix f g freeze\n"
+                     "fix s all chute/base 25 btype 2 seed 1 fill 10\n"
+                     "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+                     "run 0\n",
                  "another fix freeze"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
@@ -181,8 +191,9 @@ TEST(ChuteBase, AnUnstableTimestepStopsWithAClearError) {
 
 TEST(ChuteBase, FarAboveReposeTheIndicatorSaysAccelerating) {
   // At 40 degrees no steady flow exists: the state must read "accelerating" (2).
-  LmpRun r = run_lmp(small_scene(40, "", 9) + "run 60000\nprint \"RESULT state $(f_scene[8])\"\n"
-                                             "print \"RESULT drift $(f_scene[7])\"\n");
+  LmpRun r = run_lmp(small_scene(40, "", 9) +
+                     "run 60000\nprint \"RESULT state $(f_scene[8])\"\n"
+                     "print \"RESULT drift $(f_scene[7])\"\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.result("state"), 2);
   EXPECT_GT(r.result("drift"), 0.02);

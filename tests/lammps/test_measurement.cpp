@@ -20,24 +20,27 @@ std::string free_streaming(const std::string &extra_head = "") {
          "timestep 0.01\nfix nve all nve\nthermo 10000\n";
 }
 
-double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
+double rel(double a, double b) {
+  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
+}
 
 }  // namespace
 
 TEST(Layer, ExactVelocitiesAfterMoreThan512BoxTraversals) {
   // 60000 steps of dt 0.01 at v_x >= 40: 6000 box lengths, far past the 10-bit image flags.
-  LmpRun r = run_lmp(free_streaming() +
-                     "compute L all chute/layer every 1 lags 1 100 1000 bulk 5 1.1\n"
-                     "compute T all chute/layer every 1 lags 1000 bulk 5 0.4\n"
-                     "thermo_style custom step c_L[3][2] c_T[1][2]\n"
-                     "run 60000\n"
-                     "print \"RESULT traversals $(40.0*time/4.0)\"\n"
-                     "print \"RESULT n $(c_L[3][1])\"\n"
-                     "print \"RESULT vx $(c_L[3][2]:%.15g)\"\nprint \"RESULT vy $(c_L[3][3]:%.15g)\"\n"
-                     "print \"RESULT u2x $(c_L[3][5]:%.15g)\"\nprint \"RESULT u2y $(c_L[3][6]:%.15g)\"\n"
-                     "print \"RESULT u2x_short $(c_L[1][5]:%.15g)\"\n"
-                     "print \"RESULT tn $(c_T[1][1])\"\nprint \"RESULT tvx $(c_T[1][2]:%.15g)\"\n"
-                     "print \"RESULT tu2x $(c_T[1][5]:%.15g)\"\n");
+  LmpRun r =
+      run_lmp(free_streaming() +
+              "compute L all chute/layer every 1 lags 1 100 1000 bulk 5 1.1\n"
+              "compute T all chute/layer every 1 lags 1000 bulk 5 0.4\n"
+              "thermo_style custom step c_L[3][2] c_T[1][2]\n"
+              "run 60000\n"
+              "print \"RESULT traversals $(40.0*time/4.0)\"\n"
+              "print \"RESULT n $(c_L[3][1])\"\n"
+              "print \"RESULT vx $(c_L[3][2]:%.15g)\"\nprint \"RESULT vy $(c_L[3][3]:%.15g)\"\n"
+              "print \"RESULT u2x $(c_L[3][5]:%.15g)\"\nprint \"RESULT u2y $(c_L[3][6]:%.15g)\"\n"
+              "print \"RESULT u2x_short $(c_L[1][5]:%.15g)\"\n"
+              "print \"RESULT tn $(c_T[1][1])\"\nprint \"RESULT tvx $(c_T[1][2]:%.15g)\"\n"
+              "print \"RESULT tu2x $(c_T[1][5]:%.15g)\"\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GT(r.result("traversals"), 512);
   // layer z in {4, 5, 6}: mean v_x = 40 + 0.5 * 5, <u_x^2> = 0.25 var(z) = 1/6
@@ -76,7 +79,9 @@ const char *kMeasure =
     "compute L all chute/layer every 10 lags 10 200 bulk 5 1.1\n"
     "compute C all chute/corr L dr 0.25 components all\n";
 
-chutecorr::Block total_of(const std::string &path) { return chutecorr::read_run_file(path).total(); }
+chutecorr::Block total_of(const std::string &path) {
+  return chutecorr::read_run_file(path).total();
+}
 
 void expect_same_sums(const chutecorr::Block &a, const chutecorr::Block &b, double tol) {
   ASSERT_EQ(a.corr_numerator.size(), b.corr_numerator.size());
@@ -87,7 +92,8 @@ void expect_same_sums(const chutecorr::Block &a, const chutecorr::Block &b, doub
     EXPECT_NEAR(a.corr_numerator[i], b.corr_numerator[i], tol * scale) << "numerator " << i;
   for (size_t i = 0; i < a.corr_denominator.size(); ++i)
     EXPECT_NEAR(a.corr_denominator[i], b.corr_denominator[i], tol * scale) << "denominator " << i;
-  for (size_t i = 0; i < a.layer_u2.size(); ++i) EXPECT_NEAR(a.layer_u2[i], b.layer_u2[i], tol * 1e3);
+  for (size_t i = 0; i < a.layer_u2.size(); ++i)
+    EXPECT_NEAR(a.layer_u2[i], b.layer_u2[i], tol * 1e3);
   for (size_t i = 0; i < a.layer_count.size(); ++i) EXPECT_EQ(a.layer_count[i], b.layer_count[i]);
   EXPECT_GT(a.corr_frames[1], 0);
 }
@@ -99,16 +105,18 @@ TEST(RunFileFromLammps, RestartGivesTheSameSumsAsAStraightRun) {
                             "fix H all chute/h5 10 7 straight.h5 corr C\nrun 2000\n");
   ASSERT_EQ(straight.exit_code, 0) << straight.output;
   // the same 2000 steps as 1000 + write_restart + read_restart + 1000; lag 200 spans the cut
-  LmpRun split = run_lmp(free_streaming() + kMeasure +
-                         "fix H all chute/h5 10 7 split.h5 corr C\nrun 1000\n"
-                         "write_restart state.restart\nclear\n"
-                         "plugin load PLUGIN\nread_restart state.restart\n"
-                         "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\ntimestep 0.01\n"
-                         "neigh_modify delay 0 every 1 check yes\n"
-                         "fix nve all nve\n" + kMeasure +
-                         "fix H all chute/h5 10 7 split.h5 corr C mode append\nrun 1000\n");
+  LmpRun split =
+      run_lmp(free_streaming() + kMeasure +
+              "fix H all chute/h5 10 7 split.h5 corr C\nrun 1000\n"
+              "write_restart state.restart\nclear\n"
+              "plugin load PLUGIN\nread_restart state.restart\n"
+              "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\ntimestep 0.01\n"
+              "neigh_modify delay 0 every 1 check yes\n"
+              "fix nve all nve\n" +
+              kMeasure + "fix H all chute/h5 10 7 split.h5 corr C mode append\nrun 1000\n");
   ASSERT_EQ(split.exit_code, 0) << split.output;
-  expect_same_sums(total_of(split.dir + "/split.h5"), total_of(straight.dir + "/straight.h5"), 1e-12);
+  expect_same_sums(total_of(split.dir + "/split.h5"), total_of(straight.dir + "/straight.h5"),
+                   1e-12);
 }
 
 TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
@@ -125,14 +133,17 @@ TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
   ASSERT_EQ(traj.exit_code, 0) << traj.output;
   std::string replay =
       "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p fm\nnewton off\n"
-      "comm_modify vel yes\nprocessors * * 1\nread_data " + traj.dir + "/start.data\n"
+      "comm_modify vel yes\nprocessors * * 1\nread_data " +
+      traj.dir +
+      "/start.data\n"
       "group flow type 1\n"
       "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
       "timestep 1.0e-4\n"
       "compute L flow chute/layer every 100 lags 100 500 bulk 3 0.5\n"
       "compute C flow chute/corr L dr 0.25 METHOD\n"
       "fix H flow chute/h5 100 4 run.h5 corr C\n"
-      "rerun " + traj.dir + "/traj.dump dump x y z ix iy iz vx vy vz\n";
+      "rerun " +
+      traj.dir + "/traj.dump dump x y z ix iy iz vx vy vz\n";
   for (const char *method : {"method direct", "method fft"}) {
     std::string in = replay;
     in.replace(in.find("METHOD"), 6, method);
@@ -148,7 +159,8 @@ TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
 
 TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
   // 5 samples per block every 10 steps; SIGKILL after about two seconds of a long run
-  std::string in = free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C\nrun 100000000\n";
+  std::string in =
+      free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C\nrun 100000000\n";
   LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 3");
   EXPECT_EQ(r.exit_code, 128 + 9) << r.output;
   chutecorr::RunFile rf = chutecorr::read_run_file(r.dir + "/run.h5");
@@ -164,8 +176,8 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
                      "fix A all ave/time 10 5 50 c_C[*] mode vector file corr.txt\n"
                      "fix H all chute/h5 10 5 run.h5 corr C\nrun 1000\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::string imp = std::string(CHUTECORR_FITCORR) + " import " + r.dir + "/corr.txt --lags 10,200 -o " +
-                    r.dir + "/imported.h5 --area 16 > /dev/null";
+  std::string imp = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
+                    "/corr.txt --lags 10,200 -o " + r.dir + "/imported.h5 --area 16 > /dev/null";
   ASSERT_EQ(std::system(imp.c_str()), 0);
   chutecorr::RunFile a = chutecorr::read_run_file(r.dir + "/run.h5");
   chutecorr::RunFile b = chutecorr::read_run_file(r.dir + "/imported.h5");
@@ -176,11 +188,14 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
     for (int c = 0; c < nc; ++c) {
       int alpha = c / 3;  // all: xx xy xz yx yy yz
       for (int k = 0; k < nr; ++k) {
-        double ca = ta.corr_numerator[(l * nc + c) * nr + k] / ta.corr_denominator[(l * 2 + alpha) * nr + k];
-        double cb = tb.corr_numerator[(l * nc + c) * nr + k] / tb.corr_denominator[(l * 2 + alpha) * nr + k];
+        double ca = ta.corr_numerator[(l * nc + c) * nr + k] /
+                    ta.corr_denominator[(l * 2 + alpha) * nr + k];
+        double cb = tb.corr_numerator[(l * nc + c) * nr + k] /
+                    tb.corr_denominator[(l * 2 + alpha) * nr + k];
         // fix ave/time writes 6 significant digits and averages frames in which a lag is not yet
         // valid (zeros) into its outputs: the ratios still agree
-        EXPECT_NEAR(ca, cb, 1e-5 * (std::fabs(ca) + 1e-3)) << "lag " << l << " comp " << c << " k " << k;
+        EXPECT_NEAR(ca, cb, 1e-5 * (std::fabs(ca) + 1e-3))
+            << "lag " << l << " comp " << c << " k " << k;
       }
     }
 }
@@ -190,29 +205,63 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
 class MeasurementBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(MeasurementBadInput, EndsInAnErrorNamingTheKeyword) {
-  expect_lammps_error(run_lmp(free_streaming() + GetParam().input + "run 20\n"), GetParam().message);
+  expect_lammps_error(run_lmp(free_streaming() + GetParam().input + "run 20\n"),
+                      GetParam().message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Malformed, MeasurementBadInput,
     ::testing::Values(
-        BadInput{"LayerNoLags", "compute L all chute/layer every 10 bulk 5 1\n", "lags is required"},
-        BadInput{"LayerLagNotMultiple", "compute L all chute/layer every 10 lags 15 bulk 5 1\n", "multiple of every"},
-        BadInput{"LayerUnknownKeyword", "compute L all chute/layer every 10 lags 10 depth 3\n", "unknown keyword depth"},
-        BadInput{"LayerZeroHalf", "compute L all chute/layer every 10 lags 10 bulk 5 0\n", "half-width must be positive"},
-        BadInput{"LayerBadMean", "compute L all chute/layer every 10 lags 10 mean global\n", "mean must be instant or none"},
-        BadInput{"LayerMissingValue", "compute L all chute/layer every 10 lags 10 surface\n", "surface needs 1 value"},
-        BadInput{"LayerWrongStep", "compute L all chute/layer every 7 lags 7\nthermo_style custom step c_L[1][1]\nthermo 5\n", "not a multiple of every"},
+        BadInput{"LayerNoLags", "compute L all chute/layer every 10 bulk 5 1\n",
+                 "lags is required"},
+        BadInput{"LayerLagNotMultiple", "compute L all chute/layer every 10 lags 15 bulk 5 1\n",
+                 "multiple of every"},
+        BadInput{"LayerUnknownKeyword", "compute L all chute/layer every 10 lags 10 depth 3\n",
+                 "unknown keyword depth"},
+        BadInput{"LayerZeroHalf", "compute L all chute/layer every 10 lags 10 bulk 5 0\n",
+                 "half-width must be positive"},
+        BadInput{"LayerBadMean", "compute L all chute/layer every 10 lags 10 mean global\n",
+                 "mean must be instant or none"},
+        BadInput{"LayerMissingValue", "compute L all chute/layer every 10 lags 10 surface\n",
+                 "surface needs 1 value"},
+        BadInput{"LayerWrongStep",
+                 "compute L all chute/layer every 7 lags 7\nthermo_style custom step "
+                 "c_L[1][1]\nthermo 5\n",
+                 "not a multiple of every"},
         BadInput{"CorrNoLayer", "compute C all chute/corr nothere\n", "no compute with ID nothere"},
-        BadInput{"CorrNotALayer", "compute K all ke\ncompute C all chute/corr K\n", "not of style chute/layer"},
-        BadInput{"CorrBadComponent", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L components zz\n", "component 'zz'"},
-        BadInput{"CorrRmaxTooLarge", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L rmax 3\n", "exceeds half the box"},
-        BadInput{"CorrNegativeDr", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L dr -1\n", "dr must be positive"},
-        BadInput{"CorrBadMethod", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L method magic\n", "method must be auto, direct or fft"},
+        BadInput{"CorrNotALayer", "compute K all ke\ncompute C all chute/corr K\n",
+                 "not of style chute/layer"},
+        BadInput{"CorrBadComponent",
+                 "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L "
+                 "components zz\n",
+                 "component 'zz'"},
+        BadInput{"CorrRmaxTooLarge",
+                 "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L rmax 3\n",
+                 "exceeds half the box"},
+        BadInput{"CorrNegativeDr",
+                 "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L dr -1\n",
+                 "dr must be positive"},
+        BadInput{
+            "CorrBadMethod",
+            "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L method magic\n",
+            "method must be auto, direct or fft"},
         BadInput{"H5TooFewArgs", "fix H all chute/h5 10 5 x.h5\n", "expected N M file corr ID"},
-        BadInput{"H5MissingCorrKeyword", "fix H all chute/h5 10 5 x.h5 profile 1 hist 10 3\n", "keyword corr"},
-        BadInput{"H5BadEvery", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 15 5 x.h5 corr C\n", "multiple of the layer compute"},
-        BadInput{"H5ExistingFile", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\nunfix H\nfix H2 all chute/h5 10 5 x.h5 corr C\n", "exists"},
-        BadInput{"H5UnwritablePath", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 /nonexistent/dir/x.h5 corr C\n", "cannot create run file"},
-        BadInput{"H5BadMode", "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C mode keep\n", "mode must be create, append or overwrite"}),
+        BadInput{"H5MissingCorrKeyword", "fix H all chute/h5 10 5 x.h5 profile 1 hist 10 3\n",
+                 "keyword corr"},
+        BadInput{"H5BadEvery",
+                 "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H "
+                 "all chute/h5 15 5 x.h5 corr C\n",
+                 "multiple of the layer compute"},
+        BadInput{"H5ExistingFile",
+                 "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H "
+                 "all chute/h5 10 5 x.h5 corr C\nunfix H\nfix H2 all chute/h5 10 5 x.h5 corr C\n",
+                 "exists"},
+        BadInput{"H5UnwritablePath",
+                 "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H "
+                 "all chute/h5 10 5 /nonexistent/dir/x.h5 corr C\n",
+                 "cannot create run file"},
+        BadInput{"H5BadMode",
+                 "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H "
+                 "all chute/h5 10 5 x.h5 corr C mode keep\n",
+                 "mode must be create, append or overwrite"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });

@@ -27,7 +27,9 @@ struct SyntheticRun {
   double area = 400;
 
   double lambda(int c, int l) const { return lambda0[c] + lambda_slope * std::log(lags_tau[l]); }
-  double vx(double z) const { return bagnold_a * (std::pow(h, 1.5) - std::pow(std::max(0.0, h - z), 1.5)); }
+  double vx(double z) const {
+    return bagnold_a * (std::pow(h, 1.5) - std::pow(std::max(0.0, h - z), 1.5));
+  }
   double gammadot(double z) const { return 1.5 * bagnold_a * std::sqrt(h - z); }
 
   void write(const std::string &path) const {

@@ -68,7 +68,8 @@ TEST(Analysis, ShearRateStrainAndInertialNumberOnABagnoldProfile) {
   EXPECT_NEAR(a.gammadot, truth, 2e-4 * truth);  // local cubic fit of a z^1.5 law
   EXPECT_NEAR(a.phi_bulk, s.phi, 1e-12);
   // strain per lag
-  for (size_t l = 0; l < a.lags.size(); ++l) EXPECT_NEAR(a.lags[l].strain, a.gammadot * s.lags_tau[l], 1e-12);
+  for (size_t l = 0; l < a.lags.size(); ++l)
+    EXPECT_NEAR(a.lags[l].strain, a.gammadot * s.lags_tau[l], 1e-12);
   // lambda_yy is linear in ln(dt), so interpolation at eps = 0.1 is exact given gdot
   double lyy = s.lambda0[4] + s.lambda_slope * std::log(0.1 / a.gammadot);
   EXPECT_NEAR(a.lambda_yy_eps, lyy, 1e-9);

@@ -85,8 +85,9 @@ TEST(Direct, MatchesBruteForceWhenTheBoxIsNarrowerThanThreeStrips) {
   PeriodicPlane p{0, 0, 6.0, 6.0};  // cut-off 3.1: fewer than three strips
   auto s = spec_for(p, 0.3, 11, "xy,yx,yz");
   std::vector<LayerFrame> frames{random_layer(p, 60, 3)};
-  EXPECT_LT(relative_difference(run(s, Kernel::direct, frames), run(s, Kernel::brute_force, frames)),
-            1e-12);
+  EXPECT_LT(
+      relative_difference(run(s, Kernel::direct, frames), run(s, Kernel::brute_force, frames)),
+      1e-12);
 }
 
 TEST(Fft, MatchesDirectWithinItsTolerance) {

@@ -17,7 +17,8 @@ BaseSpec default_base(double l, std::uint64_t seed) {
 }
 
 // Smallest horizontal distance from (x, y) to any grain centre: brute force over all grains.
-double nearest_horizontal(const std::vector<Sphere> &g, const PeriodicPlane &p, double x, double y) {
+double nearest_horizontal(const std::vector<Sphere> &g, const PeriodicPlane &p, double x,
+                          double y) {
   double best = 1e300;
   for (const Sphere &s : g) best = std::min(best, std::hypot(p.dx(x, s.x), p.dy(y, s.y)));
   return best;

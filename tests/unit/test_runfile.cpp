@@ -33,7 +33,8 @@ TEST(RunFile, RoundTripKeepsEveryNumber) {
   // numerator / denominator of block 1, lag 2, component yy, r index 3: C = c0 exp(-r / lambda)
   const Block &b = rf.blocks[1];
   int c = 4, l = 2, k = 3;
-  double ratio = b.corr_numerator[(l * 6 + c) * s.nr + k] / b.corr_denominator[(l * 2 + 1) * s.nr + k];
+  double ratio =
+      b.corr_numerator[(l * 6 + c) * s.nr + k] / b.corr_denominator[(l * 2 + 1) * s.nr + k];
   EXPECT_NEAR(ratio, s.c0 * std::exp(-k * s.dr / s.lambda(c, l)), 1e-15);
   EXPECT_EQ(rf.total().samples, 3 * s.samples_per_block);
   std::remove(path.c_str());
@@ -100,7 +101,11 @@ TEST(RunFile, SurvivesSigkillWithEveryFinishedBlock) {
 TEST(RunFile, ClearErrorsForMissingForeignAndOtherSchemaFiles) {
   EXPECT_THROW(read_run_file("/nonexistent/run.h5"), RunFileError);
   std::string text = temp_path("text.h5");
-  { std::FILE *f = std::fopen(text.c_str(), "w"); std::fputs("not hdf5", f); std::fclose(f); }
+  {
+    std::FILE *f = std::fopen(text.c_str(), "w");
+    std::fputs("not hdf5", f);
+    std::fclose(f);
+  }
   try {
     read_run_file(text);
     FAIL();
