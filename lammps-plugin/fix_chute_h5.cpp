@@ -66,6 +66,12 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
       else
         error->all(FLERR, "Fix chute/h5: mode must be create, append or overwrite, got {}", m);
       iarg += 2;
+    } else if (strcmp(kw, "frames") == 0) {
+      need(iarg, 1, kw);
+      if (strcmp(arg[iarg + 1], "yes") == 0) frames_ = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0) frames_ = false;
+      else error->all(FLERR, "Fix chute/h5: frames must be yes or no, got {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(kw, "attr") == 0) {
       need(iarg, 2, kw);
       user_attrs_.numbers[arg[iarg + 1]] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
@@ -142,6 +148,7 @@ chutecorr::RunMetadata FixChuteH5::metadata() const {
   m.numbers["layer_is_surface"] = layer_->layer().kind == chutecorr::LayerSpec::Kind::surface;
   m.numbers["snapshots"] = layer_->snapshots();
   m.numbers["hist_range"] = hist_range_;
+  m.numbers["frames"] = frames_ ? 1 : 0;
   m.numbers["profile_bin"] = grid_.bin;
   m.numbers["profile_zlo"] = grid_.zlo;
   m.numbers["area"] = domain->xprd * domain->yprd;
@@ -232,6 +239,28 @@ void FixChuteH5::sample() {
     for (int a = 0; a < 3; ++a) {
       block_.layer_vbar[3 * l + a] += v.mean[a];
       block_.layer_u2[3 * l + a] += v.mean_square[a];
+    }
+    if (frames_ && comm->me == 0) {
+      // every rank holds the whole layer; rank 0 writes it
+      const auto &f = layer_->frame(l);
+      const auto &ids = layer_->tags(l);
+      chutecorr::LayerFrameRecord rec;
+      rec.step = now;
+      rec.lag = l;
+      for (size_t i = 0; i < ids.size(); ++i) {
+        rec.ids.push_back(static_cast<double>(ids[i]));
+        rec.x.push_back(f.x[i]);
+        rec.y.push_back(f.y[i]);
+        rec.ux.push_back(f.u[i][0]);
+        rec.uy.push_back(f.u[i][1]);
+        rec.uz.push_back(f.u[i][2]);
+      }
+      try {
+        writer_->append_frame(rec);
+      } catch (const chutecorr::RunFileError &e) {
+        frames_ = false;
+        error->warning(FLERR, "Fix chute/h5: could not write a layer frame ({}); frames are off", e.what());
+      }
     }
     if (shape_.nhist > 0 && comm->me == 0) {
       // every rank holds the whole layer; rank 0 bins it

@@ -43,6 +43,7 @@ class FixChuteH5 : public Fix {
   int hist_bins_ = 60;
   double hist_range_ = 6.0;  // histogram of u / sqrt(<u^2>) over [-range, range]
   double profile_bin_ = 0.9;
+  bool frames_ = false;
   chutecorr::ProfileGrid grid_;
   chutecorr::BlockShape shape_;
   chutecorr::Block block_;

@@ -170,6 +170,37 @@ void append_row(hid_t file, const std::string &name, const std::vector<hsize_t> 
   H5Dclose(d);
 }
 
+// Appends `rows` rows of `cols` doubles to a 2-d extendible dataset that holds `have` rows.
+void append_rows(hid_t file, const std::string &name, hsize_t cols, hsize_t have, hsize_t rows,
+                 const double *data) {
+  if (rows == 0) return;
+  hid_t d = checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name);
+  hsize_t size[2] = {have + rows, cols}, start[2] = {have, 0}, count[2] = {rows, cols};
+  check(H5Dset_extent(d, size), "extend " + name);
+  hid_t fspace = H5Dget_space(d);
+  H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  hid_t mspace = H5Screate_simple(2, count, nullptr);
+  check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, data), "write " + name);
+  H5Sclose(mspace);
+  H5Sclose(fspace);
+  H5Dclose(d);
+}
+
+void create_table(hid_t file, const std::string &name, hsize_t cols, hsize_t chunk_rows) {
+  hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols}, chunk[2] = {chunk_rows, cols};
+  hid_t space = H5Screate_simple(2, dims, maxdims);
+  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, 2, chunk);
+  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  H5Pset_create_intermediate_group(lcpl, 1);
+  hid_t d = checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT),
+                    "create " + name);
+  H5Dclose(d);
+  H5Pclose(lcpl);
+  H5Pclose(plist);
+  H5Sclose(space);
+}
+
 void create_steps(hid_t file) {
   create_extendible(file, "blocks/step_first", {});
   create_extendible(file, "blocks/step_last", {});
@@ -232,6 +263,24 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
     nblocks_ = static_cast<long>(old.blocks.size());
     file = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
     if (file < 0) throw RunFileError("cannot open " + path + " for appending");
+    // continue the frame tables after their last complete frame
+    H5Pclose(fapl);
+    fapl = H5Pcreate(H5P_FILE_ACCESS);
+    {
+      QuietHdf5 q;
+      hid_t d = H5Dopen2(file, "frames/index", H5P_DEFAULT);
+      if (d >= 0) {
+        hid_t space = H5Dget_space(d);
+        hsize_t dims[2] = {0, 0};
+        H5Sget_simple_extent_dims(space, dims, nullptr);
+        nframes_ = static_cast<long>(dims[0]);
+        std::vector<double> idx(dims[0] * 4);
+        if (dims[0]) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, idx.data());
+        if (dims[0]) nframe_rows_ = static_cast<long>(idx[4 * (dims[0] - 1) + 2] + idx[4 * (dims[0] - 1) + 3]);
+        H5Sclose(space);
+        H5Dclose(d);
+      }
+    }
   } else {
     file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     if (file < 0) throw RunFileError("cannot create run file " + path);
@@ -244,6 +293,11 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
                       double(shape.nhist), double(shape.nz)});
     create_steps(file);
     for (const Field &f : fields(shape_)) create_extendible(file, f.name, f.dims);
+    auto frames = meta.numbers.find("frames");
+    if (frames != meta.numbers.end() && frames->second != 0) {
+      create_table(file, "frames/index", 4, 64);
+      create_table(file, "frames/data", 6, 4096);
+    }
   }
   H5Pclose(fapl);
   // From here on the file is always consistent on disk for readers (single writer, many readers).
@@ -270,6 +324,72 @@ void RunFileWriter::append(const Block &b) {
   append_row(file, "blocks/step_last", {}, nblocks_, &last);
   check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
   ++nblocks_;
+}
+
+void RunFileWriter::append_frame(const LayerFrameRecord &f) {
+  QuietHdf5 quiet;
+  hid_t file = handle_;
+  // (SWMR forbids creating objects once it has started: the tables are made with the file when
+  // its metadata asks for frames)
+  const size_t n = f.ids.size();
+  std::vector<double> rows(6 * n);
+  for (size_t i = 0; i < n; ++i) {
+    double *r = &rows[6 * i];
+    r[0] = f.ids[i];
+    r[1] = f.x[i];
+    r[2] = f.y[i];
+    r[3] = f.ux[i];
+    r[4] = f.uy[i];
+    r[5] = f.uz[i];
+  }
+  append_rows(file, "frames/data", 6, nframe_rows_, n, rows.data());
+  double index[4] = {static_cast<double>(f.step), static_cast<double>(f.lag),
+                     static_cast<double>(nframe_rows_), static_cast<double>(n)};
+  append_rows(file, "frames/index", 4, nframes_, 1, index);  // index last: a frame is complete
+  nframe_rows_ += static_cast<long>(n);
+  ++nframes_;
+}
+
+std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
+  QuietHdf5 quiet;
+  std::vector<LayerFrameRecord> out;
+  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+  if (file < 0) file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw RunFileError("cannot open run file " + path);
+  auto read2d = [&](const char *name, hsize_t cols, std::vector<double> &v) -> hsize_t {
+    hid_t d = H5Dopen2(file, name, H5P_DEFAULT);
+    if (d < 0) return 0;
+    hid_t space = H5Dget_space(d);
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    v.resize(dims[0] * cols);
+    if (dims[0] && dims[1] == cols) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(space);
+    H5Dclose(d);
+    return dims[1] == cols ? dims[0] : 0;
+  };
+  std::vector<double> index, data;
+  hsize_t nf = read2d("frames/index", 4, index);
+  hsize_t nrows = read2d("frames/data", 6, data);
+  for (hsize_t k = 0; k < nf; ++k) {
+    LayerFrameRecord f;
+    f.step = static_cast<std::int64_t>(index[4 * k]);
+    f.lag = static_cast<int>(index[4 * k + 1]);
+    hsize_t first = static_cast<hsize_t>(index[4 * k + 2]), n = static_cast<hsize_t>(index[4 * k + 3]);
+    if (first + n > nrows) break;  // a frame whose rows were not all flushed
+    for (hsize_t i = first; i < first + n; ++i) {
+      const double *r = &data[6 * i];
+      f.ids.push_back(r[0]);
+      f.x.push_back(r[1]);
+      f.y.push_back(r[2]);
+      f.ux.push_back(r[3]);
+      f.uy.push_back(r[4]);
+      f.uz.push_back(r[5]);
+    }
+    out.push_back(std::move(f));
+  }
+  H5Fclose(file);
+  return out;
 }
 
 Block RunFile::total() const {

@@ -63,6 +63,13 @@ struct Block {
   void add(const Block &o);            // sums; steps span both
 };
 
+// One raw layer frame (optional in the file): atom IDs, positions in the plane and u.
+struct LayerFrameRecord {
+  std::int64_t step = 0;
+  int lag = 0;  // index into lags_steps
+  std::vector<double> ids, x, y, ux, uy, uz;
+};
+
 class RunFileWriter {
  public:
   enum class Mode { create, append, overwrite };
@@ -74,11 +81,15 @@ class RunFileWriter {
   RunFileWriter(const RunFileWriter &) = delete;
   RunFileWriter &operator=(const RunFileWriter &) = delete;
   void append(const Block &b);  // writes and flushes
+  // Raw frames go to frames/index and frames/data, which exist if the metadata number "frames"
+  // was non-zero when the file was created; they are flushed with the next block.
+  void append_frame(const LayerFrameRecord &f);
   long blocks() const { return nblocks_; }
 
  private:
   long handle_ = -1;
   long nblocks_ = 0;
+  long nframes_ = 0, nframe_rows_ = 0;
   BlockShape shape_;
 };
 
@@ -93,5 +104,8 @@ struct RunFile {
 // Reads a whole run file; throws RunFileError with a clear message (missing file, not HDF5,
 // other schema version, inconsistent shapes).
 RunFile read_run_file(const std::string &path);
+
+// The raw layer frames of a run file (empty if it has none).
+std::vector<LayerFrameRecord> read_layer_frames(const std::string &path);
 
 }  // namespace chutecorr

@@ -2,6 +2,7 @@
 // answers, across restarts and rank counts, and with bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lmp_runner.h"
@@ -265,3 +266,26 @@ INSTANTIATE_TEST_SUITE_P(
                  "all chute/h5 10 5 x.h5 corr C mode keep\n",
                  "mode must be create, append or overwrite"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
+
+TEST(RunFileFromLammps, RawLayerFramesHoldTheKnownVelocities) {
+  // frames yes: every valid lag's layer is written as (id, x, y, u); in the free-streaming shear
+  // u_x = 0.5 (z - 5) exactly for the layer z in {4, 5, 6}, u_y = u_z = 0
+  LmpRun r = run_lmp(free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C frames yes\nrun 300\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto frames = chutecorr::read_layer_frames(r.dir + "/run.h5");
+  // lag 10 valid from step 10 (30 samples), lag 200 from step 200 (11 samples)
+  int lag0 = 0, lag1 = 0;
+  for (const auto &f : frames) {
+    (f.lag == 0 ? lag0 : lag1)++;
+    ASSERT_EQ(f.ids.size(), 48u);
+    EXPECT_TRUE(std::is_sorted(f.ids.begin(), f.ids.end()));
+    for (size_t i = 0; i < f.ids.size(); ++i) {
+      EXPECT_NEAR(std::fabs(f.ux[i]), 0.5 * std::round(std::fabs(f.ux[i]) / 0.5), 1e-9);
+      EXPECT_LE(std::fabs(f.ux[i]), 0.5 + 1e-9);
+      EXPECT_NEAR(f.uy[i], 0.0, 1e-9);
+      EXPECT_NEAR(f.uz[i], 0.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(lag0, 30);
+  EXPECT_EQ(lag1, 11);
+}
