@@ -171,6 +171,10 @@ chutecorr::Correlator &ComputeChuteCorr::correlator(int, long n) {
   return *slot;
 }
 
+// Lags are dealt out from the last rank down: rank 0 also bins the histograms and writes the run
+// file (fix chute/h5), so it gets the smaller share when the lags do not divide evenly.
+int ComputeChuteCorr::owner(int lag) const { return comm->nprocs - 1 - lag % comm->nprocs; }
+
 void ComputeChuteCorr::ensure_current() {
   if (invoked_array != update->ntimestep) compute_array();
 }
@@ -188,7 +192,7 @@ void ComputeChuteCorr::compute_array() {
   std::vector<int> mine;
   std::vector<std::vector<chutecorr::Vec3>> u(nlags);
   for (int l = 0; l < nlags; ++l) {
-    if (!layer_->valid(l) || l % comm->nprocs != comm->me) continue;
+    if (!layer_->valid(l) || owner(l) != comm->me) continue;
     mine.push_back(l);
     u[l] = layer_->frame(l).u;
     const auto &mean = layer_->velocities(l).mean;
@@ -217,7 +221,7 @@ void ComputeChuteCorr::compute_array() {
     mine.swap(rest);
   }
   for (int l = 0; l < nlags; ++l) {
-    if (!layer_->valid(l) || l % comm->nprocs != comm->me) continue;
+    if (!layer_->valid(l) || owner(l) != comm->me) continue;
     double *out = &local[static_cast<size_t>(l) * spec_.nr * per_lag_];
     int nc = static_cast<int>(spec_.components.size());
     for (int k = 0; k < spec_.nr; ++k) {

@@ -39,6 +39,7 @@ class ComputeChuteCorr : public Compute {
 
  private:
   chutecorr::Correlator &correlator(int lag, long n);
+  int owner(int lag) const;
   int column_of_numerator(int lag, int c) const { return 1 + lag * per_lag_ + c; }
   int column_of_denominator(int lag, int a) const;
 
