@@ -289,3 +289,23 @@ TEST(RunFileFromLammps, RawLayerFramesHoldTheKnownVelocities) {
   EXPECT_EQ(lag0, 30);
   EXPECT_EQ(lag1, 11);
 }
+
+TEST(Layer, PerAtomVelocitiesOnlyWhenAskedForAndThenExact) {
+  // peratom yes: u of the first lag for grains of the layer (z in {4, 5, 6}: u_x = 0.5 (z - 5)),
+  // zero elsewhere; without it the compute has no per-atom output at all
+  LmpRun r = run_lmp(free_streaming() +
+                     "compute L all chute/layer every 10 lags 10 bulk 5 1.1 peratom yes\n"
+                     "compute hi all reduce max c_L[1]\ncompute lo all reduce min c_L[1]\n"
+                     "compute uy all reduce max c_L[2]\n"
+                     "thermo_style custom step c_hi c_lo c_uy\nthermo 10\nrun 100\n"
+                     "print \"RESULT hi $(c_hi:%.15g)\"\nprint \"RESULT lo $(c_lo:%.15g)\"\n"
+                     "print \"RESULT uy $(c_uy:%.15g)\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NEAR(r.result("hi"), 0.5, 1e-9);
+  EXPECT_NEAR(r.result("lo"), -0.5, 1e-9);
+  EXPECT_NEAR(r.result("uy"), 0.0, 1e-9);
+  LmpRun n = run_lmp(free_streaming() + "compute L all chute/layer every 10 lags 10 bulk 5 1.1\n"
+                                        "compute hi all reduce max c_L[1]\nrun 20\n");
+  EXPECT_NE(n.exit_code, 0);
+  EXPECT_NE(n.output.find("ERROR"), std::string::npos) << n.output;
+}
