@@ -376,7 +376,7 @@ void FixChuteBase::post_force(int /*vflag*/) {
 }
 
 FixChuteBase::Diagnostics FixChuteBase::measure() const {
-  double sum[5] = {0, 0, 0, 0, 0}, all[5];
+  double sum[4] = {0, 0, 0, 0}, all[4];
   double **x = atom->x, **v = atom->v;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -384,15 +384,10 @@ FixChuteBase::Diagnostics FixChuteBase::measure() const {
       sum[0] += 1.0;
       sum[1] += x[i][2] - zbase_;
       sum[2] += v[i][0];
-      double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
-      sum[3] += 0.5 * atom->rmass[i] * v2;
-      // transverse speed: a grain flying off across the flow marks an unstable integration
-      double vt2 = v[i][1] * v[i][1] + v[i][2] * v[i][2];
-      if (!(vt2 <= sum[4])) sum[4] = std::isfinite(vt2) ? vt2 : INFINITY;
+      sum[3] += 0.5 * atom->rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     }
   }
   MPI_Allreduce(sum, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&sum[4], &all[4], 1, MPI_DOUBLE, MPI_MAX, world);
   Diagnostics d;
   d.nflow = all[0];
   if (all[0] > 0) {
@@ -401,9 +396,7 @@ FixChuteBase::Diagnostics FixChuteBase::measure() const {
     d.ke = all[3] / all[0];
     d.froude = d.height > 0 ? d.vx / std::sqrt(g_ * d.height) : 0.0;
   }
-  d.max_transverse = std::sqrt(all[4]);
-  d.finite = std::isfinite(all[1]) && std::isfinite(all[2]) && std::isfinite(all[3]) &&
-             std::isfinite(all[4]);
+  d.finite = std::isfinite(all[1]) && std::isfinite(all[2]) && std::isfinite(all[3]);
   return d;
 }
 

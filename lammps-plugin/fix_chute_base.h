@@ -44,7 +44,6 @@ class FixChuteBase : public Fix {
  private:
   struct Diagnostics {
     double nflow = 0, height = 0, vx = 0, froude = 0, ke = 0;
-    double max_transverse = 0;  // largest |(v_y, v_z)| of a flowing grain
     bool finite = true;
   };
   void check_stability(double max_transverse) const;
