@@ -22,8 +22,10 @@ if [ ! -f last.restart ] && [ -f "$here/inputs/states/$name.data.gz" ] && [ -f "
   cp "$here/inputs/states/$name.steps" steps
   resume_data="$here/inputs/states/$name.data.gz"
 fi
-# a private copy of the plugin: rebuilding build/ while this runs must not break a chunk
+# private copies of the plugin and the input: rebuilding build/ or editing inputs/chute.in while
+# this runs must not break a chunk (LAMMPS reads its input file as it goes)
 cp "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+cp "$here/inputs/chute.in" "$runs/chute.in"
 while :; do
   done_steps=$(cat steps 2>/dev/null || echo 0)
   [ "$done_steps" -ge "$total" ] && break
@@ -31,7 +33,7 @@ while :; do
   if [ -f last.restart ]; then from=(-var restart last.restart)
   elif [ -n "${resume_data:-}" ]; then from=(-var start "$resume_data")
   else from=(); fi
-  "${lmp[@]}" -in "$here/inputs/chute.in" -var theta "$theta" -var n "$n" -var h "$h" \
+  "${lmp[@]}" -in "$runs/chute.in" -var theta "$theta" -var n "$n" -var h "$h" \
     -var bagnold "$bagnold" -var run "$chunk" -var thermo 10000 -var out "chunk$k" \
     -var plugin "$runs/chuteplugin.so" -var measure 0 "${from[@]}" -log "log.chunk$k" -screen none \
     -var restartevery "$chunk"
