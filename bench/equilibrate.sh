@@ -4,6 +4,7 @@
 # NAME e.g. t25h20; N flowing grains (9089 for h=20, 17889 for h=40); BAGNOLD the surface speed
 # of the start profile. Restart files and logs go to $CHUTECORR_RUNS/NAME (outside git); after each
 # chunk the state is written as inputs/states/NAME.data.gz, which later runs and tests start from.
+# LX, LY (default 20) set the base size; STATES (default inputs/states) where states are kept.
 # Rerunning the same command resumes after the last finished chunk: from the restart file in
 # $CHUTECORR_RUNS/NAME if there is one (contact history included), else from the committed state
 # inputs/states/NAME.data.gz and its step count inputs/states/NAME.steps (another machine).
@@ -11,16 +12,18 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 name=$1 theta=$2 n=$3 bagnold=$4 total=${5:-10000000} np=${6:-1}
 chunk=${CHUNK:-500000}
-h=$(( n > 12000 ? 40 : (n > 6000 ? 20 : 10) ))
+lx=${LX:-20} ly=${LY:-20}
+h=$(awk -v n="$n" -v a="$lx" -v b="$ly" 'BEGIN { h = n / (a * b * 1.136); print (h > 30 ? 40 : (h > 15 ? 20 : 10)) }')
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$name
-mkdir -p "$runs" "$here/inputs/states"
+states=${STATES:-$here/inputs/states}
+mkdir -p "$runs" "$states"
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 lmp=("$here/build/lmp")
 [ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
 cd "$runs"
-if [ ! -f last.restart ] && [ -f "$here/inputs/states/$name.data.gz" ] && [ -f "$here/inputs/states/$name.steps" ]; then
-  cp "$here/inputs/states/$name.steps" steps
-  resume_data="$here/inputs/states/$name.data.gz"
+if [ ! -f last.restart ] && [ -f "$states/$name.data.gz" ] && [ -f "$states/$name.steps" ]; then
+  cp "$states/$name.steps" steps
+  resume_data="$states/$name.data.gz"
 fi
 # private copies of the plugin and the input: rebuilding build/ or editing inputs/chute.in while
 # this runs must not break a chunk (LAMMPS reads its input file as it goes)
@@ -33,14 +36,14 @@ while :; do
   if [ -f last.restart ]; then from=(-var restart last.restart)
   elif [ -n "${resume_data:-}" ]; then from=(-var start "$resume_data")
   else from=(); fi
-  "${lmp[@]}" -in "$runs/chute.in" -var theta "$theta" -var n "$n" -var h "$h" \
+  "${lmp[@]}" -in "$runs/chute.in" -var theta "$theta" -var n "$n" -var h "$h" -var lx "$lx" -var ly "$ly" \
     -var bagnold "$bagnold" -var run "$chunk" -var thermo 10000 -var out "chunk$k" \
     -var plugin "$runs/chuteplugin.so" -var measure 0 "${from[@]}" -log "log.chunk$k" -screen none \
     -var restartevery "$chunk"
   # chute.in wrote chunk$k.data and chunk$k.restart (the end state, contact history included)
   mv "chunk$k.restart" last.restart
-  gzip -c "chunk$k.data" > "$here/inputs/states/$name.data.gz"
+  gzip -c "chunk$k.data" > "$states/$name.data.gz"
   rm -f "chunk$k.data" chunk$k.restart.*
   echo $(( done_steps + chunk )) > steps
-  cp steps "$here/inputs/states/$name.steps"
+  cp steps "$states/$name.steps"
 done

@@ -141,6 +141,17 @@ double stddev(const std::vector<double> &v) {
 
 }  // namespace
 
+double top_layer_height(const std::vector<double> &grains_per_bin, double zlo, double bin,
+                        double n) {
+  double taken = 0, moment = 0;
+  for (size_t i = grains_per_bin.size(); i-- > 0 && taken < n;) {
+    double take = std::min(grains_per_bin[i], n - taken);
+    taken += take;
+    moment += take * (zlo + (i + 0.5) * bin);
+  }
+  return taken >= n * (1 - 1e-12) && n > 0 ? moment / taken : NAN;
+}
+
 int fit_stride(const AnalysisOptions &opt, double dr) {
   if (!(opt.fit_spacing > 0)) return 1;
   int stride = static_cast<int>(std::lround(opt.fit_spacing / dr));
@@ -171,6 +182,15 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   ctx.theta = m.numbers.count("theta") ? m.number("theta") : NAN;
   ctx.z_layer = m.numbers.count("layer_zcenter") ? m.number("layer_zcenter") : NAN;
 
+  Block total = run.total();
+  // A surface layer has no fixed centre: read its shear rate and strain at its mean height.
+  if (m.numbers.count("layer_is_surface") && m.number("layer_is_surface") != 0 &&
+      run.shape.nz > 0 && total.samples > 0) {
+    std::vector<double> per_sample(run.shape.nz);
+    for (int i = 0; i < run.shape.nz; ++i) per_sample[i] = total.profile_count[i] / total.samples;
+    ctx.z_layer = top_layer_height(per_sample, ctx.zlo, ctx.bin, m.number("layer_surface_count"));
+  }
+
   RunAnalysis out;
   out.theta = ctx.theta;
   out.z_layer = ctx.z_layer;
@@ -178,7 +198,6 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   out.epsilon = opt.epsilon;
   out.blocks = static_cast<long>(run.blocks.size());
   out.r = ctx.r;
-  Block total = run.total();
   out.samples = total.samples;
   if (run.shape.nz == 0) out.warnings.push_back("no depth profiles in the file: no phi, gdot, I");
   Point est = evaluate(ctx, total);

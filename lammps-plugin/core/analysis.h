@@ -68,6 +68,12 @@ struct RunAnalysis {
   std::vector<std::string> warnings;
 };
 
+// Mean height of the top n grains from a time-averaged profile: grains per sample in bins
+// [zlo + i bin, zlo + (i+1) bin), taken from the top bin down, a partial bin counted at its centre.
+// This is where a surface layer (the top N grains of compute chute/layer) lives on average, the
+// height at which its shear rate and strain are read. NaN if the profile holds fewer than n grains.
+double top_layer_height(const std::vector<double> &grains_per_bin, double zlo, double bin, double n);
+
 // Every how many recorded r points the fit takes one (fit_spacing / dr); throws RunFileError if
 // the spacing is not a multiple of dr.
 int fit_stride(const AnalysisOptions &opt, double dr);

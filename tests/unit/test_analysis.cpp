@@ -103,3 +103,20 @@ TEST(Analysis, BootstrapErrorBarsCoverTheTruthAbout68PercentOfTheTime) {
   EXPECT_GT(fraction, 0.54);
   EXPECT_LT(fraction, 0.82);
 }
+
+// A uniform column of c grains per bin of width b up to height H: the top n = k c grains fill the
+// top k bins exactly, whose mean height is H - k b / 2; a partial bin counts at its centre.
+TEST(SurfaceLayer, TopLayerHeightOfAUniformColumn) {
+  const double zlo = -1, bin = 0.25, c = 10;
+  std::vector<double> column(100, c);  // up to H = zlo + 100 bin = 24
+  const double H = zlo + 100 * bin;
+  EXPECT_NEAR(chutecorr::top_layer_height(column, zlo, bin, 4 * c), H - 4 * bin / 2, 1e-12);
+  // 4.5 bins: 4 full bins and half of the fifth at its centre H - 4.5 bin
+  double expect = (4 * c * (H - 2 * bin) + 0.5 * c * (H - 4.5 * bin)) / (4.5 * c);
+  EXPECT_NEAR(chutecorr::top_layer_height(column, zlo, bin, 4.5 * c), expect, 1e-12);
+  // empty bins above the surface do not count
+  column.resize(140, 0.0);
+  EXPECT_NEAR(chutecorr::top_layer_height(column, zlo, bin, 4 * c), H - 4 * bin / 2, 1e-12);
+  EXPECT_TRUE(std::isnan(chutecorr::top_layer_height(column, zlo, bin, 101 * c)));
+  EXPECT_TRUE(std::isnan(chutecorr::top_layer_height(column, zlo, bin, 0)));
+}
