@@ -110,8 +110,9 @@ int main(int argc, char **argv) {
   tab->add_option("-o,--output", output, "write to this file instead of standard output");
   add_analysis_options(tab, opt);
 
-  auto *plt = app.add_subcommand("plot", "SVG figures like the paper's");
-  plt->add_option("file", files, "run file")->required()->expected(1);
+  auto *plt = app.add_subcommand(
+      "plot", "SVG figures like the paper's; with several run files, lambda_yy of all on one plot");
+  plt->add_option("files", files, "run file(s)")->required();
   plt->add_option("-o,--output", output, "folder for the figures")->required();
   plt->add_option("--format", format, "text or json (the list of figures)")
       ->check(CLI::IsMember({"text", "json"}));
@@ -185,12 +186,14 @@ int main(int argc, char **argv) {
       else
         fitcorr::write_atomically(output, text);
     } else if (plt->parsed()) {
-      auto a = load(files[0], opt);
+      std::vector<chutecorr::RunAnalysis> runs;
+      for (const auto &f : files) runs.push_back(load(f, opt));
       mkdir(output.c_str(), 0755);
       struct stat st;
       if (stat(output.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
         throw Failure{kBadFile, "cannot make the folder " + output};
-      auto written = fitcorr::plot(a, output);
+      auto written = runs.size() == 1 ? fitcorr::plot(runs[0], output)
+                                      : fitcorr::plot_compare(files, runs, output);
       if (format == "json")
         std::cout << nlohmann::json{{"figures", written}}.dump(2) << "\n";
       else

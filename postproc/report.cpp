@@ -301,14 +301,17 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
       if (c.name == "yy") {
         st.x.push_back(l.lag_tau);
         st.y.push_back(c.lambda);
+        st.err.push_back(c.lambda_err);
         se.x.push_back(l.strain);
         se.y.push_back(c.lambda);
+        se.err.push_back(c.lambda_err);
       }
     for (int k = 0; k < 3; ++k) {
       sig[k].x.push_back(l.strain);
       sig[k].y.push_back(l.sigma2[k]);
     }
   }
+  pt.log_x = pe.log_x = ps.log_x = true;
   pt.series.push_back(st);
   pe.series.push_back(se);
   for (auto &s : sig) ps.series.push_back(s);
@@ -351,6 +354,42 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
               false,
               {{"I", a.profile.z, a.profile.inertial}}},
          "profile_I.svg");
+  }
+  return written;
+}
+
+std::vector<std::string> plot_compare(const std::vector<std::string> &files,
+                                      const std::vector<chutecorr::RunAnalysis> &runs,
+                                      const std::string &dir) {
+  // Figs. lyy_surf and lyy_epsilon: lambda_yy of several runs on one set of axes
+  Plot pt{"lambda_yy against dt", "dt / tau0", "lambda_yy / d", false, {}, true};
+  Plot pe{"lambda_yy against strain", "strain eps = gdot dt", "lambda_yy / d", false, {}, true};
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const auto &a = runs[k];
+    std::string label = "theta " + fmt(a.theta, 1) + ", z " + fmt(a.z_layer, 1);
+    Series st{label, {}, {}}, se{label, {}, {}};
+    for (const auto &l : a.lags)
+      for (const auto &c : l.comps)
+        if (c.name == "yy") {
+          st.x.push_back(l.lag_tau);
+          se.x.push_back(l.strain);
+          st.y.push_back(c.lambda);
+          se.y.push_back(c.lambda);
+          st.err.push_back(c.lambda_err);
+          se.err.push_back(c.lambda_err);
+        }
+    if (st.x.empty()) throw std::runtime_error(files[k] + " holds no yy component");
+    pt.series.push_back(st);
+    pe.series.push_back(se);
+  }
+  std::vector<std::string> written;
+  for (auto [p, name] : {std::pair{&pt, "compare_lambda_yy_vs_dt.svg"},
+                         std::pair{&pe, "compare_lambda_yy_vs_strain.svg"}}) {
+    std::string path = dir + "/" + name, tmp = path + ".tmp";
+    p->save(tmp);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw std::runtime_error("cannot write " + path);
+    written.push_back(path);
   }
   return written;
 }

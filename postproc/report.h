@@ -17,6 +17,10 @@ std::string table(const std::vector<std::string> &files,
 
 // Writes the figures into dir; returns the paths written.
 std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string &dir);
+// With several run files: lambda_yy against dt and against strain, one series per run.
+std::vector<std::string> plot_compare(const std::vector<std::string> &files,
+                                      const std::vector<chutecorr::RunAnalysis> &runs,
+                                      const std::string &dir);
 
 // Writes text to path through a temporary file and a rename: never a half-written file.
 void write_atomically(const std::string &path, const std::string &text);

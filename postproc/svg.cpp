@@ -57,13 +57,20 @@ void Plot::save(const std::string &path) const {
   const double W = 640, H = 440, left = 80, right = 170, top = 40, bottom = 60;
   double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
   auto ty = [&](double y) { return log_y ? std::log10(y) : y; };
+  auto tx = [&](double x) { return log_x ? std::log10(x) : x; };
+  auto drawable = [&](const Series &s, size_t i) {
+    return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && !(log_y && s.y[i] <= 0) &&
+           !(log_x && s.x[i] <= 0);
+  };
   for (const Series &s : series)
     for (size_t i = 0; i < s.x.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (log_y && s.y[i] <= 0)) continue;
-      xlo = std::min(xlo, s.x[i]);
-      xhi = std::max(xhi, s.x[i]);
-      ylo = std::min(ylo, ty(s.y[i]));
-      yhi = std::max(yhi, ty(s.y[i]));
+      if (!drawable(s, i)) continue;
+      xlo = std::min(xlo, tx(s.x[i]));
+      xhi = std::max(xhi, tx(s.x[i]));
+      double e = i < s.err.size() && std::isfinite(s.err[i]) ? s.err[i] : 0;
+      if (log_y && s.y[i] - e <= 0) e = 0;
+      ylo = std::min(ylo, ty(s.y[i] - e));
+      yhi = std::max(yhi, ty(s.y[i] + e));
     }
   if (xlo > xhi) xlo = 0, xhi = 1, ylo = 0, yhi = 1;
   if (xhi == xlo) xhi = xlo + 1;
@@ -72,7 +79,7 @@ void Plot::save(const std::string &path) const {
   ylo -= pad;
   yhi += pad;
   const double pw = W - left - right, ph = H - top - bottom;
-  auto px = [&](double x) { return left + (x - xlo) / (xhi - xlo) * pw; };
+  auto px = [&](double x) { return left + (tx(x) - xlo) / (xhi - xlo) * pw; };
   auto py = [&](double y) { return top + (1 - (ty(y) - ylo) / (yhi - ylo)) * ph; };
   std::ostringstream o;
   o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
@@ -83,11 +90,11 @@ void Plot::save(const std::string &path) const {
   o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double t : ticks(xlo, xhi)) {
-    double x = px(t);
+    double x = left + (t - xlo) / (xhi - xlo) * pw;
     o << "<line x1=\"" << x << "\" y1=\"" << top + ph << "\" x2=\"" << x << "\" y2=\""
       << top + ph + 5 << "\" stroke=\"black\"/>"
-      << "<text x=\"" << x << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">" << num(t)
-      << "</text>\n";
+      << "<text x=\"" << x << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">"
+      << (log_x ? num(std::pow(10.0, t)) : num(t)) << "</text>\n";
   }
   for (double t : ticks(ylo, yhi)) {
     double y = top + (1 - (t - ylo) / (yhi - ylo)) * ph;
@@ -97,7 +104,7 @@ void Plot::save(const std::string &path) const {
       << (log_y ? num(std::pow(10.0, t)) : num(t)) << "</text>\n";
   }
   o << "<text x=\"" << left + pw / 2 << "\" y=\"" << H - 15 << "\" text-anchor=\"middle\">"
-    << escape(xlabel) << "</text>\n";
+    << escape(xlabel + (log_x ? " (log scale)" : "")) << "</text>\n";
   o << "<text transform=\"translate(20," << top + ph / 2
     << ") rotate(-90)\" text-anchor=\"middle\">" << escape(ylabel + (log_y ? " (log scale)" : ""))
     << "</text>\n";
@@ -108,8 +115,7 @@ void Plot::save(const std::string &path) const {
     std::ostringstream path;
     bool pen = false;
     for (size_t i = 0; i < s.x.size(); ++i) {
-      bool ok = std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && !(log_y && s.y[i] <= 0);
-      if (!ok) {
+      if (!drawable(s, i)) {
         pen = false;
         continue;
       }
@@ -118,6 +124,12 @@ void Plot::save(const std::string &path) const {
       if (s.markers)
         o << "<circle cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i]) << "\" r=\"3\" fill=\""
           << col << "\"/>\n";
+      if (i < s.err.size() && std::isfinite(s.err[i]) && s.err[i] > 0) {
+        double lo = s.y[i] - s.err[i], hi = s.y[i] + s.err[i];
+        if (log_y && lo <= 0) lo = s.y[i] / 10;
+        o << "<line x1=\"" << px(s.x[i]) << "\" y1=\"" << py(lo) << "\" x2=\"" << px(s.x[i])
+          << "\" y2=\"" << py(hi) << "\" stroke=\"" << col << "\"/>\n";
+      }
     }
     if (s.line && !path.str().empty())
       o << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << col

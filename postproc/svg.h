@@ -13,12 +13,14 @@ struct Series {
   bool dashed = false;
   int colour = -1;  // index into the palette; -1: the series' position
   bool legend = true;
+  std::vector<double> err;  // optional vertical error bars (+-), same length as y
 };
 
 struct Plot {
   std::string title, xlabel, ylabel;
   bool log_y = false;
   std::vector<Series> series;
+  bool log_x = false;
   // Writes the SVG; throws std::runtime_error if the file cannot be written.
   void save(const std::string &path) const;
 };

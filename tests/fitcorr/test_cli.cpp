@@ -116,6 +116,28 @@ TEST_F(FitcorrCli, PlotWritesSvgFiles) {
   }
 }
 
+// Several run files: one lambda_yy series per run on the comparison figures, with error bars.
+TEST_F(FitcorrCli, PlotOfSeveralRunsComparesTheirLambda) {
+  std::string second = dir + "/second.h5";
+  SyntheticRun s;
+  s.noise = 0.01;
+  s.theta = 21;
+  s.write(second);
+  Result r = run("plot " + file + " " + second + " -o " + dir + "/cmp --format json --bootstrap 20");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["figures"].size(), 2u);
+  std::ifstream in(dir + "/cmp/compare_lambda_yy_vs_dt.svg");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string svg = ss.str();
+  EXPECT_NE(svg.find("theta 21.0"), std::string::npos);
+  EXPECT_NE(svg.find("theta " + std::to_string(SyntheticRun{}.theta).substr(0, 4)),
+            std::string::npos);
+  EXPECT_NE(svg.find("(log scale)"), std::string::npos);
+  EXPECT_NE(svg.find("<line x1"), std::string::npos);  // error bars and ticks
+}
+
 TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   Result missing = run("fit " + dir + "/nope.h5");
   EXPECT_NE(missing.code, 0);
