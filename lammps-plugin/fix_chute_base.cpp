@@ -1,5 +1,6 @@
 #include "fix_chute_base.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -8,6 +9,7 @@
 #include "atom_vec.h"
 #include "comm.h"
 #include "core/packing.h"
+#include "core/breathing.h"
 #include "core/steady_state.h"
 #include "domain.h"
 #include "error.h"
@@ -22,7 +24,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int kVectorSize = 8;
+constexpr int kVectorSize = 11;
 constexpr int kStabilityEvery = 10;
 }  // namespace
 
@@ -157,6 +159,16 @@ void FixChuteBase::parse(int narg, char **arg) {
       if (nevery <= 0 || window_ < 2 || !(tolerance_ > 0.0))
         error->all(FLERR, "Fix chute/base: steady needs Nevery > 0, Nwindow >= 2, tol > 0");
       iarg += 4;
+    } else if (strcmp(kw, "breathing") == 0) {
+      need(iarg, 2, kw);
+      breathing_window_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      breathing_threshold_ = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (breathing_window_ != 0 && (breathing_window_ < 32 || !(breathing_threshold_ > 1.0)))
+        error->all(FLERR,
+                   "Fix chute/base: breathing needs Nwindow = 0 (off) or >= 32 samples and a "
+                   "threshold > 1, got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      iarg += 3;
     } else if (strcmp(kw, "vunstable") == 0) {
       need(iarg, 1, kw);
       unstable_speed_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
@@ -425,6 +437,31 @@ void FixChuteBase::end_of_step() {
   diag_ = d;
   diag_step_ = update->ntimestep;
   monitor_->add({d.vx, d.ke});
+  watch_breathing(d.height);
+}
+
+// The breathing mode: a periodic dilation of the whole pile, seen in the flow height sampled with
+// the flow-state monitor. Checked every eighth of a window once the window is full.
+void FixChuteBase::watch_breathing(double height) {
+  if (breathing_window_ <= 0) return;
+  heights_.push_back(height);
+  if (static_cast<int>(heights_.size()) > breathing_window_) heights_.pop_front();
+  if (static_cast<int>(heights_.size()) < breathing_window_ ||
+      ++breathing_countdown_ < std::max(1, breathing_window_ / 8))
+    return;
+  breathing_countdown_ = 0;
+  std::vector<double> series(heights_.begin(), heights_.end());
+  chutecorr::Oscillation o =
+      chutecorr::find_oscillation(series, nevery * update->dt, breathing_threshold_, 3,
+                                  1e-3 * diameter_);
+  breathing_ = o;
+  if (o.found && !breathing_reported_ && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix chute/base: breathing mode at step {}: the flow height oscillates with "
+                   "period {:.4g} tau0, amplitude {:.3g} d ({:.3g} x the spectral background); "
+                   "it adds a common z motion to every layer (Baran et al. 2006, Sec. I)",
+                   update->ntimestep, o.period, o.amplitude, o.significance);
+  breathing_reported_ = breathing_reported_ || o.found;
 }
 
 double FixChuteBase::compute_vector(int n) {
@@ -453,6 +490,12 @@ double FixChuteBase::compute_vector(int n) {
     }
     case 7:
       return static_cast<double>(monitor_->state());
+    case 8:
+      return breathing_.found ? breathing_.period : 0.0;
+    case 9:
+      return breathing_.found ? breathing_.amplitude : 0.0;
+    case 10:
+      return breathing_.significance;
     default:
       return 0.0;
   }

@@ -11,11 +11,14 @@ FixStyle(chute/base,FixChuteBase);
 #ifndef LMP_FIX_CHUTE_BASE_H
 #define LMP_FIX_CHUTE_BASE_H
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "fix.h"
+
+#include "core/breathing.h"
 
 namespace chutecorr {
 class SteadyStateMonitor;
@@ -54,6 +57,7 @@ class FixChuteBase : public Fix {
   void insert_local(const std::vector<chutecorr::Sphere> &grains, int t, int extra_groupbit,
                     double density, bool bagnold, double zlo, double zhi);
   Diagnostics measure() const;
+  void watch_breathing(double height);
 
   // scene
   double theta_deg_, g_ = 1.0;
@@ -78,6 +82,14 @@ class FixChuteBase : public Fix {
   std::unique_ptr<chutecorr::SteadyStateMonitor> monitor_;
   bigint diag_step_ = -1;
   Diagnostics diag_;
+
+  // breathing-mode detector on the flow height
+  int breathing_window_ = 256;
+  double breathing_threshold_ = 20.0;
+  std::deque<double> heights_;
+  int breathing_countdown_ = 0;
+  bool breathing_reported_ = false;
+  chutecorr::Oscillation breathing_;
 };
 
 }  // namespace LAMMPS_NS

@@ -11,6 +11,7 @@ add_library(chutecorr_core STATIC
   profile.cpp
   fit.cpp
   analysis.cpp
+  breathing.cpp
 )
 target_include_directories(chutecorr_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_BINARY_DIR}/generated)

@@ -110,6 +110,34 @@ TEST(ChuteBase, NotCreatedAgainFromADataFile) {
   EXPECT_GE(r.result("nb"), 64);
 }
 
+// A pile made to dilate periodically (fix move wiggle of every flowing grain in z, amplitude A,
+// period T): the breathing detector reports T and the height's amplitude 2 A (the height is twice
+// the mean grain height); the same scene flowing freely reports none.
+TEST(ChuteBase, BreathingDetectorFindsAForcedDilationAndNothingInAFreeFlow) {
+  const double amplitude = 0.3, period = 0.16;  // 16 samples of 100 steps
+  std::string scene = chute_preamble(8, 8, 16) +
+                      "group flow type 1\n"
+                      "fix scene flow chute/base 25 btype 2 seed 4242 fill 200 steady 100 8 0.02 "
+                      "breathing 128 20\n"
+                      "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+                      "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes exclude type 2 2\n"
+                      "timestep 1.0e-4\nthermo_modify lost error\n";
+  LmpRun forced = run_lmp(scene + "run 3000\nfix osc flow move wiggle NULL NULL " +
+                          std::to_string(amplitude) + " " + std::to_string(period) +
+                          "\nrun 14000\n"
+                          "print \"RESULT period $(f_scene[9])\"\n"
+                          "print \"RESULT amplitude $(f_scene[10])\"\n");
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_NEAR(forced.result("period"), period, 0.03 * period);
+  EXPECT_NEAR(forced.result("amplitude"), 2 * amplitude, 0.2 * 2 * amplitude);
+  EXPECT_NE(forced.output.find("breathing mode"), std::string::npos);
+  LmpRun free = run_lmp(scene + "fix integrate flow nve/sphere\nrun 17000\n"
+                                "print \"RESULT period $(f_scene[9])\"\n");
+  ASSERT_EQ(free.exit_code, 0) << free.output;
+  EXPECT_EQ(free.result("period"), 0.0);
+  EXPECT_EQ(free.output.find("breathing mode"), std::string::npos);
+}
+
 TEST(ChuteBase, StoppedBelowReposeAndSteadyIndicatorReportsIt) {
   // At 5 degrees a pile on a rough base cannot flow: the state must become "stopped" (4).
   LmpRun r = run_lmp(small_scene(5, "", 9) +
