@@ -199,12 +199,42 @@ void ComputeChuteLayer::gather_layer(int l, bigint now) {
   f.u = velocities_[l].u;
 }
 
+void ComputeChuteLayer::gather_instantaneous() {
+  // The grains in the layer now and their velocities, ordered by atom ID (as gather_layer)
+  const bool surface = layer_.kind == chutecorr::LayerSpec::Kind::surface;
+  double threshold = surface ? surface_threshold(static_cast<int>(layer_.surface_count)) : 0.0;
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    bool in = surface ? history_->unwrapped(i)[2] >= threshold
+                      : std::fabs(atom->x[i][2] - zbase_ - layer_.zcenter) <= layer_.half;
+    if (in)
+      mine.insert(mine.end(),
+                  {static_cast<double>(atom->tag[i]), atom->v[i][0], atom->v[i][1], atom->v[i][2]});
+  }
+  constexpr int kPer = 4;
+  std::vector<double> all = chutecorr::allgather(mine, world);
+  int count = static_cast<int>(all.size()) / kPer;
+  std::vector<int> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return all[a * kPer] < all[b * kPer]; });
+  std::vector<chutecorr::Vec3> v(count);
+  for (int k = 0; k < count; ++k) {
+    const double *p = &all[order[k] * kPer];
+    v[k] = {p[1], p[2], p[3]};
+  }
+  instantaneous_ = chutecorr::layer_fluctuations(std::move(v), subtract_mean_);
+  instantaneous_.u.clear();  // only the moments are kept
+}
+
 void ComputeChuteLayer::compute_array() {
   invoked_array = update->ntimestep;
   const bigint now = update->ntimestep;
   if (now % every_)
     error->all(FLERR, "Compute chute/layer {} invoked at step {}, not a multiple of every {}", id,
                now, every_);
+  gather_instantaneous();
   for (int l = 0; l < nlags(); ++l) {
     valid_[l] = history_->lag_ready(l, now);
     double *row = array[l];

@@ -38,6 +38,8 @@ class ComputeChuteLayer : public Compute {
   const std::vector<tagint> &tags(int l) const { return tags_[l]; }
   const chutecorr::LayerVelocities &velocities(int l) const { return velocities_[l]; }
   const chutecorr::LayerSpec &layer() const { return layer_; }
+  // The layer's grains now, from their velocities: count and <(u^inst)^2> (Table I).
+  const chutecorr::LayerVelocities &instantaneous() const { return instantaneous_; }
   bool subtracts_instant_mean() const { return subtract_mean_; }
   double zbase() const { return zbase_; }
   int snapshots() const { return snapshots_; }
@@ -45,6 +47,7 @@ class ComputeChuteLayer : public Compute {
 
  private:
   void gather_layer(int l, bigint now);
+  void gather_instantaneous();
   double surface_threshold(int count);
 
   int every_ = 100;
@@ -61,6 +64,7 @@ class ComputeChuteLayer : public Compute {
   std::vector<chutecorr::LayerFrame> frames_;
   std::vector<std::vector<tagint> > tags_;  // atom IDs of each frame, in frame order
   std::vector<chutecorr::LayerVelocities> velocities_;
+  chutecorr::LayerVelocities instantaneous_;
   double **array_storage_ = nullptr;
   double **peratom_u_ = nullptr;
   int nmax_ = 0;

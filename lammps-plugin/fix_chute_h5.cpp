@@ -217,6 +217,11 @@ void FixChuteH5::sample() {
   block_.step_last = now;
   block_.samples += 1;
   const int nr = shape_.nr, nc = shape_.ncomp;
+  const auto &inst = layer_->instantaneous();  // needs no lag: every sample counts
+  if (inst.count > 0) {
+    for (int a = 0; a < 3; ++a) block_.layer_u2_inst[a] += inst.mean_square[a];
+    block_.layer_u2_inst[3] += 1;
+  }
   for (int l = 0; l < shape_.nlags; ++l) {
     if (!layer_->valid(l)) continue;
     const auto &s = corr_->sums(l);

@@ -65,6 +65,7 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
   j["I"] = value_err(a.inertial, a.inertial_err);
   j["I_bulk"] = value_err(a.inertial_bulk, a.inertial_bulk_err);
   j["u2"] = {{"value", triple(a.u2)}, {"err", triple(a.u2_err)}};
+  j["u2_inst"] = {{"value", triple(a.u2_inst)}, {"err", triple(a.u2_inst_err)}};
   j["epsilon"] = a.epsilon;
   j["lambda_yy"] = value_err(a.lambda_yy_eps, a.lambda_yy_eps_err);
   j["lambda_yy_extrapolated"] = a.lambda_yy_extrapolated;
@@ -120,8 +121,10 @@ std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
     << fmt_err(a.phi_bulk, a.phi_bulk_err) << "  <v_x> " << fmt_err(a.vx, a.vx_err, 2) << "\n";
   o << "gdot tau0 " << fmt_err(a.gammadot, a.gammadot_err) << "  I "
     << fmt_err(a.inertial, a.inertial_err) << "  I(P/rho_bulk) "
-    << fmt_err(a.inertial_bulk, a.inertial_bulk_err) << "  <u^2> " << fmt(a.u2[0]) << " "
-    << fmt(a.u2[1]) << " " << fmt(a.u2[2]) << "\n";
+    << fmt_err(a.inertial_bulk, a.inertial_bulk_err) << "\n";
+  o << "<(u^inst)^2> " << fmt(a.u2_inst[0]) << " " << fmt(a.u2_inst[1]) << " "
+    << fmt(a.u2_inst[2]) << "  <u^2> (smallest lag) " << fmt(a.u2[0]) << " " << fmt(a.u2[1])
+    << " " << fmt(a.u2[2]) << "\n";
   o << "lambda_yy at eps = " << a.epsilon << ": " << fmt_err(a.lambda_yy_eps, a.lambda_yy_eps_err)
     << (a.lambda_yy_extrapolated ? " (extrapolated)" : "") << "\n\n";
   o << "| lag (tau) | strain |";
@@ -162,11 +165,17 @@ std::string table(const std::vector<std::string> &files,
       {"I", "I", "$I$", [](auto &a) { return std::make_pair(a.inertial, a.inertial_err); }, 3},
       {"I_bulk", "I (P/rho_bulk)", "$I_\\textrm{bulk}$",
        [](auto &a) { return std::make_pair(a.inertial_bulk, a.inertial_bulk_err); }, 3},
-      {"u2x", "<u_x^2>", "$\\langle u_x^2\\rangle$",
+      {"u2ix", "<(u_x^inst)^2>", "$\\langle (u_x^{inst})^2\\rangle$",
+       [](auto &a) { return std::make_pair(a.u2_inst[0], a.u2_inst_err[0]); }, 3},
+      {"u2iy", "<(u_y^inst)^2>", "$\\langle (u_y^{inst})^2\\rangle$",
+       [](auto &a) { return std::make_pair(a.u2_inst[1], a.u2_inst_err[1]); }, 3},
+      {"u2iz", "<(u_z^inst)^2>", "$\\langle (u_z^{inst})^2\\rangle$",
+       [](auto &a) { return std::make_pair(a.u2_inst[2], a.u2_inst_err[2]); }, 3},
+      {"u2x", "<u_x^2> (smallest lag)", "$\\langle u_x^2\\rangle_{\\Delta t_1}$",
        [](auto &a) { return std::make_pair(a.u2[0], a.u2_err[0]); }, 3},
-      {"u2y", "<u_y^2>", "$\\langle u_y^2\\rangle$",
+      {"u2y", "<u_y^2> (smallest lag)", "$\\langle u_y^2\\rangle_{\\Delta t_1}$",
        [](auto &a) { return std::make_pair(a.u2[1], a.u2_err[1]); }, 3},
-      {"u2z", "<u_z^2>", "$\\langle u_z^2\\rangle$",
+      {"u2z", "<u_z^2> (smallest lag)", "$\\langle u_z^2\\rangle_{\\Delta t_1}$",
        [](auto &a) { return std::make_pair(a.u2[2], a.u2_err[2]); }, 3},
       {"lambda_yy", "lambda_yy(eps)/d", "$\\lambda_{yy}^{\\epsilon}/d$",
        [](auto &a) { return std::make_pair(a.lambda_yy_eps, a.lambda_yy_eps_err); }, 2},
@@ -192,6 +201,8 @@ std::string table(const std::vector<std::string> &files,
                    {"I_bulk_err", number(a.inertial_bulk_err)},
                    {"u2", triple(a.u2)},
                    {"u2_err", triple(a.u2_err)},
+                   {"u2_inst", triple(a.u2_inst)},
+                   {"u2_inst_err", triple(a.u2_inst_err)},
                    {"epsilon", a.epsilon},
                    {"lambda_yy", number(a.lambda_yy_eps)},
                    {"lambda_yy_err", number(a.lambda_yy_eps_err)}});

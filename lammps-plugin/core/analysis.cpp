@@ -28,7 +28,7 @@ ExponentialFit fit_curve(const std::vector<double> &r, const std::vector<double>
 struct Point {
   double phi_bulk = NAN, vx = NAN, gammadot = NAN, inertial = NAN, inertial_bulk = NAN,
          lambda_eps = NAN;
-  double u2[3] = {NAN, NAN, NAN};
+  double u2[3] = {NAN, NAN, NAN}, u2_inst[3] = {NAN, NAN, NAN};
   std::vector<std::vector<double>> lambda, length;  // [lag][component]
   bool extrapolated = false;
 };
@@ -105,6 +105,8 @@ Point evaluate(const Context &ctx, const Block &b) {
     pt.vx = b.layer_vbar[0] / b.layer_samples[0];
     for (int a = 0; a < 3; ++a) pt.u2[a] = b.layer_u2[a] / b.layer_samples[0];
   }
+  if (b.layer_u2_inst.size() == 4 && b.layer_u2_inst[3] > 0)
+    for (int a = 0; a < 3; ++a) pt.u2_inst[a] = b.layer_u2_inst[a] / b.layer_u2_inst[3];
   pt.lambda.assign(s.nlags, std::vector<double>(s.ncomp, NAN));
   pt.length = pt.lambda;
   std::vector<double> eps, lyy;
@@ -235,7 +237,13 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   for (int a = 0; a < 3; ++a) {
     out.u2[a] = est.u2[a];
     out.u2_err[a] = err([a](const Point &p) { return p.u2[a]; });
+    out.u2_inst[a] = est.u2_inst[a];
+    out.u2_inst_err[a] = err([a](const Point &p) { return p.u2_inst[a]; });
   }
+  if (!std::isfinite(est.u2_inst[0]))
+    out.warnings.push_back(
+        "no instantaneous velocity fluctuations in the file (written before chutecorr 0.2 or an "
+        "empty layer): <(u^inst)^2> is reported from the smallest lag's displacements");
   out.lambda_yy_eps = est.lambda_eps;
   out.lambda_yy_eps_err = err([](const Point &p) { return p.lambda_eps; });
   out.lambda_yy_extrapolated = est.extrapolated;

@@ -2,6 +2,7 @@
 // strain eps = gdot dt, lambda_yy at a fixed strain, phi_bulk, <v_x>, gdot, I, <u^2>, with
 // block-bootstrap error bars. Definitions in docs/fitcorr.md.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -57,6 +58,9 @@ struct RunAnalysis {
   double inertial = 0, inertial_err = 0;            // P / rho_g in the denominator
   double inertial_bulk = 0, inertial_bulk_err = 0;  // P / (phi_bulk rho_g): the paper's Table I
   double u2[3] = {0, 0, 0}, u2_err[3] = {0, 0, 0};  // smallest lag
+  // <(u^inst)^2> of Table I: grain velocities minus the layer's instantaneous mean (NaN if the
+  // file does not hold them)
+  double u2_inst[3] = {NAN, NAN, NAN}, u2_inst_err[3] = {NAN, NAN, NAN};
   double lambda_yy_eps = 0, lambda_yy_eps_err = 0;
   bool lambda_yy_extrapolated = false;
   double epsilon = 0.1;

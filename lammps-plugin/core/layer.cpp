@@ -38,14 +38,18 @@ LayerVelocities displacement_velocities(const std::vector<Vec3> &now, const std:
                                         double dt, bool subtract_instant_mean) {
   if (now.size() != then.size()) throw std::invalid_argument("now and then differ in size");
   if (!(dt > 0)) throw std::invalid_argument("dt must be positive");
-  LayerVelocities out;
-  out.count = static_cast<long>(now.size());
-  out.u.resize(now.size());
+  std::vector<Vec3> v(now.size());
   for (size_t i = 0; i < now.size(); ++i)
-    for (int a = 0; a < 3; ++a) {
-      out.u[i][a] = (now[i][a] - then[i][a]) / dt;
-      out.mean[a] += out.u[i][a];
-    }
+    for (int a = 0; a < 3; ++a) v[i][a] = (now[i][a] - then[i][a]) / dt;
+  return layer_fluctuations(std::move(v), subtract_instant_mean);
+}
+
+LayerVelocities layer_fluctuations(std::vector<Vec3> v, bool subtract_instant_mean) {
+  LayerVelocities out;
+  out.count = static_cast<long>(v.size());
+  out.u = std::move(v);
+  for (const auto &u : out.u)
+    for (int a = 0; a < 3; ++a) out.mean[a] += u[a];
   if (out.count == 0) return out;  // an empty layer: counts of 0, no NaN
   for (int a = 0; a < 3; ++a) out.mean[a] /= out.count;
   for (auto &u : out.u)

@@ -29,6 +29,11 @@ struct LayerVelocities {
   std::vector<Vec3> u;        // per grain, in the order given
 };
 
+// The layer's velocity fluctuations: u = v - vbar (the mean over the layer, if asked) and
+// <u_alpha^2>. Applied to displacement velocities below, and to the grains' instantaneous
+// velocities for the paper's <(u^inst)^2> (Table I).
+LayerVelocities layer_fluctuations(std::vector<Vec3> v, bool subtract_instant_mean = true);
+
 // From unwrapped positions now and dt earlier (same grains, same order). Mean subtraction:
 // `instant` removes vbar(t) (the paper's); otherwise u = v.
 LayerVelocities displacement_velocities(const std::vector<Vec3> &now, const std::vector<Vec3> &then,

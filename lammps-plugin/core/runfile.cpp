@@ -33,6 +33,7 @@ struct Field {
   const char *name;
   std::vector<hsize_t> dims;
   std::vector<double> Block::*member;
+  bool optional = false;  // older files may lack it: read as zeros
 };
 
 std::vector<Field> fields(const BlockShape &s) {
@@ -45,6 +46,7 @@ std::vector<Field> fields(const BlockShape &s) {
       {"layer/count", {n(s.nlags)}, &Block::layer_count},
       {"layer/vbar", {n(s.nlags), 3}, &Block::layer_vbar},
       {"layer/u2", {n(s.nlags), 3}, &Block::layer_u2},
+      {"layer/u2_inst", {4}, &Block::layer_u2_inst, true},
   };
   if (s.nhist > 0) f.push_back({"hist/u", {n(s.nlags), 3, n(s.nhist)}, &Block::hist});
   if (s.nz > 0) {
@@ -241,7 +243,7 @@ void Block::add(const Block &o) {
   samples += o.samples;
   for (auto m : {&Block::corr_numerator, &Block::corr_denominator, &Block::corr_frames,
                  &Block::layer_samples, &Block::layer_count, &Block::layer_vbar, &Block::layer_u2,
-                 &Block::hist, &Block::profile_volume, &Block::profile_count, &Block::profile_vx,
+                 &Block::layer_u2_inst, &Block::hist, &Block::profile_volume, &Block::profile_count, &Block::profile_vx,
                  &Block::profile_v2})
     add_vec(this->*m, o.*m);
 }
@@ -260,6 +262,10 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
     RunFile old = read_run_file(path);
     if (!(old.shape == shape_))
       throw RunFileError("run file " + path + " holds blocks of another shape; cannot append");
+    if (!old.has_u2_inst)
+      throw RunFileError("run file " + path +
+                         " was written by an older chutecorr (no layer/u2_inst); append to a "
+                         "new file instead");
     nblocks_ = static_cast<long>(old.blocks.size());
     file = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
     if (file < 0) throw RunFileError("cannot open " + path + " for appending");
@@ -456,6 +462,10 @@ RunFile read_run_file(const std::string &path) {
       rf.blocks[b].samples = samples[b];
     }
     for (const Field &f : fields(rf.shape)) {
+      if (f.optional && H5Lexists(file, f.name, H5P_DEFAULT) <= 0) {
+        rf.has_u2_inst = false;  // the only optional field so far
+        continue;
+      }
       std::vector<double> all;
       size_t per = product(f.dims);
       long rows = read_all(f.name, per, all);

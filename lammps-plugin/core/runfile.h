@@ -54,6 +54,10 @@ struct Block {
   std::vector<double> layer_vbar;     // [nlags][3] sum of vbar
   std::vector<double> layer_u2;       // [nlags][3] sum of <u^2>
   std::vector<double> hist;           // [nlags][3][nhist] counts of u in bins
+  // instantaneous velocity fluctuations of the layer (grain velocities, not displacements):
+  // sums of <u_x^2>, <u_y^2>, <u_z^2> and the number of samples with a non-empty layer. Files
+  // written before it existed read as zeros (RunFile::has_u2_inst false).
+  std::vector<double> layer_u2_inst;  // [4]
   // depth profiles, summed over samples
   std::vector<double> profile_volume;  // [nz] grain volume inside each bin
   std::vector<double> profile_count;   // [nz] grain centres in each bin
@@ -98,7 +102,8 @@ struct RunFile {
   BlockShape shape;
   RunMetadata meta;
   std::vector<Block> blocks;
-  Block total() const;  // all blocks added
+  bool has_u2_inst = true;  // false for files written before layer/u2_inst existed
+  Block total() const;      // all blocks added
 };
 
 // Reads a whole run file; throws RunFileError with a clear message (missing file, not HDF5,

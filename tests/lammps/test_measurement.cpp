@@ -309,3 +309,28 @@ TEST(Layer, PerAtomVelocitiesOnlyWhenAskedForAndThenExact) {
   EXPECT_NE(n.exit_code, 0);
   EXPECT_NE(n.output.find("ERROR"), std::string::npos) << n.output;
 }
+
+// <(u^inst)^2> from the grains' velocities: on the free-streaming lattice the layer z in {4, 5, 6}
+// has u_x = 0.5 (z - 5), so <u_x^2> = 1/6 exactly from the first sample on (no lag needed),
+// u_y = u_z = 0; a surface layer (the top 16 grains, z = 10... one plane) is a rigid translation.
+TEST(RunFileFromLammps, InstantaneousFluctuationsOfTheLayerAreExact) {
+  LmpRun r = run_lmp(free_streaming() +
+                     "compute L all chute/layer every 10 lags 200 bulk 5 1.1\n"
+                     "compute C all chute/corr L dr 0.25 components yy\n"
+                     "fix H all chute/h5 10 5 run.h5 corr C profile none\n"
+                     "compute S all chute/layer every 10 lags 200 surface 16\n"
+                     "compute CS all chute/corr S dr 0.25 components yy\n"
+                     "fix HS all chute/h5 10 5 surface.h5 corr CS profile none\n"
+                     "run 100\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  chutecorr::Block b = total_of(r.dir + "/run.h5");
+  ASSERT_EQ(b.layer_u2_inst.size(), 4u);
+  EXPECT_EQ(b.layer_u2_inst[3], 10);  // samples at steps 10, ..., 100, before any lag is ready
+  EXPECT_EQ(b.layer_samples[0], 0);
+  EXPECT_LT(rel(b.layer_u2_inst[0] / b.layer_u2_inst[3], 1.0 / 6.0), 1e-12);
+  EXPECT_LT(b.layer_u2_inst[1] / b.layer_u2_inst[3], 1e-20);
+  EXPECT_LT(b.layer_u2_inst[2] / b.layer_u2_inst[3], 1e-20);
+  chutecorr::Block s = total_of(r.dir + "/surface.h5");
+  EXPECT_EQ(s.layer_u2_inst[3], 10);
+  EXPECT_LT(s.layer_u2_inst[0] / s.layer_u2_inst[3], 1e-20);
+}

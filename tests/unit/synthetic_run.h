@@ -69,6 +69,8 @@ struct SyntheticRun {
         blk.layer_count[l] = 420 * samples_per_block;
         blk.layer_vbar[3 * l] = 7.0 * samples_per_block;
         for (int a = 0; a < 3; ++a) blk.layer_u2[3 * l + a] = (0.1 + 0.01 * a) * samples_per_block;
+        for (int a = 0; a < 3; ++a) blk.layer_u2_inst[a] = (0.2 + 0.01 * a) * samples_per_block;
+        blk.layer_u2_inst[3] = samples_per_block;
         for (size_t c = 0; c < comps.size(); ++c) {
           int alpha = comps[c][0] - 'x';
           for (int k = 0; k < nr; ++k) {

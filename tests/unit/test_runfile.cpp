@@ -4,8 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 
+#include "analysis.h"
 #include "runfile.h"
 #include "synthetic_run.h"
 
@@ -131,5 +133,32 @@ TEST(RunFile, ClearErrorsForMissingForeignAndOtherSchemaFiles) {
     EXPECT_NE(std::string(e.what()).find("schema version 99"), std::string::npos) << e.what();
   }
   std::remove(text.c_str());
+  std::remove(path.c_str());
+}
+
+// A file written before layer/u2_inst existed (the dataset removed here) still reads, says so,
+// gives NaN (not zero) instantaneous fluctuations with a warning, and refuses to be appended to.
+TEST(RunFile, FilesWithoutInstantaneousFluctuationsReadAndWarn) {
+  SyntheticRun s;
+  std::string path = temp_path("old.h5");
+  s.write(path);
+  RunFile fresh = read_run_file(path);
+  EXPECT_TRUE(fresh.has_u2_inst);
+  AnalysisOptions opt;
+  opt.bootstrap = 0;
+  EXPECT_NEAR(analyse(fresh, opt).u2_inst[0], 0.2, 1e-12);  // the synthetic run's value
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  ASSERT_GE(H5Ldelete(f, "layer/u2_inst", H5P_DEFAULT), 0);
+  H5Fclose(f);
+  RunFile old = read_run_file(path);
+  EXPECT_FALSE(old.has_u2_inst);
+  EXPECT_EQ(old.blocks.size(), fresh.blocks.size());
+  RunAnalysis a = analyse(old, opt);
+  EXPECT_TRUE(std::isnan(a.u2_inst[0]));
+  bool warned = false;
+  for (const auto &w : a.warnings) warned = warned || w.find("instantaneous") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_THROW(RunFileWriter(path, RunFileWriter::Mode::append, old.shape, old.meta), RunFileError);
   std::remove(path.c_str());
 }
