@@ -64,17 +64,22 @@ int main(int argc, char **argv) {
   std::vector<double> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atof(argv[i]));
   if (sizes.empty()) sizes = {20, 40, 80, 160};
-  std::printf(
-      "| L (d) | N | direct ms | fft ms | fft, 5 lags shared, ms | brute ms | direct err | fft err "
-      "| auto |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  const bool tsv = std::getenv("TSV") != nullptr;
+  const double dr = std::getenv("DR") ? std::atof(std::getenv("DR")) : 0.25;
+  const char *comps = std::getenv("COMPS") ? std::getenv("COMPS") : "all";
+  if (!tsv) {
+    std::printf(
+        "| L (d) | N | direct ms | fft ms | fft, 5 lags shared, ms | brute ms | direct err | fft "
+        "err | auto |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  }
   for (double l : sizes) {
     int n = static_cast<int>(std::lround(1.05 * l * l));  // ~420 grains in a 20 x 20 layer
     CorrelationSpec s;
     s.plane = {0, 0, l, l};
-    s.dr = 0.25;
-    s.nr = 41;  // rmax = 10 d
-    s.components = parse_components("all");
+    s.dr = dr;
+    s.nr = static_cast<int>(std::floor(std::min(10.0, l / 2) / dr + 1e-9)) + 1;  // rmax 10 d or L/2
+    s.components = parse_components(comps);
     if (const char *tol = std::getenv("FFTOL")) s.fft_tolerance = std::atof(tol);
     LayerFrame f = layer(l, n, 1);
     CorrelationSums d, ff, b;
@@ -93,8 +98,12 @@ int main(int argc, char **argv) {
       }
     }
     double t5 = seconds_per_sample_5_lags(s, f);
-    std::printf("| %g | %d | %.3f | %.3f | %.3f | %.3f | %.1e | %.1e | %s |\n", l, n, td * 1e3,
-                tf * 1e3, t5 * 1e3, tb * 1e3, ed, ef,
-                choose_kernel(s, n) == Kernel::direct ? "direct" : "fft");
+    const char *pick = choose_kernel(s, n) == Kernel::direct ? "direct" : "fft";
+    if (tsv)
+      std::printf("%g\t%d\t%g\t%s\t%g\t%.4g\t%.4g\t%.4g\t%.4g\t%.2e\t%.2e\t%s\n", l, n, dr, comps,
+                  s.fft_tolerance, td * 1e3, tf * 1e3, t5 * 1e3, tb * 1e3, ed, ef, pick);
+    else
+      std::printf("| %g | %d | %.3f | %.3f | %.3f | %.3f | %.1e | %.1e | %s |\n", l, n, td * 1e3,
+                  tf * 1e3, t5 * 1e3, tb * 1e3, ed, ef, pick);
   }
 }
