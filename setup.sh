@@ -32,7 +32,7 @@ if [ "$(id -u)" = 0 ]; then
 fi
 
 # ---------------------------------------------------------------- 1. Debian packages
-packages=(build-essential cmake pkg-config dpkg-dev xz-utils
+packages=(build-essential cmake pkg-config dpkg-dev xz-utils jq
   openmpi-bin libopenmpi-dev libfftw3-dev libhdf5-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev googletest gzip)
 install_packages() {

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Time to steady state from rest against the Bagnold start: a 10 d x 10 d, h = 20 scene at 25
+# degrees (the same seed, a quarter of the paper's base, 4x cheaper) run for STEPS steps from
+# rest and from the Bagnold profile V = 9.2 (the surface speed that matches the paper's <v_x> at
+# z = 11.5). Steady: the kinetic energy per grain, averaged over 10 thermo samples (1e5 steps),
+# stays within 2 % of the plateau (the mean over the last 20 % of the longer run) from then on.
+#   bench/time_to_steady.sh run [STEPS]    both runs, one after the other (default 3e6 steps)
+#   bench/time_to_steady.sh table          bench/results/time_to_steady.tsv, docs/figures/time_to_steady.svg
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+what=${1:?run or table}
+nsteps=${2:-3000000}
+runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/steady
+res=$here/bench/results
+mkdir -p "$runs" "$res" "$here/docs/figures"
+cd "$runs"
+case $what in
+  run)
+    cp "$here/inputs/chute.in" chute.in
+    cp "$here/build/chuteplugin.so" chuteplugin.so
+    for start in rest bagnold; do
+      v=0; [ $start = bagnold ] && v=9.2
+      "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \
+        -var h 20 -var theta 25 -var bagnold $v -var run "$nsteps" -var thermo 10000 \
+        -var out $start -log $start.log -screen none
+    done ;;
+  table)
+    for start in rest bagnold; do
+      awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && NF > 8 { print $1 * 1e-4, $7 }' $start.log > $start.ke
+    done
+    # plateau from the last 20 % of both runs together
+    plateau=$(cat rest.ke bagnold.ke | sort -n | awk '{ t[NR] = $1; k[NR] = $2 } END {
+      for (i = 1; i <= NR; i++) if (t[i] >= 0.8 * t[NR]) { s += k[i]; n++ } print s / n }')
+    tsv=$res/time_to_steady.tsv
+    printf 'start\tplateau_ke\tt_steady_tau\tsteps\n' > "$tsv"
+    for start in rest bagnold; do
+      awk -v p="$plateau" -v s=$start '{ t[NR] = $1; k[NR] = $2 } END {
+        last = -1
+        for (i = 10; i <= NR; i++) { m = 0; for (j = i - 9; j <= i; j++) m += k[j]; m /= 10
+          if (m < 0.98 * p || m > 1.02 * p) last = i }
+        ts = (last < 0 ? t[10] : (last < NR ? t[last + 1] : -1))
+        printf "%s\t%.3f\t%.0f\t%.2e\n", s, p, ts, ts / 1e-4 }' $start.ke >> "$tsv"
+    done
+    paste rest.ke bagnold.ke | awk 'BEGIN { print "t_tau ke_rest ke_bagnold" } { print $1, $2, $4 }' > "$res/time_to_steady_series.tsv"
+    "$here/build/bench/plot_table" "$res/time_to_steady_series.tsv" "$here/docs/figures/time_to_steady.svg" \
+      --x t_tau --y ke_rest,ke_bagnold --title "kinetic energy per grain, 25 deg, h 20 (10 d x 10 d): from rest and from Bagnold" \
+      --xlabel "t / tau0" --ylabel "KE per grain (m g d)"
+    cat "$tsv" ;;
+esac
