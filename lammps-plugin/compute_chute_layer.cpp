@@ -199,6 +199,14 @@ void ComputeChuteLayer::gather_layer(int l, bigint now) {
   f.u = velocities_[l].u;
 }
 
+const chutecorr::LayerVelocities &ComputeChuteLayer::instantaneous() {
+  if (instantaneous_step_ != update->ntimestep) {
+    gather_instantaneous();
+    instantaneous_step_ = update->ntimestep;
+  }
+  return instantaneous_;
+}
+
 void ComputeChuteLayer::gather_instantaneous() {
   // The grains in the layer now and their velocities, ordered by atom ID (as gather_layer)
   const bool surface = layer_.kind == chutecorr::LayerSpec::Kind::surface;
@@ -234,7 +242,6 @@ void ComputeChuteLayer::compute_array() {
   if (now % every_)
     error->all(FLERR, "Compute chute/layer {} invoked at step {}, not a multiple of every {}", id,
                now, every_);
-  gather_instantaneous();
   for (int l = 0; l < nlags(); ++l) {
     valid_[l] = history_->lag_ready(l, now);
     double *row = array[l];

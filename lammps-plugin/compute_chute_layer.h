@@ -39,7 +39,8 @@ class ComputeChuteLayer : public Compute {
   const chutecorr::LayerVelocities &velocities(int l) const { return velocities_[l]; }
   const chutecorr::LayerSpec &layer() const { return layer_; }
   // The layer's grains now, from their velocities: count and <(u^inst)^2> (Table I).
-  const chutecorr::LayerVelocities &instantaneous() const { return instantaneous_; }
+  // Computed on the first call at a step (only fix chute/h5 asks: nothing else pays for it).
+  const chutecorr::LayerVelocities &instantaneous();
   bool subtracts_instant_mean() const { return subtract_mean_; }
   double zbase() const { return zbase_; }
   int snapshots() const { return snapshots_; }
@@ -65,6 +66,7 @@ class ComputeChuteLayer : public Compute {
   std::vector<std::vector<tagint> > tags_;  // atom IDs of each frame, in frame order
   std::vector<chutecorr::LayerVelocities> velocities_;
   chutecorr::LayerVelocities instantaneous_;
+  bigint instantaneous_step_ = -1;
   double **array_storage_ = nullptr;
   double **peratom_u_ = nullptr;
   int nmax_ = 0;
