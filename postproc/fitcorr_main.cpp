@@ -45,6 +45,9 @@ void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--fraction", opt.decay_fraction, "C(L)/C(0) for the decay length L")
       ->check(CLI::Range(1e-6, 0.999));
+  cmd->add_option("--first-blocks", opt.first_blocks,
+                  "use only the first N blocks (what a shorter run would have given; 0: all)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOptions &opt) {
@@ -54,6 +57,8 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
   } catch (const chutecorr::RunFileError &e) {
     throw Failure{kBadFile, e.what()};
   }
+  if (opt.first_blocks > 0 && static_cast<long>(run.blocks.size()) > opt.first_blocks)
+    run.blocks.resize(opt.first_blocks);
   int stride = 1;
   try {
     stride = chutecorr::fit_stride(opt, run.meta.number("dr"));

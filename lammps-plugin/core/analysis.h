@@ -24,6 +24,7 @@ struct AnalysisOptions {
   int bootstrap = 200;           // block-bootstrap resamples (0: no error bars)
   std::uint64_t seed = 1;
   double diameter = 1.0;
+  long first_blocks = 0;  // analyse only the first N blocks of the file (0: all); fitcorr applies it
 };
 
 struct ComponentCurve {

@@ -291,8 +291,11 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
     file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     if (file < 0) throw RunFileError("cannot create run file " + path);
     write_attr_number(file, "schema_version", kRunFileSchema);
-    for (const auto &[k, v] : meta.numbers) write_attr_number(file, k, v);
-    for (const auto &[k, v] : meta.arrays) write_attr_array(file, k, v);
+    // schema_version and shape are the writer's own (metadata read from a file holds them too)
+    for (const auto &[k, v] : meta.numbers)
+      if (k != "schema_version") write_attr_number(file, k, v);
+    for (const auto &[k, v] : meta.arrays)
+      if (k != "shape") write_attr_array(file, k, v);
     for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
     write_attr_array(file, "shape",
                      {double(shape.nlags), double(shape.ncomp), double(shape.nr),

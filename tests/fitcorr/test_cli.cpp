@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "runfile.h"
 #include "synthetic_run.h"
 
 namespace {
@@ -136,6 +137,28 @@ TEST_F(FitcorrCli, PlotOfSeveralRunsComparesTheirLambda) {
             std::string::npos);
   EXPECT_NE(svg.find("(log scale)"), std::string::npos);
   EXPECT_NE(svg.find("<line x1"), std::string::npos);  // error bars and ticks
+}
+
+// --first-blocks N is what the first N blocks alone give: the sample count says so, and it equals
+// the analysis of a file holding only those blocks (written here independently).
+TEST_F(FitcorrCli, FirstBlocksIsTheShorterRun) {
+  Result all = run("fit " + file + " --format json --bootstrap 0");
+  Result part = run("fit " + file + " --format json --bootstrap 0 --first-blocks 3");
+  ASSERT_EQ(part.code, 0) << part.err;
+  auto ja = nlohmann::json::parse(all.out), jp = nlohmann::json::parse(part.out);
+  EXPECT_EQ(jp["blocks"], 3);
+  EXPECT_LT(jp["samples"].get<double>(), ja["samples"].get<double>());
+  chutecorr::RunFile rf = chutecorr::read_run_file(file);
+  std::string short_file = dir + "/short.h5";
+  {
+    chutecorr::RunFileWriter w(short_file, chutecorr::RunFileWriter::Mode::overwrite, rf.shape,
+                               rf.meta);
+    for (int b = 0; b < 3; ++b) w.append(rf.blocks[b]);
+  }
+  Result ref = run("fit " + short_file + " --format json --bootstrap 0");
+  auto jr = nlohmann::json::parse(ref.out);
+  EXPECT_EQ(jp["lambda_yy"]["value"], jr["lambda_yy"]["value"]);
+  EXPECT_EQ(jp["vx"]["value"], jr["vx"]["value"]);
 }
 
 TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
