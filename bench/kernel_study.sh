@@ -10,7 +10,7 @@ mkdir -p "$out" "$here/docs/figures"
 tsv=$out/kernel_study.tsv
 printf 'L\tN\tdr\tcomps\tfftol\tdirect_ms\tfft_ms\tfft5_ms\tbrute_ms\tdirect_err\tfft_err\tauto\n' > "$tsv"
 export TSV=1
-for L in 5 10 20 40 80 160; do "$kb" "$L" >> "$tsv"; done           # size: the crossover
+for L in 5 10 20 40 80 120 160; do "$kb" "$L" >> "$tsv"; done           # size: the crossover
 for dr in 0.1 0.5; do DR=$dr "$kb" 20 40 >> "$tsv"; done             # r spacing
 COMPS=yy "$kb" 5 10 20 40 80 160 >> "$tsv"                           # one component
 for tol in 1e-6 1e-10 1e-13; do FFTOL=$tol "$kb" 20 >> "$tsv"; done # fft accuracy

@@ -157,6 +157,10 @@ class Direct : public Correlator {
 };
 
 // FFT-friendly size >= n (factors 2, 3, 5).
+#ifndef CHUTECORR_FFT_SHARE_BYTES
+#define CHUTECORR_FFT_SHARE_BYTES (32u << 20)
+#endif
+
 int fft_size(int n) {
   for (int m = std::max(n, 8);; ++m) {
     int r = m;
@@ -171,6 +175,7 @@ int fft_size(int n) {
 // grain are computed once, and the density field (the denominators) is shared by all lags.
 class Fft : public Correlator {
  public:
+  static constexpr size_t kShareBytes = CHUTECORR_FFT_SHARE_BYTES;
   explicit Fft(const CorrelationSpec &spec) : spec_(spec) {
     double h = fft_grid_spacing(spec);
     mx_ = fft_size(static_cast<int>(std::ceil(spec.plane.lx / h)));
@@ -210,6 +215,17 @@ class Fft : public Correlator {
     for (const auto *u : us)
       if (u->size() != x.size() || y.size() != x.size())
         throw std::invalid_argument("layer frame arrays differ in length");
+    // Sharing the deposition pays while the interleaved grids stay cache-sized; beyond that the
+    // transforms of one huge interleaved grid cost more than the shared weights save (measured:
+    // 5 lags shared at L = 160 d took 1.5x five separate frames; the break-even lies between the
+    // 20 MB of L = 80 d and the 46 MB of L = 120 d, 6 components). Larger requests go one by one.
+    // (One set at a time then: every call keeps the same FFTW plan.)
+    const size_t grid_bytes =
+        static_cast<size_t>(mx_) * my_ * (1 + nsets * nbeta_) * sizeof(double);
+    if (nsets > 1 && grid_bytes > kShareBytes) {
+      for (int k = 0; k < nsets; ++k) accumulate_many(x, y, {us[k]}, {sums[k]});
+      return;
+    }
     prepare(1 + nsets * nbeta_);
     deposit(x, y, us);
     fftw_execute(plan_);
