@@ -8,8 +8,8 @@
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
-#include "core/packing.h"
 #include "core/breathing.h"
+#include "core/packing.h"
 #include "core/steady_state.h"
 #include "domain.h"
 #include "error.h"
@@ -451,9 +451,8 @@ void FixChuteBase::watch_breathing(double height) {
     return;
   breathing_countdown_ = 0;
   std::vector<double> series(heights_.begin(), heights_.end());
-  chutecorr::Oscillation o =
-      chutecorr::find_oscillation(series, nevery * update->dt, breathing_threshold_, 3,
-                                  1e-3 * diameter_);
+  chutecorr::Oscillation o = chutecorr::find_oscillation(series, nevery * update->dt,
+                                                         breathing_threshold_, 3, 1e-3 * diameter_);
   breathing_ = o;
   if (o.found && !breathing_reported_ && comm->me == 0)
     error->warning(FLERR,

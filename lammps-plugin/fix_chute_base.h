@@ -16,9 +16,8 @@ FixStyle(chute/base,FixChuteBase);
 #include <string>
 #include <vector>
 
-#include "fix.h"
-
 #include "core/breathing.h"
+#include "fix.h"
 
 namespace chutecorr {
 class SteadyStateMonitor;

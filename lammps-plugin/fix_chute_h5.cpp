@@ -68,9 +68,12 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
       iarg += 2;
     } else if (strcmp(kw, "frames") == 0) {
       need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "yes") == 0) frames_ = true;
-      else if (strcmp(arg[iarg + 1], "no") == 0) frames_ = false;
-      else error->all(FLERR, "Fix chute/h5: frames must be yes or no, got {}", arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        frames_ = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        frames_ = false;
+      else
+        error->all(FLERR, "Fix chute/h5: frames must be yes or no, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "attr") == 0) {
       need(iarg, 2, kw);
@@ -264,7 +267,8 @@ void FixChuteH5::sample() {
         writer_->append_frame(rec);
       } catch (const chutecorr::RunFileError &e) {
         frames_ = false;
-        error->warning(FLERR, "Fix chute/h5: could not write a layer frame ({}); frames are off", e.what());
+        error->warning(FLERR, "Fix chute/h5: could not write a layer frame ({}); frames are off",
+                       e.what());
       }
     }
     if (shape_.nhist > 0 && comm->me == 0) {

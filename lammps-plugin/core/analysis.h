@@ -24,7 +24,8 @@ struct AnalysisOptions {
   int bootstrap = 200;           // block-bootstrap resamples (0: no error bars)
   std::uint64_t seed = 1;
   double diameter = 1.0;
-  long first_blocks = 0;  // analyse only the first N blocks of the file (0: all); fitcorr applies it
+  long first_blocks =
+      0;  // analyse only the first N blocks of the file (0: all); fitcorr applies it
 };
 
 struct ComponentCurve {
@@ -77,7 +78,8 @@ struct RunAnalysis {
 // [zlo + i bin, zlo + (i+1) bin), taken from the top bin down, a partial bin counted at its centre.
 // This is where a surface layer (the top N grains of compute chute/layer) lives on average, the
 // height at which its shear rate and strain are read. NaN if the profile holds fewer than n grains.
-double top_layer_height(const std::vector<double> &grains_per_bin, double zlo, double bin, double n);
+double top_layer_height(const std::vector<double> &grains_per_bin, double zlo, double bin,
+                        double n);
 
 // Every how many recorded r points the fit takes one (fit_spacing / dr); throws RunFileError if
 // the spacing is not a multiple of dr.

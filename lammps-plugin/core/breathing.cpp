@@ -14,8 +14,8 @@ struct FftwFree {
 };
 }  // namespace
 
-Oscillation find_oscillation(const std::vector<double> &samples, double interval,
-                             double threshold, int min_cycles, double min_amplitude) {
+Oscillation find_oscillation(const std::vector<double> &samples, double interval, double threshold,
+                             int min_cycles, double min_amplitude) {
   Oscillation out;
   const int n = static_cast<int>(samples.size());
   if (n < 16 || !(interval > 0) || min_cycles < 1) return out;

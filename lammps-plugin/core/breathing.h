@@ -9,9 +9,9 @@ namespace chutecorr {
 
 struct Oscillation {
   bool found = false;
-  double period = NAN;     // in the units of the sample interval
-  double amplitude = NAN;  // of the height, from the windowed spectrum's peak
-  double significance = 0; // peak power over the median power of the neighbouring band
+  double period = NAN;      // in the units of the sample interval
+  double amplitude = NAN;   // of the height, from the windowed spectrum's peak
+  double significance = 0;  // peak power over the median power of the neighbouring band
 };
 
 // Periodogram (Hann window, linear trend removed) of samples taken every `interval`. The peak is

@@ -195,8 +195,9 @@ void create_table(hid_t file, const std::string &name, hsize_t cols, hsize_t chu
   H5Pset_chunk(plist, 2, chunk);
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
-  hid_t d = checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT),
-                    "create " + name);
+  hid_t d =
+      checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT),
+              "create " + name);
   H5Dclose(d);
   H5Pclose(lcpl);
   H5Pclose(plist);
@@ -243,8 +244,8 @@ void Block::add(const Block &o) {
   samples += o.samples;
   for (auto m : {&Block::corr_numerator, &Block::corr_denominator, &Block::corr_frames,
                  &Block::layer_samples, &Block::layer_count, &Block::layer_vbar, &Block::layer_u2,
-                 &Block::layer_u2_inst, &Block::hist, &Block::profile_volume, &Block::profile_count, &Block::profile_vx,
-                 &Block::profile_v2})
+                 &Block::layer_u2_inst, &Block::hist, &Block::profile_volume, &Block::profile_count,
+                 &Block::profile_vx, &Block::profile_v2})
     add_vec(this->*m, o.*m);
 }
 
@@ -282,7 +283,8 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
         nframes_ = static_cast<long>(dims[0]);
         std::vector<double> idx(dims[0] * 4);
         if (dims[0]) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, idx.data());
-        if (dims[0]) nframe_rows_ = static_cast<long>(idx[4 * (dims[0] - 1) + 2] + idx[4 * (dims[0] - 1) + 3]);
+        if (dims[0])
+          nframe_rows_ = static_cast<long>(idx[4 * (dims[0] - 1) + 2] + idx[4 * (dims[0] - 1) + 3]);
         H5Sclose(space);
         H5Dclose(d);
       }
@@ -372,7 +374,8 @@ std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
     hsize_t dims[2] = {0, 0};
     H5Sget_simple_extent_dims(space, dims, nullptr);
     v.resize(dims[0] * cols);
-    if (dims[0] && dims[1] == cols) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    if (dims[0] && dims[1] == cols)
+      H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
     H5Sclose(space);
     H5Dclose(d);
     return dims[1] == cols ? dims[0] : 0;
@@ -384,7 +387,8 @@ std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
     LayerFrameRecord f;
     f.step = static_cast<std::int64_t>(index[4 * k]);
     f.lag = static_cast<int>(index[4 * k + 1]);
-    hsize_t first = static_cast<hsize_t>(index[4 * k + 2]), n = static_cast<hsize_t>(index[4 * k + 3]);
+    hsize_t first = static_cast<hsize_t>(index[4 * k + 2]),
+            n = static_cast<hsize_t>(index[4 * k + 3]);
     if (first + n > nrows) break;  // a frame whose rows were not all flushed
     for (hsize_t i = first; i < first + n; ++i) {
       const double *r = &data[6 * i];

@@ -124,7 +124,8 @@ TEST_F(FitcorrCli, PlotOfSeveralRunsComparesTheirLambda) {
   s.noise = 0.01;
   s.theta = 21;
   s.write(second);
-  Result r = run("plot " + file + " " + second + " -o " + dir + "/cmp --format json --bootstrap 20");
+  Result r =
+      run("plot " + file + " " + second + " -o " + dir + "/cmp --format json --bootstrap 20");
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["figures"].size(), 2u);

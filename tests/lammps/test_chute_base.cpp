@@ -131,8 +131,9 @@ TEST(ChuteBase, BreathingDetectorFindsAForcedDilationAndNothingInAFreeFlow) {
   EXPECT_NEAR(forced.result("period"), period, 0.03 * period);
   EXPECT_NEAR(forced.result("amplitude"), 2 * amplitude, 0.2 * 2 * amplitude);
   EXPECT_NE(forced.output.find("breathing mode"), std::string::npos);
-  LmpRun free = run_lmp(scene + "fix integrate flow nve/sphere\nrun 17000\n"
-                                "print \"RESULT period $(f_scene[9])\"\n");
+  LmpRun free = run_lmp(scene +
+                        "fix integrate flow nve/sphere\nrun 17000\n"
+                        "print \"RESULT period $(f_scene[9])\"\n");
   ASSERT_EQ(free.exit_code, 0) << free.output;
   EXPECT_EQ(free.result("period"), 0.0);
   EXPECT_EQ(free.output.find("breathing mode"), std::string::npos);

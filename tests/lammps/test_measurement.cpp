@@ -270,7 +270,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(RunFileFromLammps, RawLayerFramesHoldTheKnownVelocities) {
   // frames yes: every valid lag's layer is written as (id, x, y, u); in the free-streaming shear
   // u_x = 0.5 (z - 5) exactly for the layer z in {4, 5, 6}, u_y = u_z = 0
-  LmpRun r = run_lmp(free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C frames yes\nrun 300\n");
+  LmpRun r = run_lmp(free_streaming() + kMeasure +
+                     "fix H all chute/h5 10 5 run.h5 corr C frames yes\nrun 300\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto frames = chutecorr::read_layer_frames(r.dir + "/run.h5");
   // lag 10 valid from step 10 (30 samples), lag 200 from step 200 (11 samples)
@@ -304,8 +305,9 @@ TEST(Layer, PerAtomVelocitiesOnlyWhenAskedForAndThenExact) {
   EXPECT_NEAR(r.result("hi"), 0.5, 1e-9);
   EXPECT_NEAR(r.result("lo"), -0.5, 1e-9);
   EXPECT_NEAR(r.result("uy"), 0.0, 1e-9);
-  LmpRun n = run_lmp(free_streaming() + "compute L all chute/layer every 10 lags 10 bulk 5 1.1\n"
-                                        "compute hi all reduce max c_L[1]\nrun 20\n");
+  LmpRun n = run_lmp(free_streaming() +
+                     "compute L all chute/layer every 10 lags 10 bulk 5 1.1\n"
+                     "compute hi all reduce max c_L[1]\nrun 20\n");
   EXPECT_NE(n.exit_code, 0);
   EXPECT_NE(n.output.find("ERROR"), std::string::npos) << n.output;
 }

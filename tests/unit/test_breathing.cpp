@@ -18,7 +18,8 @@ std::vector<double> series(int n, double period, double amplitude, double noise,
   double red = 0;
   for (int i = 0; i < n; ++i) {
     red = ar * red + gauss(rng);
-    x[i] = 20.0 + trend * i + (period > 0 ? amplitude * std::sin(2 * M_PI * i / period + 0.3) : 0) + red;
+    x[i] = 20.0 + trend * i + (period > 0 ? amplitude * std::sin(2 * M_PI * i / period + 0.3) : 0) +
+           red;
   }
   return x;
 }
