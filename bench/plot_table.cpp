@@ -91,6 +91,11 @@ int main(int argc, char **argv) {
       plot.series.push_back(s);
     }
   }
-  plot.save(out);
+  try {
+    plot.save(out);
+  } catch (const std::exception &e) {
+    std::cerr << "plot_table: " << e.what() << "\n";
+    return 2;
+  }
   return 0;
 }
