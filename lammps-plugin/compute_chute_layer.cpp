@@ -156,6 +156,18 @@ double ComputeChuteLayer::surface_threshold(int count) {
   return all[k];
 }
 
+// Rows of `per` numbers from every rank, the first being the atom ID, ordered by atom ID: every
+// rank, and every decomposition, then sums in the same order.
+std::vector<const double *> ComputeChuteLayer::gather_by_tag(const std::vector<double> &mine,
+                                                             int per,
+                                                             std::vector<double> &storage) {
+  storage = chutecorr::allgather(mine, world);
+  std::vector<const double *> rows(storage.size() / per);
+  for (size_t k = 0; k < rows.size(); ++k) rows[k] = &storage[k * per];
+  std::sort(rows.begin(), rows.end(), [](const double *a, const double *b) { return a[0] < b[0]; });
+  return rows;
+}
+
 void ComputeChuteLayer::gather_layer(int l, bigint now) {
   // Local grains of the layer at `now` with a snapshot lag(l) earlier: tag, x, y, r(now), r(then)
   const int *mask = atom->mask;
@@ -173,21 +185,16 @@ void ComputeChuteLayer::gather_layer(int l, bigint now) {
     mine.insert(mine.end(), {static_cast<double>(atom->tag[i]), atom->x[i][0], atom->x[i][1],
                              now_r[0], now_r[1], now_r[2], then_r[0], then_r[1], then_r[2]});
   }
-  constexpr int kPer = 9;
-  std::vector<double> all = chutecorr::allgather(mine, world);
-  // Order by atom ID: every rank, and every decomposition, sums in the same order.
-  int count = static_cast<int>(all.size()) / kPer;
-  std::vector<int> order(count);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return all[a * kPer] < all[b * kPer]; });
+  std::vector<double> all;
+  std::vector<const double *> rows = gather_by_tag(mine, 9, all);
+  const int count = static_cast<int>(rows.size());
   std::vector<chutecorr::Vec3> now_r(count), then_r(count);
   chutecorr::LayerFrame &f = frames_[l];
   f.x.resize(count);
   f.y.resize(count);
   tags_[l].resize(count);
   for (int k = 0; k < count; ++k) {
-    const double *p = &all[order[k] * kPer];
+    const double *p = rows[k];
     tags_[l][k] = static_cast<tagint>(p[0]);
     f.x[k] = p[1];
     f.y[k] = p[2];
@@ -220,18 +227,10 @@ void ComputeChuteLayer::gather_instantaneous() {
       mine.insert(mine.end(),
                   {static_cast<double>(atom->tag[i]), atom->v[i][0], atom->v[i][1], atom->v[i][2]});
   }
-  constexpr int kPer = 4;
-  std::vector<double> all = chutecorr::allgather(mine, world);
-  int count = static_cast<int>(all.size()) / kPer;
-  std::vector<int> order(count);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return all[a * kPer] < all[b * kPer]; });
-  std::vector<chutecorr::Vec3> v(count);
-  for (int k = 0; k < count; ++k) {
-    const double *p = &all[order[k] * kPer];
-    v[k] = {p[1], p[2], p[3]};
-  }
+  std::vector<double> all;
+  std::vector<const double *> rows = gather_by_tag(mine, 4, all);
+  std::vector<chutecorr::Vec3> v(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) v[k] = {rows[k][1], rows[k][2], rows[k][3]};
   instantaneous_ = chutecorr::layer_fluctuations(std::move(v), subtract_mean_);
   instantaneous_.u.clear();  // only the moments are kept
 }

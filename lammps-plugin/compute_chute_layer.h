@@ -49,6 +49,8 @@ class ComputeChuteLayer : public Compute {
  private:
   void gather_layer(int l, bigint now);
   void gather_instantaneous();
+  std::vector<const double *> gather_by_tag(const std::vector<double> &mine, int per,
+                                            std::vector<double> &storage);
   double surface_threshold(int count);
 
   int every_ = 100;

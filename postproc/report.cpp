@@ -259,6 +259,23 @@ std::string table(const std::vector<std::string> &files,
   return o.str();
 }
 
+// lambda_yy with its error bars against dt and against strain, one point per lag.
+std::pair<Series, Series> lambda_yy_series(const chutecorr::RunAnalysis &a,
+                                           const std::string &label) {
+  Series st{label, {}, {}}, se{label, {}, {}};
+  for (const auto &l : a.lags)
+    for (const auto &c : l.comps)
+      if (c.name == "yy") {
+        for (Series *s : {&st, &se}) {
+          s->y.push_back(c.lambda);
+          s->err.push_back(c.lambda_err);
+        }
+        st.x.push_back(l.lag_tau);
+        se.x.push_back(l.strain);
+      }
+  return {st, se};
+}
+
 std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string &dir) {
   std::vector<std::string> written;
   auto save = [&](const Plot &p, const std::string &name) {
@@ -305,18 +322,9 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   Plot pt{"lambda_yy against dt, " + run, "dt / tau0", "lambda_yy / d", false, {}};
   Plot pe{"lambda_yy against strain, " + run, "strain eps = gdot dt", "lambda_yy / d", false, {}};
   Plot ps{"sigma^2_a = <u_a^2>/(gdot d)^2, " + run, "strain eps", "sigma^2", true, {}};
-  Series st{"lambda_yy", {}, {}}, se{"lambda_yy", {}, {}};
+  auto [st, se] = lambda_yy_series(a, "lambda_yy");
   Series sig[3] = {{"sigma^2_x", {}, {}}, {"sigma^2_y", {}, {}}, {"sigma^2_z", {}, {}}};
   for (const auto &l : a.lags) {
-    for (const auto &c : l.comps)
-      if (c.name == "yy") {
-        st.x.push_back(l.lag_tau);
-        st.y.push_back(c.lambda);
-        st.err.push_back(c.lambda_err);
-        se.x.push_back(l.strain);
-        se.y.push_back(c.lambda);
-        se.err.push_back(c.lambda_err);
-      }
     for (int k = 0; k < 3; ++k) {
       sig[k].x.push_back(l.strain);
       sig[k].y.push_back(l.sigma2[k]);
@@ -377,18 +385,7 @@ std::vector<std::string> plot_compare(const std::vector<std::string> &files,
   Plot pe{"lambda_yy against strain", "strain eps = gdot dt", "lambda_yy / d", false, {}, true};
   for (size_t k = 0; k < runs.size(); ++k) {
     const auto &a = runs[k];
-    std::string label = "theta " + fmt(a.theta, 1) + ", z " + fmt(a.z_layer, 1);
-    Series st{label, {}, {}}, se{label, {}, {}};
-    for (const auto &l : a.lags)
-      for (const auto &c : l.comps)
-        if (c.name == "yy") {
-          st.x.push_back(l.lag_tau);
-          se.x.push_back(l.strain);
-          st.y.push_back(c.lambda);
-          se.y.push_back(c.lambda);
-          st.err.push_back(c.lambda_err);
-          se.err.push_back(c.lambda_err);
-        }
+    auto [st, se] = lambda_yy_series(a, "theta " + fmt(a.theta, 1) + ", z " + fmt(a.z_layer, 1));
     if (st.x.empty()) throw std::runtime_error(files[k] + " holds no yy component");
     pt.series.push_back(st);
     pe.series.push_back(se);
