@@ -17,7 +17,7 @@ printf 'steps\tvx\tgammadot\tphi_bulk\n'
 names=()
 for c in "${commits[@]}"; do
   git -C "$here" show "$c:inputs/states/$row.data.gz" > "state_$c.data.gz"
-  steps=$(zcat "state_$c.data.gz" | head -1 | sed 's/.*timestep = //')
+  steps=$( { zcat "state_$c.data.gz" || true; } | head -1 | sed "s/.*timestep = //")
   [ -f "p$steps.h5" ] || "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" \
     -var start "state_$c.data.gz" -var theta "$theta" -var run 20000 -var measure 1 \
     -var lags "200" -var block 20 -var thermo 10000 -var out "p$steps" -log "p$steps.log" -screen none
