@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # Base roughness: how much do the bulk numbers depend on the base? Three bases on 10 d x 10 d
-# (h = 20, 25 degrees, Bagnold start V = 9.2, 3e6 steps, then 1e5 measured steps at z = 11.5):
+# (h = 20, 25 degrees, Bagnold start V = 9.2, STEPS steps (default 1.5e6; the three run at once),
+# then 1e5 measured steps at z = 11.5):
 #   default  bcover 1 per d^2, centres in a 1 d slab (sealed: ~1.02 per d^2)
 #   rough    centres spread over 1.5 d (sealed: ~1.2 per d^2): deeper pockets, taller bumps
 #   smooth   bcover 0.75, centres in a 0.5 d slab: a flatter base
-# The default's equilibration is bench/time_to_steady.sh's Bagnold run (same seed and length).
-#   bench/base_roughness.sh run | table
+#   bench/base_roughness.sh run [STEPS] | table
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 what=${1:?run or table}
+steps=${2:-1500000}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/base
-steady=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/steady
 res=$here/bench/results
 mkdir -p "$runs" "$res"
 cd "$runs"
@@ -23,20 +23,19 @@ case $what in
   run)
     cp "$here/inputs/chute.in" chute.in
     cp "$here/build/chuteplugin.so" chuteplugin.so
-    for v in "rough:bthick 1.5" "smooth:bthick 0.5 bcover 0.75"; do
+    for v in "default:" "rough:bthick 1.5" "smooth:bthick 0.5 bcover 0.75"; do
       name=${v%%:*} kw=${v#*:}
-      "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \
-        -var h 20 -var theta 25 -var bagnold 9.2 -var run 3000000 -var thermo 10000 \
-        -var base "$kw" -var out "eq_$name" -log "eq_$name.log" -screen none
-      measure "eq_$name.data" "$name"
+      ( "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \
+          -var h 20 -var theta 25 -var bagnold 9.2 -var run "$steps" -var thermo 10000 \
+          -var base "$kw" -var out "eq_$name" -log "eq_$name.log" -screen none &&
+        measure "eq_$name.data" "$name" ) &
     done
-    measure "$steady/bagnold.data" default ;;
+    wait ;;
   table)
     tsv=$res/base_roughness.tsv
     printf 'base\tbase_grains_per_d2\tphi_bulk\tvx\tvx_err\tgammadot\tI_bulk\tu2ix\tu2iy\tu2iz\tlambda_yy\tlambda_yy_err\n' > "$tsv"
     for name in default rough smooth; do
-      log=$name.log; [ $name = default ] && src=$steady/bagnold.log || src=eq_$name.log
-      cover=$(grep -m1 "created .* base grains" "$src" | sed 's/.*(\([0-9.]*\) per unit area).*/\1/')
+      cover=$(grep -m1 "created .* base grains" "eq_$name.log" | sed 's/.*(\([0-9.]*\) per unit area).*/\1/')
       printf '%s\t%s\t%s\n' "$name" "$cover" "$("$here/bench/csv_row.sh" "$name.h5" phi_bulk vx vx_err gammadot I_bulk u2ix u2iy u2iz lambda_yy lambda_yy_err)" >> "$tsv"
     done
     cat "$tsv" ;;
