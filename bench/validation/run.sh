@@ -6,11 +6,12 @@
 #                                          inputs/states/ROW.data.gz (what the table reports)
 # Options by environment: EQUIL, PROD (steps) override the row; NP ranks (default 1: on 2 cores
 # two rows at once are faster than one row on two ranks); CHUTECORR_RUNS where restart files and
-# run files go (default ~/chutecorr-runs, outside git). Small results land in bench/validation/:
-# ROW.fit.json (fitcorr fit), ROW.surface.fit.json, logs/ROW.*.log.
+# run files go (default ~/chutecorr-runs, outside git); OUT where the small results land (default
+# bench/validation/): ROW.fit.json (fitcorr fit), ROW.surface.fit.json, logs/ROW.*.log.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 val=$here/bench/validation
+out=${OUT:-$val}
 row=${1:?usage: run.sh ROW [--state]}
 mode=${2:-scratch}
 line=$(awk -v r="$row" '$1 == r' "$val/rows.txt")
@@ -19,7 +20,7 @@ read -r name theta h lx ly n bagnold zlayer surface equil prod seed <<<"$line"
 equil=${EQUIL:-$equil} prod=${PROD:-$prod} np=${NP:-1}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-mkdir -p "$val/logs"
+mkdir -p "$out/logs"
 
 if [ "$mode" = --state ]; then
   states=$here/inputs/states
@@ -45,11 +46,11 @@ lmp=("$here/build/lmp")
   -var h "$h" -var lx "$lx" -var ly "$ly" -var seed "$seed" -var run "$prod" -var measure 1 \
   -var zlayer "$zlayer" -var surface "$surface" -var lags "200 600 2000 6000 10000 20000" \
   -var block 100 -var thermo 10000 -var out prod -log prod.log -screen none
-cp prod.log "$val/logs/$name.prod.log"
-for f in "${CHUTECORR_RUNS:-$runs}/$name"/log.chunk* ; do [ -f "$f" ] && cp "$f" "$val/logs/$name.equil.$(basename "$f" | sed 's/log.//').log"; done
+cp prod.log "$out/logs/$name.prod.log"
+for f in "${CHUTECORR_RUNS:-$runs}/$name"/log.chunk* ; do [ -f "$f" ] && cp "$f" "$out/logs/$name.equil.$(basename "$f" | sed 's/log.//').log"; done
 fit=("$here/build/fitcorr" fit --format json --bootstrap 200 --seed 1)
-"${fit[@]}" prod.h5 > "$val/$name.fit.json"
-[ "$surface" = 1 ] && "${fit[@]}" prod.surface.h5 > "$val/$name.surface.fit.json"
+"${fit[@]}" prod.h5 > "$out/$name.fit.json"
+if [ "$surface" = 1 ]; then "${fit[@]}" prod.surface.h5 > "$out/$name.surface.fit.json"; fi
 printf '{"name":"%s","equil_steps":%s,"prod_steps":%s,"seed":%s,"np":%s}\n' \
-  "$name" "$equil_done" "$prod" "$seed" "$np" > "$val/$name.run.json"
-echo "run.sh: $name done; results in $val/$name.fit.json"
+  "$name" "$equil_done" "$prod" "$seed" "$np" > "$out/$name.run.json"
+echo "run.sh: $name done; results in $out/$name.fit.json"
