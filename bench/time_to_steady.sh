@@ -6,6 +6,8 @@
 # stays within 2 % of the plateau (the mean over the last 20 % of the longer run) from then on.
 #   bench/time_to_steady.sh run [STEPS]    both runs, one after the other (default 3e6 steps)
 #   bench/time_to_steady.sh table          bench/results/time_to_steady.tsv, docs/figures/time_to_steady.svg
+# BAGNOLD_LOG=FILE takes the Bagnold series from another log of the same scene (e.g. the default
+# base of bench/base_roughness.sh: same seed, base and start, so the same trajectory).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 what=${1:?run or table}
@@ -26,7 +28,9 @@ case $what in
     done ;;
   table)
     for start in rest bagnold; do
-      awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && NF > 8 { print $1 * 1e-4, $7 }' $start.log > $start.ke
+      log=$start.log
+      [ $start = bagnold ] && [ -n "${BAGNOLD_LOG:-}" ] && log=$BAGNOLD_LOG
+      awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && NF > 8 { print $1 * 1e-4, $7 }' "$log" > $start.ke
     done
     # plateau from the last 20 % of both runs together
     plateau=$(cat rest.ke bagnold.ke | sort -n | awk '{ t[NR] = $1; k[NR] = $2 } END {
@@ -41,7 +45,9 @@ case $what in
         ts = (last < 0 ? t[10] : (last < NR ? t[last + 1] : -1))
         printf "%s\t%.3f\t%.0f\t%.2e\n", s, p, ts, ts / 1e-4 }' $start.ke >> "$tsv"
     done
-    paste rest.ke bagnold.ke | awk 'BEGIN { print "t_tau ke_rest ke_bagnold" } { print $1, $2, $4 }' > "$res/time_to_steady_series.tsv"
+    awk 'BEGIN { print "t_tau ke_rest ke_bagnold" } FNR == NR { r[$1] = $2; t[$1] = 1; next }
+         { b[$1] = $2; t[$1] = 1 } END { for (k in t) print k, (k in r ? r[k] : "nan"), (k in b ? b[k] : "nan") }' \
+      rest.ke bagnold.ke | sort -g > "$res/time_to_steady_series.tsv"
     "$here/build/bench/plot_table" "$res/time_to_steady_series.tsv" "$here/docs/figures/time_to_steady.svg" \
       --x t_tau --y ke_rest,ke_bagnold --title "kinetic energy per grain, 25 deg, h 20 (10 d x 10 d): from rest and from Bagnold" \
       --xlabel "t / tau0" --ylabel "KE per grain (m g d)"
