@@ -45,9 +45,10 @@ case $what in
         ts = (last < 0 ? t[10] : (last < NR ? t[last + 1] : -1))
         printf "%s\t%.3f\t%.0f\t%.2e\n", s, p, ts, ts / 1e-4 }' $start.ke >> "$tsv"
     done
-    awk 'BEGIN { print "t_tau ke_rest ke_bagnold" } FNR == NR { r[$1] = $2; t[$1] = 1; next }
-         { b[$1] = $2; t[$1] = 1 } END { for (k in t) print k, (k in r ? r[k] : "nan"), (k in b ? b[k] : "nan") }' \
-      rest.ke bagnold.ke | sort -g > "$res/time_to_steady_series.tsv"
+    { echo "t_tau ke_rest ke_bagnold"
+      awk 'FNR == NR { r[$1] = $2; t[$1] = 1; next } { b[$1] = $2; t[$1] = 1 }
+           END { for (k in t) print k, (k in r ? r[k] : "nan"), (k in b ? b[k] : "nan") }' \
+        rest.ke bagnold.ke | sort -g; } > "$res/time_to_steady_series.tsv"
     "$here/build/bench/plot_table" "$res/time_to_steady_series.tsv" "$here/docs/figures/time_to_steady.svg" \
       --x t_tau --y ke_rest,ke_bagnold --title "kinetic energy per grain, 25 deg, h 20 (10 d x 10 d): from rest and from Bagnold" \
       --xlabel "t / tau0" --ylabel "KE per grain (m g d)"
