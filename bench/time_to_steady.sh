@@ -2,8 +2,8 @@
 # Time to steady state from rest against the Bagnold start: a 10 d x 10 d, h = 20 scene at 25
 # degrees (the same seed, a quarter of the paper's base, 4x cheaper) run for STEPS steps from
 # rest and from the Bagnold profile V = 9.2 (the surface speed that matches the paper's <v_x> at
-# z = 11.5). Steady: the kinetic energy per grain, averaged over 10 thermo samples (1e5 steps),
-# stays within 2 % of the plateau (the mean over the last 20 % of the longer run) from then on.
+# z = 11.5): when does the kinetic energy per grain (10-sample running mean, 1e5 steps) reach 90 %
+# and 95 % of the level the Bagnold run ends at, and stay there?
 #   bench/time_to_steady.sh run [STEPS]    both runs, one after the other (default 3e6 steps)
 #   bench/time_to_steady.sh table          bench/results/time_to_steady.tsv, docs/figures/time_to_steady.svg
 # BAGNOLD_LOG=FILE takes the Bagnold series from another log of the same scene (e.g. the default
@@ -32,18 +32,20 @@ case $what in
       [ $start = bagnold ] && [ -n "${BAGNOLD_LOG:-}" ] && log=$BAGNOLD_LOG
       awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && NF > 8 { print $1 * 1e-4, $7 }' "$log" > $start.ke
     done
-    # plateau from the last 20 % of both runs together
-    plateau=$(cat rest.ke bagnold.ke | sort -n | awk '{ t[NR] = $1; k[NR] = $2 } END {
-      for (i = 1; i <= NR; i++) if (t[i] >= 0.8 * t[NR]) { s += k[i]; n++ } print s / n }')
+    # reference level: the mean of the last 10 samples of the Bagnold run (the further along;
+    # PLATEAU=KE overrides); the time each start needs until its 10-sample running mean reaches
+    # 90 % and 95 % of it
+    plateau=${PLATEAU:-$(tail -10 bagnold.ke | awk '{ s += $2 } END { print s / NR }')}
     tsv=$res/time_to_steady.tsv
-    printf 'start\tplateau_ke\tt_steady_tau\tsteps\n' > "$tsv"
+    printf 'start\treference_ke\tt90_tau\tt95_tau\tfinal_t_tau\tfinal_ke\n' > "$tsv"
     for start in rest bagnold; do
       awk -v p="$plateau" -v s=$start '{ t[NR] = $1; k[NR] = $2 } END {
-        last = -1
+        # the time after which the running mean stays at or above the level
+        t90 = -1; t95 = -1
         for (i = 10; i <= NR; i++) { m = 0; for (j = i - 9; j <= i; j++) m += k[j]; m /= 10
-          if (m < 0.98 * p || m > 1.02 * p) last = i }
-        ts = (last < 0 ? t[10] : (last < NR ? t[last + 1] : -1))
-        printf "%s\t%.3f\t%.0f\t%.2e\n", s, p, ts, ts / 1e-4 }' $start.ke >> "$tsv"
+          if (m < 0.90 * p) t90 = -1; else if (t90 < 0) t90 = t[i]
+          if (m < 0.95 * p) t95 = -1; else if (t95 < 0) t95 = t[i] }
+        printf "%s\t%.2f\t%s\t%s\t%.0f\t%.2f\n", s, p, (t90 < 0 ? "not reached" : t90), (t95 < 0 ? "not reached" : t95), t[NR], k[NR] }' $start.ke >> "$tsv"
     done
     { echo "t_tau ke_rest ke_bagnold"
       awk 'FNR == NR { r[$1] = $2; t[$1] = 1; next } { b[$1] = $2; t[$1] = 1 }
