@@ -4,7 +4,9 @@
 # and the timestep it needs, dt = 1e-4 sqrt(2e5 / k_n) (the contact time scales as k_n^-1/2).
 # After a warm-up (longer for soft grains, whose packing changes most) T tau0 are measured with
 # lags fixed in tau0. The reference is the paper's 2e5 at dt 1e-4 (bench/timestep_study.sh's run).
-#   bench/stiffness_study.sh accuracy     the runs, 1 rank, one after the other (~25 core-min)
+#   bench/stiffness_study.sh accuracy [KN...]   the runs (default all), 1 rank, one after the other
+# (k_n = 2e3 at h = 20 loses grains through the base, which is sealed against a 0.9 d probe: soft
+# grains under 20 d of overburden squeeze through smaller gaps; docs/benchmarks.md)
 #   bench/stiffness_study.sh timing       steps/s per k_n, 4000 steps each (pause other runs)
 #   bench/stiffness_study.sh table        bench/results/stiffness.tsv, docs/figures/stiffness_*.svg
 set -euo pipefail
@@ -39,7 +41,11 @@ if [ "$what" != table ]; then
 fi
 case $what in
   accuracy)
-    while read -r kn warm T; do run_one "$kn" "$warm" "$(steps "$T" "$(dt_of "$kn")")" 1 "kn$kn"; done <<<"$cases" ;;
+    shift
+    while read -r kn warm T; do
+      if [ $# -gt 0 ] && ! printf '%s\n' "$@" | grep -qx "$kn"; then continue; fi
+      run_one "$kn" "$warm" "$(steps "$T" "$(dt_of "$kn")")" 1 "kn$kn"
+    done <<<"$cases" ;;
   timing)
     for kn in 2e3 2e4 2e5 2e7; do
       run_one "$kn" 0 4000 0 "time$kn"
@@ -51,6 +57,7 @@ case $what in
     r0=($("$here/bench/csv_row.sh" "$ref" phi_bulk vx gammadot lambda_yy))
     for kn in 2e3 2e4 2e5 2e7; do
       f=kn$kn.h5; [ "$kn" = 2e5 ] && f=$ref
+      [ -f "$f" ] || { printf '%s\tno run file (see kn%s.log)\n' "$kn" "$kn" >> "$tsv"; continue; }
       r=($("$here/bench/csv_row.sh" "$f" phi_bulk vx gammadot lambda_yy lambda_yy_err))
       sps=$(awk -v k="$kn" '$1 == k { print $2 }' "$res/stiffness_timing.tsv" 2>/dev/null || true)
       awk -v k="$kn" -v g="$(gamma_of "$kn")" -v dt="$(dt_of "$kn")" -v sps="${sps:-nan}" \
