@@ -15,7 +15,7 @@ jq -r '
   "| equilibration steps | " + ([$rows[] | "\(.equil_steps) | 1–2·10⁷"] | join(" | ")) + " |",
   "| production steps | " + ([$rows[] | "\(.prod_steps) | –"] | join(" | ")) + " |",
   "| φ_bulk | " + ([$rows[] | "\(f(.phi_bulk; 4))\(mark(if .phi_bulk == null then null else ((.phi_bulk - .paper.phi_bulk) | fabs) <= 0.005 end)) | \(.paper.phi_bulk)"] | join(" | ")) + " |",
-  "| ⟨v_x⟩ | " + ([$rows[] | "\(f(.vx; 2)) ± \(f(.vx_err; 2))\(mark(within(.vx; .paper.vx; 0.05))) | \(.paper.vx)"] | join(" | ")) + " |",
+  "| ⟨v_x⟩ | " + ([$rows[] | "\(f(.vx; 2)) ± \(f(.vx_err; 3))\(mark(within(.vx; .paper.vx; 0.05))) | \(.paper.vx)"] | join(" | ")) + " |",
   "| γ̇τ₀ | " + ([$rows[] | "\(f(.gammadot; 3)) ± \(f(.gammadot_err; 3))\(mark(within(.gammadot; .paper.gammadot; 0.10))) | \(.paper.gammadot)"] | join(" | ")) + " |",
   "| I | " + ([$rows[] | "\(f(.I; 3)) ± \(f(.I_err; 3))\(mark(within(.I; .paper.I; 0.10))) | \(.paper.I)"] | join(" | ")) + " |",
   "| ⟨(u_x^inst)²⟩ | " + ([$rows[] | "\(f(.u2[0]; 3)) | \(.paper.u2[0])"] | join(" | ")) + " |",
