@@ -23,3 +23,16 @@ jq -r '
   "| ⟨(u_z^inst)²⟩ | " + ([$rows[] | "\(f(.u2[2]; 3)) | \(.paper.u2[2])"] | join(" | ")) + " |",
   "| λ_yy(ε = 0.1) | " + ([$rows[] | "\(f(.lambda_yy; 3)) ± \(f(.lambda_yy_err; 3))\(mark(within(.lambda_yy; .paper.lambda_yy; 0.05))) | \(.paper.lambda_yy)"] | join(" | ")) + " |"
 ' "$val/results.json"
+echo
+# Appendix B rows: lambda at dt = 1 tau0 from the first four points, 20 x 20 against 40 x 40
+jq -r '
+  def f($x; $n): if $x == null then "–" else ($x * pow(10; $n) | round / pow(10; $n) | tostring) end;
+  def mark($a; $b): if $a == null or $b == null then "" elif ((($a - $b) / $b) | fabs) <= 0.05 then " ✓" else " ✗" end;
+  [.[] | select(.paper | type == "object") | select(.paper.lambda_yy_dt1 != null)] as $rows |
+  "| Appendix B (h = 10, 23°, Δt = 1 τ₀) | " + ([$rows[] | "\(.paper.base): ours | paper"] | join(" | ")) + " |",
+  "|---|" + ([$rows[] | "---|---"] | join("|")) + "|",
+  "| equilibration steps | " + ([$rows[] | "\(.equil_steps) | –"] | join(" | ")) + " |",
+  "| λ_yy | " + ([$rows[] | "\(f(.lambda_yy_dt1.value; 3)) ± \(f(.lambda_yy_dt1.err; 3))\(mark(.lambda_yy_dt1.value; .paper.lambda_yy_dt1)) | \(.paper.lambda_yy_dt1)"] | join(" | ")) + " |",
+  "| λ_xx | " + ([$rows[] | "\(f(.lambda_xx_dt1.value; 3)) ± \(f(.lambda_xx_dt1.err; 3))\(mark(.lambda_xx_dt1.value; .paper.lambda_xx_dt1)) | \(.paper.lambda_xx_dt1)"] | join(" | ")) + " |",
+  "| φ_bulk, ⟨v_x⟩, γ̇τ₀ at z = 6 | " + ([$rows[] | "\(f(.phi_bulk; 3)), \(f(.vx; 2)), \(f(.gammadot; 3)) | –"] | join(" | ")) + " |"
+' "$val/results.json"
