@@ -22,7 +22,7 @@ measure() {  # state out
 case $what in
   run)
     cp "$here/inputs/chute.in" chute.in
-    cp "$here/build/chuteplugin.so" chuteplugin.so
+    cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
     for v in "default:" "rough:bthick 1.5" "smooth:bthick 0.5 bcover 0.75"; do
       name=${v%%:*} kw=${v#*:}
       ( "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \

@@ -19,7 +19,7 @@ cd "$runs"
 case $what in
   run)
     cp "$here/inputs/chute.in" chute.in
-    cp "$here/build/chuteplugin.so" chuteplugin.so
+    cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
     for start in rest bagnold; do
       v=0; [ $start = bagnold ] && v=9.2
       "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \

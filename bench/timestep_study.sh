@@ -26,9 +26,11 @@ run_one() {  # dt run measure out [extra vars]
 }
 cd "$runs"
 # private copies: LAMMPS reads its input as it goes, and a rebuild must not touch a running plugin
+# (--remove-destination: a new file, never one rewritten under a process that has it loaded —
+# that ended two runs with SIGBUS/SIGSEGV)
 if [ "$what" != table ]; then
   cp "$here/inputs/chute.in" "$runs/chute.in"
-  cp "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+  cp --remove-destination "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
 fi
 case $what in
   accuracy)

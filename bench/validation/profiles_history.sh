@@ -10,7 +10,7 @@ runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/profiles/$row
 mkdir -p "$runs"
 cd "$runs"
 cp "$here/inputs/chute.in" chute.in
-cp "$here/build/chuteplugin.so" chuteplugin.so
+cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
 commits=("$@")
 [ ${#commits[@]} -gt 0 ] || mapfile -t commits < <(git -C "$here" log --format=%h -- "inputs/states/$row.data.gz" | tac)
 printf 'steps\tvx\tgammadot\tphi_bulk\n'

@@ -12,7 +12,7 @@ runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$dst
 mkdir -p "$runs"
 cd "$runs"
 cp "$here/inputs/chute.in" chute.in
-cp "$here/build/chuteplugin.so" chuteplugin.so
+cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
 "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$here/inputs/states/$src.data.gz" \
   -var replicate "$n" -var theta "$theta" -var run "$relax" -var thermo 10000 -var out relax \
   -log log.relax -screen none

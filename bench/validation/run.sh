@@ -38,7 +38,7 @@ prod_dir=${CHUTECORR_RUNS:-$runs}/production/$name
 mkdir -p "$prod_dir"
 cd "$prod_dir"
 cp "$here/inputs/chute.in" chute.in
-cp "$here/build/chuteplugin.so" chuteplugin.so
+cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
 lmp=("$here/build/lmp")
 [ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
 # lags: 0.02 .. 2 tau0, with 1 tau0 for Appendix B and for eps = 0.1 at 21 deg (gdot ~ 0.1)
