@@ -27,7 +27,8 @@ run_one() {  # kn warm_tau run_steps measure out
   local kn=$1 dt every lags
   dt=$(dt_of "$kn")
   every=$(steps 0.01 "$dt")
-  lags="$(steps 0.02 "$dt") $(steps 0.06 "$dt") $(steps 0.2 "$dt") $(steps 0.6 "$dt") $(steps 2 "$dt")"
+  # lags in tau0 as the nearest multiples of the sampling interval (compute chute/layer needs them)
+  lags=$(for t in 0.02 0.06 0.2 0.6 2; do awk -v t="$t" -v dt="$dt" -v e="$every" 'BEGIN { n = int(t / dt / e + 0.5); printf "%d ", (n < 1 ? 1 : n) * e }'; done)
   "$here/build/lmp" -in "$runs/chute.in" -var plugin "$runs/chuteplugin.so" \
     -var start "$here/inputs/states/t25h20.data.gz" -var theta 25 -var h 20 -var kn "$kn" \
     -var gamman "$(gamma_of "$kn")" -var dt "$dt" -var warm "$(steps "$2" "$dt")" -var run "$3" \
