@@ -27,7 +27,7 @@ if [ ! -f last.restart ] && [ -f "$states/$name.data.gz" ] && [ -f "$states/$nam
 fi
 # private copies of the plugin and the input: rebuilding build/ or editing inputs/chute.in while
 # this runs must not break a chunk (LAMMPS reads its input file as it goes)
-cp "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+cp --remove-destination "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
 cp "$here/inputs/chute.in" "$runs/chute.in"
 while :; do
   done_steps=$(cat steps 2>/dev/null || echo 0)
