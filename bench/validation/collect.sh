@@ -39,5 +39,12 @@ for run in *.run.json; do
        paper: "Fig. lyy_surf: rises with dt, levels off once the strain exceeds ~1; larger for smaller theta"}')")
   fi
 done
+# rows of paper.json without a run yet: listed with their status, so the file covers every row
+for name in $(jq -r '.rows | keys[]' paper.json); do
+  [ -f "$name.run.json" ] && continue
+  rows+=("$(jq -n --arg name "$name" --slurpfile p paper.json '($p[0].rows[$name]) as $paper |
+    {name: $name, theta: $paper.theta, h: $paper.h, z_layer: $paper.z_layer,
+     status: "not run: equilibration not finished (docs/validation.md)", paper: $paper}')")
+done
 printf '%s\n' "${rows[@]}" | jq -s . > results.json
 jq -r '.[] | select(.paper | type == "object") | [.name, .phi_bulk, .paper.phi_bulk, .vx, .paper.vx, .lambda_yy, .paper.lambda_yy] | @tsv' results.json

@@ -12,8 +12,8 @@ jq -r '
   [.[] | select(.paper | type == "object") | select(.paper.phi_bulk != null)] as $rows |
   "| quantity | " + ([$rows[] | "\(.theta)°, h \(.h): ours | paper"] | join(" | ")) + " |",
   "|---|" + ([$rows[] | "---|---"] | join("|")) + "|",
-  "| equilibration steps | " + ([$rows[] | "\(.equil_steps) | 1–2·10⁷"] | join(" | ")) + " |",
-  "| production steps | " + ([$rows[] | "\(.prod_steps) | –"] | join(" | ")) + " |",
+  "| equilibration steps | " + ([$rows[] | "\(.equil_steps // "not run") | 1–2·10⁷"] | join(" | ")) + " |",
+  "| production steps | " + ([$rows[] | "\(.prod_steps // "–") | –"] | join(" | ")) + " |",
   "| φ_bulk | " + ([$rows[] | "\(f(.phi_bulk; 4))\(mark(if .phi_bulk == null then null else ((.phi_bulk - .paper.phi_bulk) | fabs) <= 0.005 end)) | \(.paper.phi_bulk)"] | join(" | ")) + " |",
   "| ⟨v_x⟩ | " + ([$rows[] | "\(f(.vx; 2)) ± \(f(.vx_err; 3))\(mark(within(.vx; .paper.vx; 0.05))) | \(.paper.vx)"] | join(" | ")) + " |",
   "| γ̇τ₀ | " + ([$rows[] | "\(f(.gammadot; 3)) ± \(f(.gammadot_err; 3))\(mark(within(.gammadot; .paper.gammadot; 0.10))) | \(.paper.gammadot)"] | join(" | ")) + " |",
