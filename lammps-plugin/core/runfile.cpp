@@ -130,13 +130,9 @@ herr_t collect_attr(hid_t obj, const char *name, const H5A_info_t *, void *op) {
   return 0;
 }
 
-void create_extendible(hid_t file, const std::string &name, const std::vector<hsize_t> &tail) {
-  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{1};
-  for (hsize_t t : tail) {
-    dims.push_back(t);
-    maxdims.push_back(t);
-    chunk.push_back(std::max<hsize_t>(1, t));
-  }
+// A chunked double dataset (intermediate groups created), closed again at once.
+void create_chunked(hid_t file, const std::string &name, const std::vector<hsize_t> &dims,
+                    const std::vector<hsize_t> &maxdims, const std::vector<hsize_t> &chunk) {
   hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
   hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
   H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data());
@@ -149,6 +145,16 @@ void create_extendible(hid_t file, const std::string &name, const std::vector<hs
   H5Pclose(lcpl);
   H5Pclose(plist);
   H5Sclose(space);
+}
+
+void create_extendible(hid_t file, const std::string &name, const std::vector<hsize_t> &tail) {
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{1};
+  for (hsize_t t : tail) {
+    dims.push_back(t);
+    maxdims.push_back(t);
+    chunk.push_back(std::max<hsize_t>(1, t));
+  }
+  create_chunked(file, name, dims, maxdims, chunk);
 }
 
 void append_row(hid_t file, const std::string &name, const std::vector<hsize_t> &tail, long row,
@@ -189,19 +195,7 @@ void append_rows(hid_t file, const std::string &name, hsize_t cols, hsize_t have
 }
 
 void create_table(hid_t file, const std::string &name, hsize_t cols, hsize_t chunk_rows) {
-  hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols}, chunk[2] = {chunk_rows, cols};
-  hid_t space = H5Screate_simple(2, dims, maxdims);
-  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
-  H5Pset_chunk(plist, 2, chunk);
-  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
-  H5Pset_create_intermediate_group(lcpl, 1);
-  hid_t d =
-      checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT),
-              "create " + name);
-  H5Dclose(d);
-  H5Pclose(lcpl);
-  H5Pclose(plist);
-  H5Sclose(space);
+  create_chunked(file, name, {0, cols}, {H5S_UNLIMITED, cols}, {chunk_rows, cols});
 }
 
 void create_steps(hid_t file) {
