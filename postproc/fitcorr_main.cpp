@@ -39,6 +39,9 @@ void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
   cmd->add_option("--bootstrap", opt.bootstrap, "block-bootstrap resamples (0: none)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", opt.seed, "seed of the bootstrap");
+  cmd->add_option("--bootstrap-block", opt.bootstrap_block,
+                  "file blocks per resampled block (0: from a blocking analysis; default 0)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--gdot-window", opt.gdot_window, "half-width of the local fit of v_x(z)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--phi-window", opt.phi_window, "half-width of the bins averaged into phi_bulk")

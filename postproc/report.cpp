@@ -58,6 +58,8 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
   j["h_effective"] = number(a.h_effective);
   j["z_layer"] = number(a.z_layer);
   j["blocks"] = a.blocks;
+  j["bootstrap_block"] = a.bootstrap_block;
+  j["bootstrap_block_resolved"] = a.bootstrap_block_resolved;
   j["samples"] = a.samples;
   j["phi_bulk"] = value_err(a.phi_bulk, a.phi_bulk_err);
   j["vx"] = value_err(a.vx, a.vx_err);
@@ -116,7 +118,11 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
 
 std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
   std::ostringstream o;
-  o << "run file " << file << ": " << a.blocks << " blocks, " << a.samples << " samples\n";
+  o << "run file " << file << ": " << a.blocks << " blocks, " << a.samples << " samples";
+  if (a.bootstrap_block > 0)
+    o << "; error bars: bootstrap of runs of " << a.bootstrap_block << " block"
+      << (a.bootstrap_block > 1 ? "s" : "");
+  o << "\n";
   o << "theta " << fmt(a.theta, 1) << "  z_layer " << fmt(a.z_layer, 2) << "  phi_bulk "
     << fmt_err(a.phi_bulk, a.phi_bulk_err) << "  <v_x> " << fmt_err(a.vx, a.vx_err, 2) << "\n";
   o << "gdot tau0 " << fmt_err(a.gammadot, a.gammadot_err) << "  I "

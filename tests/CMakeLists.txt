@@ -9,6 +9,7 @@ add_executable(core_tests
   unit/test_runfile.cpp
   unit/test_analysis.cpp
   unit/test_breathing.cpp
+  unit/test_blocking.cpp
 )
 target_link_libraries(core_tests PRIVATE chutecorr_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

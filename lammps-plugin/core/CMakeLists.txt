@@ -12,6 +12,7 @@ add_library(chutecorr_core STATIC
   fit.cpp
   analysis.cpp
   breathing.cpp
+  blocking.cpp
 )
 target_include_directories(chutecorr_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_BINARY_DIR}/generated)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "blocking.h"
 #include "fit.h"
 #include "random.h"
 
@@ -163,6 +164,40 @@ int fit_stride(const AnalysisOptions &opt, double dr) {
   return stride;
 }
 
+namespace {
+
+struct BlockingChoice {
+  int group = 1;
+  bool resolved = true;
+};
+
+// The resampled-block length: the longest blocking plateau among the quantities of Table I that
+// every single block gives a finite value for (a fit of one block's C(r) may fail).
+BlockingChoice choose_group(const Context &ctx, const std::vector<Block> &blocks) {
+  std::vector<Point> per_block;
+  per_block.reserve(blocks.size());
+  for (const Block &b : blocks) per_block.push_back(evaluate(ctx, b));
+  const std::vector<double Point::*> scalars{&Point::vx, &Point::gammadot, &Point::phi_bulk,
+                                             &Point::lambda_eps};
+  BlockingChoice choice;
+  auto consider = [&](auto get) {
+    std::vector<double> series;
+    for (const Point &p : per_block) {
+      double v = get(p);
+      if (!std::isfinite(v)) return;
+      series.push_back(v);
+    }
+    BlockingResult r = blocking_analysis(series);
+    choice.group = std::max(choice.group, r.group);
+    if (!r.plateau) choice.resolved = false;
+  };
+  for (auto member : scalars) consider([member](const Point &p) { return p.*member; });
+  consider([](const Point &p) { return p.u2_inst[1]; });
+  return choice;
+}
+
+}  // namespace
+
 RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   if (run.blocks.empty()) throw RunFileError("the run file holds no finished block yet");
   Context ctx{run, opt, {}, {}, {}, {}, 0, 0, 0, 1, 0, 0};
@@ -204,15 +239,43 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   if (run.shape.nz == 0) out.warnings.push_back("no depth profiles in the file: no phi, gdot, I");
   Point est = evaluate(ctx, total);
 
-  // Block bootstrap: resample whole blocks with replacement.
+  // Moving-block bootstrap: resample runs of `group` consecutive file blocks with replacement,
+  // as many as make up the file, so that correlations shorter than a run survive resampling.
   std::vector<Point> reps;
-  if (opt.bootstrap > 0 && run.blocks.size() >= 2) {
+  const size_t nblocks = run.blocks.size();
+  if (opt.bootstrap > 0 && nblocks >= 2) {
+    int group = opt.bootstrap_block;
+    if (group <= 0) {
+      BlockingChoice choice = choose_group(ctx, run.blocks);
+      group = choice.group;
+      out.bootstrap_block_resolved = choice.resolved;
+      if (!choice.resolved && nblocks < 16)
+        out.warnings.push_back("only " + std::to_string(nblocks) +
+                               " blocks, too few to test their correlation: error bars assume "
+                               "independent blocks and may be too small");
+      else if (!choice.resolved)
+        out.warnings.push_back(
+            "blocking analysis: the standard error still grows at runs of " +
+            std::to_string(group) +
+            " blocks (the longest that the file holds 8 of): consecutive blocks are correlated "
+            "beyond that, error bars are lower bounds; a longer run gives honest ones");
+    }
+    if (static_cast<size_t>(group) > nblocks / 2) {
+      group = static_cast<int>(std::max<size_t>(1, nblocks / 2));
+      out.warnings.push_back("bootstrap block longer than half the file: shortened to " +
+                             std::to_string(group) + " blocks");
+    }
+    out.bootstrap_block = group;
+    const size_t starts = nblocks - static_cast<size_t>(group) + 1;
+    const size_t runs = (nblocks + group - 1) / static_cast<size_t>(group);
     Random rng(opt.seed);
     for (int rep = 0; rep < opt.bootstrap; ++rep) {
       Block b;
       b.resize(run.shape);
-      for (size_t i = 0; i < run.blocks.size(); ++i)
-        b.add(run.blocks[static_cast<size_t>(rng.uniform() * run.blocks.size())]);
+      for (size_t k = 0; k < runs; ++k) {
+        size_t first = static_cast<size_t>(rng.uniform() * starts);
+        for (int j = 0; j < group; ++j) b.add(run.blocks[first + j]);
+      }
       reps.push_back(evaluate(ctx, b));
     }
   } else if (opt.bootstrap > 0) {

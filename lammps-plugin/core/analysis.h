@@ -22,6 +22,9 @@ struct AnalysisOptions {
   double gdot_window = 2.5;      // half-width (d) of the local quadratic fit of v_x(z)
   double phi_window = 2.5;       // half-width (d) of the bins averaged into phi_bulk
   int bootstrap = 200;           // block-bootstrap resamples (0: no error bars)
+  // file blocks per resampled block (moving-block bootstrap); 0: chosen by a blocking analysis
+  // of the per-block <v_x>, gdot, phi_bulk, lambda_yy(eps) and <(u_y^inst)^2> (blocking.h)
+  int bootstrap_block = 0;
   std::uint64_t seed = 1;
   double diameter = 1.0;
   long first_blocks =
@@ -67,6 +70,8 @@ struct RunAnalysis {
   bool lambda_yy_extrapolated = false;
   double epsilon = 0.1;
   long blocks = 0;
+  int bootstrap_block = 0;               // file blocks per resampled block
+  bool bootstrap_block_resolved = true;  // false: the blocking analysis found no plateau
   double samples = 0;
   std::vector<double> r;
   std::vector<LagResult> lags;

@@ -20,6 +20,9 @@ struct SyntheticRun {
   double lambda_slope = 0.1;
   double c0 = 0.2;
   double noise = 0;  // relative noise of C per block and r point
+  // the layer's <v_x> per block: 7 (1 + x_b), x_b an AR(1) series of coefficient vx_ar1 and
+  // stationary standard deviation vx_sigma (correlated blocks, the mean of the process is 7)
+  double vx_ar1 = 0, vx_sigma = 0;
   std::uint64_t seed = 1;
   // profiles: phi constant, v_x Bagnold v = A (h^1.5 - (h - z)^1.5)
   double phi = 0.58, bagnold_a = 0.3, h = 20, bin = 0.9, theta = 25, z_layer = 11.5;
@@ -57,7 +60,10 @@ struct SyntheticRun {
       double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();
       return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
     };
+    double x = vx_sigma > 0 ? vx_sigma * gauss() : 0;  // no draws otherwise: same C noise
     for (int b = 0; b < blocks; ++b) {
+      if (b > 0 && vx_sigma > 0)
+        x = vx_ar1 * x + std::sqrt(1 - vx_ar1 * vx_ar1) * vx_sigma * gauss();
       Block blk;
       blk.resize(shape);
       blk.step_first = b * 1000;
@@ -67,7 +73,7 @@ struct SyntheticRun {
         blk.corr_frames[l] = samples_per_block;
         blk.layer_samples[l] = samples_per_block;
         blk.layer_count[l] = 420 * samples_per_block;
-        blk.layer_vbar[3 * l] = 7.0 * samples_per_block;
+        blk.layer_vbar[3 * l] = 7.0 * (1 + x) * samples_per_block;
         for (int a = 0; a < 3; ++a) blk.layer_u2[3 * l + a] = (0.1 + 0.01 * a) * samples_per_block;
         for (int a = 0; a < 3; ++a) blk.layer_u2_inst[a] = (0.2 + 0.01 * a) * samples_per_block;
         blk.layer_u2_inst[3] = samples_per_block;
