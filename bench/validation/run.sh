@@ -48,9 +48,7 @@ lmp=("$here/build/lmp")
   -var block 100 -var thermo 10000 -var out prod -log prod.log -screen none
 cp prod.log "$out/logs/$name.prod.log"
 for f in "${CHUTECORR_RUNS:-$runs}/$name"/log.chunk* ; do [ -f "$f" ] && cp "$f" "$out/logs/$name.equil.$(basename "$f" | sed 's/log.//').log"; done
-fit=("$here/build/fitcorr" fit --format json --bootstrap 200 --seed 1)
-"${fit[@]}" prod.h5 > "$out/$name.fit.json"
-if [ "$surface" = 1 ]; then "${fit[@]}" prod.surface.h5 > "$out/$name.surface.fit.json"; fi
+OUT=$out CHUTECORR_RUNS=${CHUTECORR_RUNS:-$runs} "$val/refit.sh" "$name"
 printf '{"name":"%s","equil_steps":%s,"prod_steps":%s,"seed":%s,"np":%s}\n' \
   "$name" "$equil_done" "$prod" "$seed" "$np" > "$out/$name.run.json"
 echo "run.sh: $name done; results in $out/$name.fit.json"

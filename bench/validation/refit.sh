@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Fit a row's production run file(s) again (after a change of fitcorr; production stays):
+#   bench/validation/refit.sh ROW...
+# reads $CHUTECORR_RUNS/production/ROW/prod.h5 (and prod.surface.h5 when the row measures the
+# surface), writes OUT/ROW.fit.json and OUT/ROW.surface.fit.json (OUT default bench/validation/).
+# run.sh ends with it, so every fit in the table is made by this one command.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+val=$here/bench/validation
+out=${OUT:-$val}
+fit=("$here/build/fitcorr" fit --format json --bootstrap 200 --seed 1)
+for row in "$@"; do
+  dir=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/production/$row
+  [ -f "$dir/prod.h5" ] || { echo "refit.sh: no $dir/prod.h5" >&2; exit 2; }
+  "${fit[@]}" "$dir/prod.h5" > "$out/$row.fit.json"
+  surface=$(awk -v r="$row" '$1 == r { print $9 }' "$val/rows.txt")
+  if [ "$surface" = 1 ]; then "${fit[@]}" "$dir/prod.surface.h5" > "$out/$row.surface.fit.json"; fi
+done
