@@ -9,7 +9,7 @@
 #   authors  the data.chute tile, shifted so that the top of its centres is at z = 0 (our zbase)
 #   default  fix chute/base's own base (bcover 1, centres in a 1 d slab)
 #   bench/authors_base.sh run [STEPS] | table
-# The LAMMPS source tree: LAMMPS_SOURCE_DIR, else the one setup.sh unpacked into the cache.
+# The tile comes from bench/authors_tile.sh (LAMMPS_SOURCE_DIR or the cached source tree).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 what=${1:?run or table}
@@ -18,7 +18,6 @@ runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/authors_base
 res=$here/bench/results
 mkdir -p "$runs" "$res"
 cd "$runs"
-src=${LAMMPS_SOURCE_DIR:-$(ls -d "${XDG_CACHE_HOME:-$HOME/.cache}"/chutecorr/src/lammps-*/ 2>/dev/null | head -1)}
 common=(-var lx 20 -var ly 10 -var h 20 -var theta 25 -var seed 12345)
 measure() {  # state out
   "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$1" "${common[@]}" \
@@ -27,20 +26,10 @@ measure() {  # state out
 }
 case $what in
   run)
-    [ -f "$src/bench/data.chute" ] || { echo "no bench/data.chute in LAMMPS tree '$src'" >&2; exit 1; }
     cp "$here/inputs/chute.in" chute.in
     cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
-    # one 20 x 10 tile of the base (x < 20, y < 10), centres' top moved to z = 0, our density 6/pi
-    awk '/^Atoms/ { on = 1; next } /^Velocities/ { on = 0 } on && NF >= 7 && $2 == 2 && $5 < 20 && $6 < 10' \
-      "$src/bench/data.chute" > tile.txt
-    zmax=$(awk 'NR == 1 || $7 > m { m = $7 } END { print m }' tile.txt)
-    awk -v zmax="$zmax" 'BEGIN { n = 0 } { line[++n] = $0 } END {
-        printf "chutecorr: base tile of LAMMPS bench/data.chute, top of centres at z = 0\n\n%d atoms\n2 atom types\n\n", n
-        printf "0 20 xlo xhi\n0 10 ylo yhi\n-3 46 zlo zhi\n\nAtoms # sphere\n\n"
-        for (i = 1; i <= n; i++) { split(line[i], f, " ")
-          printf "%d 2 1 1.909859317102744 %.6f %.6f %.6f 0 0 0\n", i, f[5], f[6], f[7] - zmax } }' \
-      tile.txt > authors_base.data
-    echo "authors' tile: $(wc -l < tile.txt) grains, centres' top at $zmax before the shift"
+    "$here/bench/authors_tile.sh" authors_base.data
+    head -1 authors_base.data
     for v in "authors:-var start authors_base.data" "default:"; do
       name=${v%%:*} extra=${v#*:}
       # shellcheck disable=SC2086  # $extra is a list of words on purpose
@@ -52,10 +41,15 @@ case $what in
     wait ;;
   table)
     tsv=$res/authors_base.tsv
-    printf 'base\tbase_grains\tphi_bulk\tvx\tvx_err\tgammadot\tI_bulk\tu2ix\tu2iy\tu2iz\n' > "$tsv"
+    # vx_pile: <v_x> of the whole pile (origin-free) over the last 2.5e5 equilibration steps
+    printf 'base\tbase_grains\tvx_pile\tphi_bulk\tvx\tvx_err\tgammadot\tI_bulk\tu2ix\tu2iy\tu2iz\n' > "$tsv"
     for name in authors default; do
       nb=$(awk '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == 2 { n++ } END { print n }' "eq_$name.data")
-      printf '%s\t%s\t%s\n' "$name" "$nb" "$("$here/bench/csv_row.sh" "$name.h5" phi_bulk vx vx_err gammadot I_bulk u2ix u2iy u2iz)" >> "$tsv"
+      pile=$(awk -v from="$((steps - 250000))" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
+        on && NF > 8 && $1 ~ /^[0-9]+$/ && $1 > from { v += $5; n++ } END { printf "%.3f", v / n }' "eq_$name.log")
+      printf '%s\t%s\t%s\t%s\n' "$name" "$nb" "$pile" "$("$here/bench/csv_row.sh" "$name.h5" phi_bulk vx vx_err gammadot I_bulk u2ix u2iy u2iz)" >> "$tsv"
+      cp "eq_$name.log" "$here/bench/validation/logs/authors_base_${name}_equil.log"
+      cp "$name.log" "$here/bench/validation/logs/authors_base_${name}_prod.log"
     done
     cat "$tsv" ;;
 esac

@@ -37,7 +37,7 @@ case $what in
     for log in $(ls authors_h*.log default_h*.log | sort -V); do
       name=${log%.log} base=${name%_h*} h=${name#*_h}
       awk -v base="$base" -v h="$h" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
-        on && NF > 8 { n = $4; if ($1 == 100000) a = $5; if ($1 == 250000) b = $5; if ($1 == 500000) c = $5; st = $10 }
+        on && NF > 8 && $1 ~ /^[0-9]+$/ { n = $4; if ($1 == 100000) a = $5; if ($1 == 250000) b = $5; if ($1 == 500000) c = $5; st = $10 }
         END { printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", base, h, n, a, b, c, st }' "$log" >> "$tsv"
     done
     cat "$tsv" ;;

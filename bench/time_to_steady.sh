@@ -30,7 +30,7 @@ case $what in
     for start in rest bagnold; do
       log=$start.log
       [ $start = bagnold ] && [ -n "${BAGNOLD_LOG:-}" ] && log=$BAGNOLD_LOG
-      awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && NF > 8 { print $1 * 1e-4, $7 }' "$log" > $start.ke
+      awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && NF > 8 && $1 ~ /^[0-9]+$/ { print $1 * 1e-4, $7 }' "$log" > $start.ke
     done
     # reference level: the mean of the last 10 samples of the Bagnold run (the further along;
     # PLATEAU=KE overrides); the time each start needs until its 10-sample running mean reaches

@@ -19,7 +19,7 @@ for f in $logs; do
   # one line per thermo sample: step, <v_x>, KE per grain; the first sample of a run repeats the
   # last of the one before and is left out
   awk '/^ *Step/ { on = 1; first = 1; next } /^Loop/ { on = 0; done = 1 }
-       on && NF > 8 { if (first) { first = 0; next } line[++n] = $1 " " $5 " " $7 }
+       on && NF > 8 && $1 ~ /^[0-9]+$/ { if (first) { first = 0; next } line[++n] = $1 " " $5 " " $7 }
        END { if (done) for (i = 1; i <= n; i++) print line[i] }' "$f"
   echo "end-of-log"
 done | awk -v W="$window" '
