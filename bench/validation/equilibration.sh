@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# How equilibrated is a row? From its equilibration logs (bench/validation/logs/ROW.equil.chunkK.log
-# or $CHUTECORR_RUNS/ROW/log.chunkK): the means of <v_x> and of the kinetic energy per grain over
+# How equilibrated is a row? From its equilibration logs ($CHUTECORR_RUNS/ROW/log.chunkK, or
+# their copies bench/validation/logs/ROW.equil.chunkK.log): the means of <v_x> and of the kinetic energy per grain over
 # windows of WINDOW steps (default 5e5; single thermo samples fluctuate by a few %), whatever the
 # chunk size of the logs; the relative change of each over the last three windows (1.5e6 steps at
 # the default); and, when the last three window means approach a limit monotonically, that limit
@@ -13,8 +13,10 @@ set -euo pipefail
 val=$(cd "$(dirname "$0")" && pwd)
 row=${1:?ROW}
 window=${WINDOW:-500000}
-logs=$(ls "$val"/logs/"$row".equil.chunk*.log 2>/dev/null | sort -V || true)
-[ -n "$logs" ] || logs=$(ls "${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$row"/log.chunk* | sort -V)
+# the run folder's logs while it exists (they grow while a row equilibrates); else the committed
+# copies that run.sh made
+logs=$(ls "${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$row"/log.chunk* 2>/dev/null | sort -V || true)
+[ -n "$logs" ] || logs=$(ls "$val"/logs/"$row".equil.chunk*.log | sort -V)
 for f in $logs; do
   # one line per thermo sample: step, <v_x>, KE per grain; the first sample of a run repeats the
   # last of the one before and is left out
@@ -46,10 +48,11 @@ done | awk -v W="$window" '
     }
     if (m >= 3) {
       a = vm[m-2]; b = vm[m-1]; c3 = vm[m]
-      if ((b - a) * (c3 - b) > 0 && (c3 - b) * (c3 - b) < (b - a) * (b - a)) {
+      # only a trend well above the scatter of window means (~0.1-0.2 %) is extrapolated
+      if ((b - a) * (c3 - b) > 0 && (c3 - b) * (c3 - b) < (b - a) * (b - a) && (b - a) * (b - a) > (0.005 * c3) ^ 2) {
         r = (c3 - b) / (b - a); vinf = c3 + (c3 - b) * r / (1 - r)
         printf "Aitken limit of <v_x> from the last 3 windows: %.4f (the last window is %+.2f %% from it; relaxation time %.3g steps)\n",
                vinf, 100 * (c3 - vinf) / vinf, -W / log(r)
-      } else print "Aitken limit of <v_x>: none (the last 3 window means do not approach a limit monotonically)"
+      } else print "Aitken limit of <v_x>: none (the last 3 window means do not approach a limit monotonically by more than 0.5 %)"
     }
   }'
