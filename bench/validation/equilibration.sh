@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # How equilibrated is a row? From its equilibration logs ($CHUTECORR_RUNS/ROW/log.chunkK, or
-# their copies bench/validation/logs/ROW.equil.chunkK.log): the means of <v_x> and of the kinetic energy per grain over
-# windows of WINDOW steps (default 5e5; single thermo samples fluctuate by a few %), whatever the
+# their copies bench/validation/logs/ROW.equil.chunkK.log): the means of <v_x> and of the kinetic
+# energy per grain over windows of WINDOW steps (default 5e5; single thermo samples fluctuate by a few %), whatever the
 # chunk size of the logs; the relative change of each over the last three windows (1.5e6 steps at
-# the default); and, when the last three window means approach a limit monotonically, that limit
-# by Aitken's extrapolation (a geometric approach v_inf + A r^k) with the relaxation time it
+# the default); and, when the last three window means approach a limit monotonically by steps
+# above 0.5 % (well above the scatter of window means), that limit by Aitken's extrapolation (a geometric approach v_inf + A r^k) with the relaxation time it
 # implies. Chunks that did not finish (no "Loop time": killed with their session) are skipped;
 # a log that starts from a data file (step 0 again) continues the steps of the one before it.
 # The row counts as stationary when both changes are below 2 % (docs/validation.md, (e)).
