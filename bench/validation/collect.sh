@@ -3,7 +3,9 @@
 # bench/validation/results.json, next to the paper's values (paper.json). Needs jq.
 #   results.json: a list, one object per row, keys theta h z_layer phi_bulk vx gammadot I u2
 #   lambda_yy lambda_yy_err equil_steps prod_steps seed convention paper (+ errors, and for the
-#   Appendix B rows lambda_yy_dt1 / lambda_xx_dt1; surface rows lambda_yy_vs_dt).
+#   Appendix B rows lambda_yy_dt1 / lambda_xx_dt1; surface rows lambda_yy_vs_dt). Rows ROWnb
+#   (bench/validation/base_count.sh) are the same rows read with the base counted; they carry
+#   `reading` and the paper's values of ROW.
 # I is gdot d / sqrt(P / (phi_bulk rho_g)), the convention that reproduces the paper's column
 # (docs/validation.md); I_rho_g uses P / rho_g. u2 is <(u^inst)^2> from the grains' velocities.
 set -euo pipefail
@@ -15,7 +17,8 @@ for run in *.run.json; do
   fit=$name.fit.json
   [ -f "$fit" ] || continue
   rows+=("$(jq -n --arg name "$name" --slurpfile f "$fit" --slurpfile r "$run" --slurpfile p paper.json '
-    ($f[0]) as $f | ($r[0]) as $r | ($p[0].rows[$name] // {}) as $paper |
+    ($f[0]) as $f | ($r[0]) as $r | ($name | endswith("nb")) as $nb |
+    ($p[0].rows[$name] // $p[0].rows[$name | rtrimstr("nb")] // {}) as $paper |
     def lam($c; $t): [$f.lags[] | select((.lag_tau - $t) | fabs < 1e-9) | .components[] | select(.name == $c) | .lambda] | first;
     {name: $name, theta: $f.theta, h: $f.h, z_layer: $f.z_layer,
      phi_bulk: $f.phi_bulk.value, phi_bulk_err: $f.phi_bulk.err,
@@ -26,7 +29,9 @@ for run in *.run.json; do
      lambda_yy: $f.lambda_yy.value, lambda_yy_err: $f.lambda_yy.err,
      lambda_yy_dt1: lam("yy"; 1), lambda_xx_dt1: lam("xx"; 1),
      equil_steps: $r.equil_steps, prod_steps: $r.prod_steps, seed: $r.seed,
-     convention: "x2/d (gran/hertz/history 4e5 NULL 100 0 0.5 0)", paper: $paper}')")
+     convention: "x2/d (gran/hertz/history 4e5 NULL 100 0 0.5 0)", paper: $paper}
+    + (if $nb then {reading: "base counted: the paper'"'"'s grain count includes the base (404 fewer flowing grains), z_layer one diameter below the paper'"'"'s (docs/validation.md, (f))",
+                    equil_steps_base_count: $r.equil_steps_base_count} else {} end)')")
   if [ -f "$name.surface.fit.json" ]; then
     rows+=("$(jq -n --arg name "$name.surface" --slurpfile f "$name.surface.fit.json" --slurpfile r "$run" '
       ($f[0]) as $f | ($r[0]) as $r |

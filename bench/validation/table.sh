@@ -4,12 +4,17 @@
 # targets (phi_bulk +-0.005, <v_x> +-5 %, gdot and I +-10 %, lambda_yy +-5 %).
 set -euo pipefail
 val=$(cd "$(dirname "$0")" && pwd)
-jq -r '
+# main: the rows as we read the paper (9089 / 17889 flowing grains, z from the top of the base);
+# base-counted: the rows ROWnb of base_count.sh (docs/validation.md, (f))
+for reading in main base-counted; do
+[ $reading = base-counted ] && printf '\nBase counted (9089 / 17889 include the base, z_layer 1 d lower):\n\n'
+jq -r --arg reading "$reading" '
   def f($x; $n): if $x == null then "–" else ($x * pow(10; $n) | round / pow(10; $n) | tostring) end;
   def rel($a; $b): if $a == null or $b == null then null else (($a - $b) / $b) end;
   def mark($ok): if $ok == null then "" elif $ok then " ✓" else " ✗" end;
   def within($a; $b; $tol): if $a == null or $b == null then null else ((rel($a; $b) | fabs) <= $tol) end;
-  [.[] | select(.paper | type == "object") | select(.paper.phi_bulk != null)] as $rows |
+  [.[] | select(.paper | type == "object") | select(.paper.phi_bulk != null)
+       | select((.reading != null) == ($reading == "base-counted"))] as $rows |
   "| quantity | " + ([$rows[] | "\(.theta)°, h \(.h): ours | paper"] | join(" | ")) + " |",
   "|---|" + ([$rows[] | "---|---"] | join("|")) + "|",
   "| equilibration steps | " + ([$rows[] | "\(.equil_steps // "not run") | 1–2·10⁷"] | join(" | ")) + " |",
@@ -23,6 +28,7 @@ jq -r '
   "| ⟨(u_z^inst)²⟩ | " + ([$rows[] | "\(f(.u2[2]; 3)) | \(.paper.u2[2])"] | join(" | ")) + " |",
   "| λ_yy(ε = 0.1) | " + ([$rows[] | "\(f(.lambda_yy; 3)) ± \(f(.lambda_yy_err; 3))\(mark(within(.lambda_yy; .paper.lambda_yy; 0.05))) | \(.paper.lambda_yy)"] | join(" | ")) + " |"
 ' "$val/results.json"
+done
 echo
 # Appendix B rows: lambda at dt = 1 tau0 from the first four points, 20 x 20 against 40 x 40
 jq -r '
