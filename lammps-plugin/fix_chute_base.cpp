@@ -127,6 +127,15 @@ void FixChuteBase::parse(int narg, char **arg) {
       fill_count_ = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
       if (fill_count_ < 0) error->all(FLERR, "Fix chute/base: fill must not be negative");
       iarg += 2;
+    } else if (strcmp(kw, "count") == 0) {
+      need(iarg, 1, kw);
+      if (strcmp(arg[iarg + 1], "all") == 0)
+        fill_counts_base_ = true;
+      else if (strcmp(arg[iarg + 1], "flowing") == 0)
+        fill_counts_base_ = false;
+      else
+        error->all(FLERR, "Fix chute/base: count must be flowing or all, got {}", arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(kw, "height") == 0) {
       need(iarg, 1, kw);
       fill_height_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
@@ -278,6 +287,20 @@ void FixChuteBase::create_scene() {
       for (int i = 0; i < atom->nlocal; ++i)
         if (atom->type[i] == base_type_) atom->mask[i] |= base_groupbit_;
       if (make_fill) base = gather_type(base_type_);
+    }
+    if (make_fill && fill_counts_base_) {
+      // "9089 spheres in the system" may count the base too (docs/validation.md, (f))
+      bigint flowing = fill_count_ - static_cast<bigint>(base.size());
+      if (flowing <= 0)
+        error->all(FLERR,
+                   "Fix chute/base: fill {} with count all leaves no flowing grains over "
+                   "{} base grains",
+                   fill_count_, base.size());
+      if (comm->me == 0)
+        utils::logmesg(lmp,
+                       "Fix chute/base: fill {} counts the {} base grains: {} flowing grains\n",
+                       fill_count_, base.size(), flowing);
+      fill_count_ = flowing;
     }
     if (make_fill) {
       chutecorr::FillSpec spec;

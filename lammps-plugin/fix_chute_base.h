@@ -66,6 +66,7 @@ class FixChuteBase : public Fix {
   double base_diameter_ = -1, base_thickness_ = -1, base_coverage_ = -1, probe_ = -1;
   double zbase_ = 0.0;
   bigint fill_count_ = -1;
+  bool fill_counts_base_ = false;  // count all: fill N is the number of grains base included
   double fill_height_ = -1, packing_ = 0.595;
   double bagnold_speed_ = 0;
   int seed_ = -1;

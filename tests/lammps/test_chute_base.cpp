@@ -33,6 +33,14 @@ TEST(ChuteBase, SceneHasTheRequestedCounts) {
   EXPECT_EQ(r.result("natoms"), r.result("nflow") + r.result("nbase"));
 }
 
+TEST(ChuteBase, CountAllMakesTheFillCountIncludeTheBase) {
+  LmpRun r = run_lmp(small_scene(25, "count all") +
+                     "print \"RESULT nflow ${nflow}\"\nprint \"RESULT nbase ${nbase}\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GE(r.result("nbase"), 64);
+  EXPECT_EQ(r.result("nflow") + r.result("nbase"), 200);
+}
+
 TEST(ChuteBase, HeightKeywordFillsFromPackingFraction) {
   // N = h * A * packing / (pi d^3 / 6) = 5 * 64 * 0.5 / 0.5236 = 305.6 -> 306
   LmpRun r = run_lmp(chute_preamble(8, 8, 20) +
@@ -187,6 +195,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"FillAndHeight", fix_line("25 btype 2 seed 1 fill 10 height 3"),
                  "either fill or height"},
         BadInput{"NoSeed", fix_line("25 btype 2"), "seed is required"},
+        BadInput{"CountNeitherFlowingNorAll", fix_line("25 btype 2 seed 1 fill 100 count base"),
+                 "count must be flowing or all, got base"},
+        BadInput{"CountAllLeavesNoFlowingGrains", fix_line("25 btype 2 seed 1 fill 50 count all"),
+                 "leaves no flowing grains"},
         BadInput{"TooManyGrains", fix_line("25 btype 2 seed 1 fill 5000"), "need a box up to z"},
         BadInput{"BaseBelowBox",
                  "plugin load PLUGIN\natom_style sphere\nboundary p p fm\n"
