@@ -11,7 +11,8 @@
 #   bench/validation/base_count.sh measure ROW THETA H "Z1 Z2 ..." [PROD]
 #                                                      PROD steps (default 2e5), one run file and one
 #                                                      fit per layer (bench/zscan.inc):
-#                                                      bench/validation/base_count_ROWnb_zK.fit.json
+#                                                      bench/validation/base_count_ROWnb_zK.fit.json,
+#                                                      and the row ROWnb (base_count_row.sh)
 #   bench/validation/base_count.sh all ROW THETA [STEPS]   make + equil + measure at 10.0 ... 11.5
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
@@ -37,6 +38,7 @@ make_state() {
     sec == 2 && NF >= 4 && ($1 in drop) { next }
     { print }' | gzip > "$states/$name.data.gz"
   echo 0 > "$states/$name.steps"
+  cp "$here/inputs/states/$row.steps" "$states/$name.parent_steps"
 }
 flowing() {
   zcat "$states/$name.data.gz" | awk '/^Atoms/ { on = 1; next } /^Velocities/ { on = 0 }
@@ -68,6 +70,7 @@ measure() {  # theta h zscan [prod]
     k=$((k + 1))
   done
   echo "base_count.sh: fits in $val/base_count_${name}_z*.fit.json"
+  "$val/base_count_row.sh" "$row" "$3" "${4:-200000}"
 }
 
 case $what in
