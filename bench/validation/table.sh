@@ -14,7 +14,7 @@ jq -r --arg reading "$reading" '
   def mark($ok): if $ok == null then "" elif $ok then " ✓" else " ✗" end;
   def within($a; $b; $tol): if $a == null or $b == null then null else ((rel($a; $b) | fabs) <= $tol) end;
   [.[] | select(.paper | type == "object") | select(.paper.phi_bulk != null)
-       | select((.reading != null) == ($reading == "base-counted"))] as $rows |
+       | select((.reading != null) == ($reading == "base-counted"))] | sort_by([.h, .theta]) as $rows |
   "| quantity | " + ([$rows[] | "\(.theta)°, h \(.h): ours | paper"] | join(" | ")) + " |",
   "|---|" + ([$rows[] | "---|---"] | join("|")) + "|",
   "| equilibration steps | " + ([$rows[] | "\(.equil_steps // "not run") | 1–2·10⁷"] | join(" | ")) + " |",
