@@ -21,7 +21,7 @@ echo "== 1. a new chute scene (12 d x 12 d, h = 8, theta = 25) from rest, 40000 
 "${mpi[@]}" "$lmp" -in "$here/inputs/chute.in" -var plugin "$plugin" -var lx 12 -var ly 12 -var h 8 \
   -var theta 25 -var run 40000 -var thermo 5000 -var window 10 -var out scene -log scene.log -screen none
 echo "   step    h      N_flow  <v_x>   u/sqrt(gh)  KE/grain  state (1 steady 2 accelerating 3 decelerating 4 stopped)"
-awk '/^ *Step/{on=1; next} /^Loop/{on=0} on && NF>8 {printf "  %6d %6.2f %7d %7.3f %9.4f %9.4f  %d\n", $1, $3, $4, $5, $6, $7, $10}' scene.log
+awk '/^ *Step/{on=1; next} /^Loop/{on=0} on && NF>8 && $1 ~ /^[0-9]+$/ {printf "  %6d %6.2f %7d %7.3f %9.4f %9.4f  %d\n", $1, $3, $4, $5, $6, $7, $10}' scene.log
 
 state=$here/inputs/states/t25h20.data.gz
 if [ ! -f "$state" ]; then

@@ -336,3 +336,25 @@ TEST(RunFileFromLammps, InstantaneousFluctuationsOfTheLayerAreExact) {
   EXPECT_EQ(s.layer_u2_inst[3], 10);
   EXPECT_LT(s.layer_u2_inst[0] / s.layer_u2_inst[3], 1e-20);
 }
+
+// The user's script, inputs/chute.in, end to end on a tiny scene: a new scene whose fill counts
+// the base (count all), a measured run, a run file with the blocks and layer asked for.
+TEST(InputScript, ChuteInMakesASceneAndARunFile) {
+  LmpRun r = run_lmp(
+      "include SOURCE/inputs/chute.in\n"
+      "print \"RESULT nflow $(count(flow))\"\n"
+      "print \"RESULT nbase $(count(chute_base))\"\n",
+      1,
+      std::string("-var plugin ") + CHUTECORR_PLUGIN +
+          " -var lx 6 -var ly 6 -var h 4 -var n 150 -var count all -var theta 25"
+          " -var bagnold 1.0 -var run 1000 -var measure 1 -var zlayer 2.0"
+          " -var lags \"50 100\" -var every 10 -var block 20 -var thermo 500"
+          " -var out t");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GE(r.result("nbase"), 36);  // 1 per unit area on 6 x 6
+  EXPECT_EQ(r.result("nflow") + r.result("nbase"), 150);
+  chutecorr::RunFile rf = chutecorr::read_run_file(r.dir + "/t.h5");
+  EXPECT_EQ(rf.blocks.size(), 5u);  // 1000 steps / (10 x 20)
+  EXPECT_DOUBLE_EQ(rf.meta.number("layer_zcenter"), 2.0);
+  EXPECT_EQ(rf.shape.nlags, 2);
+}
