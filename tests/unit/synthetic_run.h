@@ -1,9 +1,14 @@
 // Synthetic run files with known answers, written with the core's own writer.
 #pragma once
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "analysis.h"
 #include "random.h"
 #include "runfile.h"
 
@@ -99,3 +104,14 @@ struct SyntheticRun {
     }
   }
 };
+
+// Writes the synthetic run to a temporary file, analyses it, removes the file.
+inline chutecorr::RunAnalysis analyse_synthetic(const SyntheticRun &s,
+                                                const chutecorr::AnalysisOptions &opt = {}) {
+  std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
+                     "/chutecorr-" + std::to_string(getpid()) + "-synthetic.h5";
+  s.write(path);
+  chutecorr::RunAnalysis a = chutecorr::analyse(chutecorr::read_run_file(path), opt);
+  std::remove(path.c_str());
+  return a;
+}

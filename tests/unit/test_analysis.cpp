@@ -11,19 +11,6 @@
 
 using namespace chutecorr;
 
-namespace {
-std::string temp_path(const std::string &name) {
-  return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/chutecorr-" +
-         std::to_string(getpid()) + "-" + name;
-}
-RunAnalysis analyse_synthetic(const SyntheticRun &s, AnalysisOptions opt = {}) {
-  std::string path = temp_path("synthetic.h5");
-  s.write(path);
-  RunAnalysis a = analyse(read_run_file(path), opt);
-  std::remove(path.c_str());
-  return a;
-}
-}  // namespace
 
 TEST(Analysis, ExactExponentialsGiveTheirLambdaTo1e10) {
   SyntheticRun s;

@@ -37,15 +37,6 @@ double ar1_standard_error(double phi, size_t n) {
       nn);
 }
 
-RunAnalysis analyse_synthetic(const SyntheticRun &s, const AnalysisOptions &opt) {
-  std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
-                     "/chutecorr-blocking-" + std::to_string(getpid()) + ".h5";
-  s.write(path);
-  RunAnalysis a = analyse(read_run_file(path), opt);
-  std::remove(path.c_str());
-  return a;
-}
-
 }  // namespace
 
 TEST(Blocking, WhiteNoiseNeedsNoLongGroups) {
