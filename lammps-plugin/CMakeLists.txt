@@ -79,3 +79,13 @@ if(LAMMPS_EXECUTABLE)
   endif()
   file(CREATE_LINK "${LAMMPS_EXECUTABLE}" ${CMAKE_BINARY_DIR}/lmp SYMBOLIC)
 endif()
+
+# The authors' base: LAMMPS's own benchmark data file bench/data.chute (from the paper's group),
+# copied next to lmp so that inputs and tests can name it as build/data.chute (fix chute/base
+# bfile). Every LAMMPS source tree ships it.
+if(EXISTS "${LAMMPS_SOURCE_DIR}/bench/data.chute")
+  configure_file("${LAMMPS_SOURCE_DIR}/bench/data.chute" "${CMAKE_BINARY_DIR}/data.chute" COPYONLY)
+else()
+  message(WARNING "chutecorr: ${LAMMPS_SOURCE_DIR} has no bench/data.chute; build/data.chute "
+    "(the authors' base) will be missing")
+endif()

@@ -8,12 +8,14 @@
 #include "atom.h"
 #include "atom_vec.h"
 #include "comm.h"
+#include "core/base_file.h"
 #include "core/breathing.h"
 #include "core/packing.h"
 #include "core/steady_state.h"
 #include "domain.h"
 #include "error.h"
 #include "group.h"
+#include "lammps_compat.h"
 #include "math_const.h"
 #include "modify.h"
 #include "mpi_gather.h"
@@ -118,6 +120,26 @@ void FixChuteBase::parse(int narg, char **arg) {
       need(iarg, 1, kw);
       probe_ = positive(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
       iarg += 2;
+    } else if (strcmp(kw, "bfile") == 0) {
+      need(iarg, 2, kw);
+      // NULL: no file (the generated base), so that an input can always pass the keyword
+      base_file_ = strcmp(arg[iarg + 1], "NULL") == 0 ? "" : arg[iarg + 1];
+      base_file_type_ = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (base_file_type_ < 1)
+        error->all(FLERR, "Fix chute/base: bfile type must be a positive atom type, got {}",
+                   arg[iarg + 2]);
+      iarg += 3;
+    } else if (strcmp(kw, "btile") == 0) {
+      need(iarg, 2, kw);
+      // 0 0: the file's box is the tile
+      base_tile_lx_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      base_tile_ly_ = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(base_tile_lx_ >= 0.0) || !(base_tile_ly_ >= 0.0) ||
+          (base_tile_lx_ > 0.0) != (base_tile_ly_ > 0.0) || !std::isfinite(base_tile_lx_) ||
+          !std::isfinite(base_tile_ly_))
+        error->all(FLERR, "Fix chute/base: btile needs two positive lengths (or 0 0), got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      iarg += 3;
     } else if (strcmp(kw, "zbase") == 0) {
       need(iarg, 1, kw);
       zbase_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -191,6 +213,12 @@ void FixChuteBase::parse(int narg, char **arg) {
     }
   }
   if (flow_type_ == base_type_) error->all(FLERR, "Fix chute/base: type and btype must differ");
+  if (base_tile_lx_ > 0 && base_file_.empty())
+    error->all(FLERR, "Fix chute/base: btile needs bfile (the tile is cut from that file)");
+  if (!base_file_.empty() && (base_thickness_ >= 0 || base_coverage_ > 0 || base_diameter_ > 0))
+    error->all(FLERR,
+               "Fix chute/base: bfile takes the base as it is in the file; bthick, bcover and "
+               "bdiameter describe a generated base and cannot be combined with it");
   if (fill_count_ >= 0 && fill_height_ > 0)
     error->all(FLERR, "Fix chute/base: use either fill or height, not both");
   if (base_diameter_ < 0) base_diameter_ = diameter_;
@@ -223,7 +251,7 @@ void FixChuteBase::post_constructor() {
 }
 
 void FixChuteBase::init() {
-  int ifreeze = modify->find_fix_by_style("^freeze");
+  int ifreeze = chutecorr::compat::first_fix_by_style(modify, "^freeze");
   if (ifreeze < 0 || freeze_id_ != modify->fix[ifreeze]->id)
     error->all(FLERR,
                "Fix chute/base: another fix freeze (ID {}) precedes the base's own; granular pair "
@@ -269,7 +297,7 @@ void FixChuteBase::create_scene() {
       spec.coverage = base_coverage_;
       spec.probe = probe_;
       spec.seed = static_cast<std::uint64_t>(seed_);
-      base = chutecorr::make_rough_base(spec);
+      base = base_file_.empty() ? chutecorr::make_rough_base(spec) : read_base_file(plane);
       double lowest = zbase_;
       for (const auto &s : base) lowest = std::min(lowest, s.z - 0.5 * s.diameter);
       if (lowest < domain->boxlo[2])
@@ -279,9 +307,10 @@ void FixChuteBase::create_scene() {
       insert_local(base, base_type_, base_groupbit_, density_, false, 0, 0);
       if (comm->me == 0)
         utils::logmesg(lmp,
-                       "Fix chute/base: created {} base grains ({:.3f} per unit area), sealed "
+                       "Fix chute/base: created {} base grains ({:.3f} per unit area){}, sealed "
                        "against a probe of diameter {}\n",
-                       base.size(), base.size() / plane.area(), probe_);
+                       base.size(), base.size() / plane.area(),
+                       base_file_.empty() ? "" : " from " + base_file_, probe_);
     } else {
       // From a data or restart file: the base grains are there; make them the base group.
       for (int i = 0; i < atom->nlocal; ++i)
@@ -305,7 +334,10 @@ void FixChuteBase::create_scene() {
     if (make_fill) {
       chutecorr::FillSpec spec;
       spec.plane = plane;
-      spec.zlo = zbase_ + 0.5 * diameter_;
+      // above the highest base centre: a file's base may stand above its frame's z = 0
+      double base_top = zbase_;
+      for (const auto &g : base) base_top = std::max(base_top, g.z);
+      spec.zlo = base_top + 0.5 * diameter_;
       spec.zhi = domain->boxhi[2] - 0.5 * diameter_;
       spec.count = fill_count_;
       spec.diameter = diameter_;
@@ -328,6 +360,26 @@ void FixChuteBase::create_scene() {
   } catch (const chutecorr::PackingError &e) {
     error->all(FLERR, "Fix chute/base: {}", e.what());
   }
+}
+
+// The base of a data file (bfile), tiled over the box in the file's z frame, refused unless a
+// probe grain cannot pass it: the same sealing criterion as a generated base.
+std::vector<chutecorr::Sphere> FixChuteBase::read_base_file(
+    const chutecorr::PeriodicPlane &plane) const {
+  constexpr long kMaxBaseGrains = 10000000;
+  chutecorr::DataFileGrains file =
+      chutecorr::read_data_file_grains(base_file_, base_file_type_, kMaxBaseGrains);
+  chutecorr::BaseTileSpec spec;
+  spec.plane = plane;
+  spec.tile_lx = base_tile_lx_;
+  spec.tile_ly = base_tile_ly_;
+  spec.max_grains = kMaxBaseGrains;
+  std::vector<chutecorr::Sphere> base = chutecorr::tile_base(file, spec);
+  if (chutecorr::base_has_hole(base, plane, probe_))
+    throw chutecorr::PackingError("the base of " + base_file_ +
+                                  " lets a probe of diameter " + std::to_string(probe_) +
+                                  " (keyword probe) pass through it");
+  return base;
 }
 
 void FixChuteBase::insert_local(const std::vector<chutecorr::Sphere> &grains, int t,

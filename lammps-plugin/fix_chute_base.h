@@ -22,6 +22,7 @@ FixStyle(chute/base,FixChuteBase);
 namespace chutecorr {
 class SteadyStateMonitor;
 struct Sphere;
+struct PeriodicPlane;
 }  // namespace chutecorr
 
 namespace LAMMPS_NS {
@@ -51,6 +52,7 @@ class FixChuteBase : public Fix {
   void check_stability(double max_transverse) const;
   void parse(int narg, char **arg);
   void create_scene();
+  std::vector<chutecorr::Sphere> read_base_file(const chutecorr::PeriodicPlane &plane) const;
   bigint count_type(int t) const;
   std::vector<chutecorr::Sphere> gather_type(int t) const;
   void insert_local(const std::vector<chutecorr::Sphere> &grains, int t, int extra_groupbit,
@@ -65,6 +67,9 @@ class FixChuteBase : public Fix {
   double diameter_ = 1.0, density_;
   double base_diameter_ = -1, base_thickness_ = -1, base_coverage_ = -1, probe_ = -1;
   double zbase_ = 0.0;
+  std::string base_file_;  // bfile: the base from a data file, tiled, in the file's z frame
+  int base_file_type_ = 0;
+  double base_tile_lx_ = -1, base_tile_ly_ = -1;
   bigint fill_count_ = -1;
   bool fill_counts_base_ = false;  // count all: fill N is the number of grains base included
   double fill_height_ = -1, packing_ = 0.595;

@@ -13,6 +13,7 @@
 #include "fix_chute_base.h"
 #include "force.h"
 #include "lammps.h"
+#include "lammps_compat.h"
 #include "modify.h"
 #include "update.h"
 #include "utils.h"
@@ -164,7 +165,7 @@ chutecorr::RunMetadata FixChuteH5::metadata() const {
   m.arrays["lags_tau"] = lags_tau;
   m.arrays["box"] = {domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
                      domain->boxhi[1], domain->boxlo[2], domain->boxhi[2]};
-  int ib = modify->find_fix_by_style("^chute/base");
+  int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
   if (ib >= 0) {
     auto *base = dynamic_cast<FixChuteBase *>(modify->fix[ib]);
     if (base) {

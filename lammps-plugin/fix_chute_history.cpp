@@ -36,6 +36,9 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
     stamp_.emplace_back(k + 1, -1);
   }
   ncols_ = 3 + 3 * total;
+  // pack_exchange sends ncols_ values per migrating grain: LAMMPS sizes the exchange buffer's
+  // slack from this (as src/fix_store_atom.cpp does); without it a long history overruns it.
+  maxexchange = ncols_;
 
   restart_global = 1;
   restart_peratom = 1;

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(core_tests
   unit/test_packing.cpp
+  unit/test_base_file.cpp
   unit/test_steady_state.cpp
   unit/test_layer.cpp
   unit/test_correlation.cpp

@@ -3,6 +3,7 @@
 add_library(chutecorr_core STATIC
   overlap_grid.cpp
   packing.cpp
+  base_file.cpp
   steady_state.cpp
   layer.cpp
   correlation.cpp

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# One Table I column under the pre-registered conventions (docs/validation.md, "Pre-registration"):
+# the authors' base (the type-2 grains of LAMMPS bench/data.chute, tiled), the paper's totals
+# counting that base, z from that file's frame, continued from PARENT in resumable chunks with a
+# measured replica at the start of every chunk, until the stationarity verdict says stationary.
+#
+#   nohup bench/validation/column.sh NAME THETA H PARENT [NP] > /dev/null 2>&1 &
+#
+# NAME e.g. a25h20; H 20 or 40 (9089 or 17 889 grains in all, z_layer 11.5 or 25.0); PARENT a
+# data file: a state on fix chute/base's own base (its base is replaced: rebase_state.py) or a
+# state of another column (a*.data.gz, already on the authors' base: continued at THETA).
+# Every chunk is CHUNK steps (default 1e6): MEASURE steps (default 2e5) measured into repK.h5,
+# then the rest unmeasured; after it stationarity.py judges the logs so far (span: the last
+# three replicas). It stops once the verdict is "stationary" with three replicas in the window,
+# or after MAXCHUNKS chunks (default 12). Rerunning the command resumes after the last finished
+# part. Everything goes to $CHUTECORR_RUNS/columns/NAME (outside git); the script runs from a
+# private copy of itself, of inputs/chute.in and of the plugin, so the tree may change meanwhile.
+set -euo pipefail
+name=$1 theta=$2 h=$3 parent=$4 np=${5:-1}
+here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
+runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
+chunk=${CHUNK:-1000000} measure=${MEASURE:-200000} maxchunks=${MAXCHUNKS:-12}
+mkdir -p "$runs"
+if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
+  # private copies, then run the copy
+  cp "$here/bench/validation/column.sh" "$here/bench/validation/rebase_state.py" \
+    "$here/bench/validation/stationarity.py" "$here/inputs/chute.in" "$runs/"
+  cp --remove-destination "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+  # the LAMMPS binary itself, resolved now: build/lmp may later point at another LAMMPS version
+  [ -f "$runs/lmp.path" ] || readlink -f "$here/build/lmp" > "$runs/lmp.path"
+  [ -f "$runs/data.chute" ] || cp "$here/build/data.chute" "$runs/data.chute"
+  case $parent in /*) ;; *) parent=$PWD/$parent ;; esac
+  CHUTECORR_PRIVATE=1 CHUTECORR_HERE="$here" exec bash "$runs/column.sh" "$name" "$theta" "$h" "$parent" "$np"
+fi
+cd "$runs"
+[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+case $h in
+  20) total=9089 zlayer=11.5 ;;
+  40) total=17889 zlayer=25.0 ;;
+  *) echo "column.sh: H must be 20 or 40" >&2; exit 2 ;;
+esac
+nbase=$(awk '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == 2 && $5 < 20 && $6 < 10 { n++ } END { print 2 * n }' data.chute)
+nflow=$(( total - nbase ))
+lmp=("$(cat lmp.path)")
+[ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$(cat lmp.path)")
+common=(-in chute.in -var plugin "$runs/chuteplugin.so" -var theta "$theta" -var h "$h"
+  -var zlayer "$zlayer" -var thermo 10000 -screen none)
+echo "$(date -u +%FT%TZ) column $name theta $theta h $h: $nflow flowing + $nbase base grains, parent $parent" >> progress.log
+count_type() { zcat -f "$1" | awk -v t="$2" '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == t { n++ } END { print n + 0 }'; }
+if [ ! -f start.data ]; then
+  if [ "$(count_type "$parent" 2)" = "$nbase" ] && [ "$(count_type "$parent" 1)" = "$nflow" ]; then
+    zcat -f "$parent" > start.data   # a state of another column: already on the authors' base
+    echo "continuing $parent (on the authors' base) at theta $theta" >> progress.log
+  else
+    python3 rebase_state.py "$parent" data.chute "$nflow" start.data >> progress.log
+  fi
+fi
+for (( k = 0; k < maxchunks; k++ )); do
+  [ -f "chunk$k.done" ] && continue
+  if [ $k = 0 ]; then from=(-var start start.data -var bfile data.chute -var btilex 20 -var btiley 10)
+  else from=(-var restart "chunk$((k - 1)).restart"); fi
+  if [ ! -f "rep$k.restart" ]; then
+    "${lmp[@]}" "${common[@]}" "${from[@]}" -var measure 1 -var run "$measure" -var out "rep$k" \
+      -var restartevery "$measure" -log "log.rep$k"
+    rm -f rep$k.restart.a rep$k.restart.b rep$k.data
+  fi
+  "${lmp[@]}" "${common[@]}" -var restart "rep$k.restart" -var measure 0 -var run "$((chunk - measure))" \
+    -var out "chunk$k" -var restartevery "$((chunk - measure))" -log "log.chunk$k"
+  rm -f chunk$k.restart.a chunk$k.restart.b
+  # the end state of the last chunk (a parent for a neighbouring column)
+  gzip -c "chunk$k.data" > state.data.gz
+  rm -f "chunk$k.data"
+  touch "chunk$k.done"
+  logs=()
+  for (( j = 0; j <= k; j++ )); do logs+=("log.rep$j" "log.chunk$j"); done
+  python3 stationarity.py --span $(( 3 * chunk )) --json verdict.json "${logs[@]}" > /dev/null
+  v=$(python3 -c 'import json; print(json.load(open("verdict.json"))["verdict"])')
+  echo "$(date -u +%FT%TZ) chunk $k done ($(( (k + 1) * chunk )) steps): $v" >> progress.log
+  [ "$v" = stationary ] && [ $k -ge 2 ] && break
+done
+echo "$(date -u +%FT%TZ) column $name finished" >> progress.log

@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""The pre-registered stationarity verdict (docs/validation.md, "Pre-registration", item 6) from
+the thermo output of fix chute/base in LAMMPS logs, read in the order given (one continuing run).
+
+The window is the last max(2e6 steps, 20 % of the steps since the start of the column, SPAN)
+steps, SPAN being the span of the production replicas. For each pile quantity - the height h
+(the pile's phi is N / (A h), so its drift is minus h's), <v_x> and the kinetic energy per grain -
+the window is cut into 10 blocks; a least-squares line through the block means gives the drift
+over the window relative to the window's mean, and its standard error from the residuals.
+Verdict: "stationary" if every |drift| < 1 %; "relaxing" if one |drift| >= 1 % and exceeds two
+standard errors; else "unknown".
+
+  stationarity.py [--span STEPS] [--json OUT] LOG [LOG ...]
+"""
+import argparse
+import json
+import math
+import sys
+
+COLUMNS = {"h": 2, "vx": 4, "ke": 6}  # thermo: step atoms f_scene[1] f_scene[2] f_scene[3] .. [5]
+LIMIT = 0.01
+BLOCKS = 10
+
+
+def thermo_rows(paths):
+    rows = {}
+    for path in paths:
+        on = False
+        with open(path) as f:
+            for line in f:
+                w = line.split()
+                if w and w[0] == "Step":
+                    on = True
+                    continue
+                if w and w[0] == "Loop":
+                    on = False
+                    continue
+                if not on or len(w) < 8 or not w[0].isdigit():
+                    continue  # WARNING lines and the like inside thermo output
+                try:
+                    rows[int(w[0])] = [float(v) for v in w]
+                except ValueError:
+                    continue
+    return [rows[s] for s in sorted(rows)]
+
+
+def drift(steps, values):
+    n = len(steps) // BLOCKS
+    t, m = [], []
+    for b in range(BLOCKS):
+        s = slice(b * n, (b + 1) * n)
+        t.append(sum(steps[s]) / n)
+        m.append(sum(values[s]) / n)
+    tbar, mbar = sum(t) / BLOCKS, sum(m) / BLOCKS
+    stt = sum((x - tbar) ** 2 for x in t)
+    slope = sum((x - tbar) * (y - mbar) for x, y in zip(t, m)) / stt
+    res = [y - (mbar + slope * (x - tbar)) for x, y in zip(t, m)]
+    se = math.sqrt(sum(r * r for r in res) / (BLOCKS - 2) / stt)
+    width = steps[-1] - steps[0]
+    return slope * width / mbar, se * width / abs(mbar), mbar
+
+
+def verdict(paths, span=0):
+    rows = thermo_rows(paths)
+    if len(rows) < 2 * BLOCKS:
+        return {"verdict": "unknown", "reason": "too few thermo rows"}
+    first, last = rows[0][0], rows[-1][0]
+    window = max(2e6, 0.2 * (last - first), span)
+    if last - first < window:
+        return {"verdict": "unknown", "reason": f"{last - first:.0f} steps, window {window:.0f}",
+                "steps": last - first}
+    sel = [r for r in rows if r[0] >= last - window]
+    out = {"window_steps": int(window), "first_step": int(first), "last_step": int(last)}
+    worst = "stationary"
+    for name, col in COLUMNS.items():
+        d, se, mean = drift([r[0] for r in sel], [r[col] for r in sel])
+        out[name] = {"mean": mean, "drift": d, "drift_se": se}
+        if abs(d) >= LIMIT:
+            worst = "relaxing" if abs(d) > 2 * se else ("unknown" if worst == "stationary" else worst)
+    out["verdict"] = worst
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--span", type=float, default=0)
+    ap.add_argument("--json")
+    ap.add_argument("logs", nargs="+")
+    a = ap.parse_args()
+    v = verdict(a.logs, a.span)
+    text = json.dumps(v, indent=1)
+    if a.json:
+        with open(a.json, "w") as f:
+            f.write(text + "\n")
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,215 @@
+#include "base_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+namespace chutecorr {
+
+namespace {
+
+std::string trimmed(const std::string &s) {
+  size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  size_t b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
+// Section names of the LAMMPS data format that may follow the header; "Atoms" is the one we read.
+bool is_section_name(const std::string &word) {
+  static const char *names[] = {"Atoms",     "Velocities", "Masses",    "Ellipsoids",
+                                "Lines",     "Triangles",  "Bodies",    "Bonds",
+                                "Angles",    "Dihedrals",  "Impropers", "Pair",
+                                "PairIJ",    "Bond",       "Angle",     "Dihedral",
+                                "Improper",  "BondBond",   "BondAngle", "MiddleBondTorsion",
+                                "EndBondTorsion", "AngleTorsion", "AngleAngleTorsion",
+                                "BondBond13", "AngleAngle"};
+  for (const char *n : names)
+    if (word == n) return true;
+  return false;
+}
+
+// Whole number of periods `tile` in `length`, or -1.
+long whole_multiple(double length, double tile) {
+  double k = length / tile;
+  long n = std::lround(k);
+  return (n >= 1 && std::fabs(k - n) < 1e-6 * std::max(1.0, k)) ? n : -1;
+}
+
+}  // namespace
+
+DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains) {
+  DataFileGrains out;
+  bool have_x = false, have_y = false, have_z = false, in_atoms = false, saw_atoms = false;
+  std::string line;
+  long lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (lineno == 1) continue;  // the title line
+    std::string body = trimmed(line.substr(0, line.find('#')));
+    std::string comment = line.find('#') == std::string::npos ? "" : line.substr(line.find('#') + 1);
+    if (body.empty()) continue;
+    std::istringstream words(body);
+    std::string first;
+    words >> first;
+    if (is_section_name(first)) {
+      in_atoms = first == "Atoms";
+      if (in_atoms) {
+        saw_atoms = true;
+        std::string style = trimmed(comment);
+        if (!style.empty() && style != "sphere")
+          throw PackingError("data file: the Atoms section is of atom style '" + style +
+                             "', not sphere");
+      }
+      continue;
+    }
+    if (!saw_atoms) {  // header
+      double a, b;
+      std::istringstream h(body);
+      std::string w1, w2;
+      if (body.find("xlo xhi") != std::string::npos && (h >> a >> b)) {
+        out.xlo = a, out.xhi = b, have_x = true;
+      } else if (body.find("ylo yhi") != std::string::npos && (h >> a >> b)) {
+        out.ylo = a, out.yhi = b, have_y = true;
+      } else if (body.find("zlo zhi") != std::string::npos && (h >> a >> b)) {
+        out.zlo = a, out.zhi = b, have_z = true;
+      } else if (body.find("xy xz yz") != std::string::npos) {
+        throw PackingError("data file: a triclinic box cannot be tiled over the chute's plane");
+      }
+      continue;
+    }
+    if (!in_atoms) continue;
+    std::istringstream cols(body);
+    double id, t, diameter, density, x, y, z;
+    if (!(cols >> id >> t >> diameter >> density >> x >> y >> z))
+      throw PackingError("data file: line " + std::to_string(lineno) +
+                         " of the Atoms section has fewer than the 7 columns of atom style "
+                         "sphere (id type diameter density x y z)");
+    ++out.atoms_in_file;
+    if (static_cast<int>(t) != type) continue;
+    if (!(diameter > 0) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      throw PackingError("data file: line " + std::to_string(lineno) +
+                         " has a grain with a non-positive diameter or non-finite position");
+    if (static_cast<long>(out.grains.size()) >= max_grains)
+      throw PackingError("data file: more than " + std::to_string(max_grains) +
+                         " grains of type " + std::to_string(type));
+    out.grains.push_back({x, y, z, diameter});
+  }
+  if (!have_x || !have_y || !have_z)
+    throw PackingError("data file: the header has no 'xlo xhi', 'ylo yhi' or 'zlo zhi' line");
+  if (!(out.xhi > out.xlo) || !(out.yhi > out.ylo))
+    throw PackingError("data file: the box has no extent in x or y");
+  if (!saw_atoms) throw PackingError("data file: no Atoms section");
+  if (out.grains.empty())
+    throw PackingError("data file: no grains of type " + std::to_string(type) + " among its " +
+                       std::to_string(out.atoms_in_file) + " atoms");
+  return out;
+}
+
+DataFileGrains read_data_file_grains(const std::string &path, int type, long max_grains) {
+  std::ifstream in(path);
+  if (!in) throw PackingError("cannot open data file '" + path + "'");
+  return read_data_file_grains(in, type, max_grains);
+}
+
+std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &spec) {
+  const double flx = file.xhi - file.xlo, fly = file.yhi - file.ylo;
+  const double tlx = spec.tile_lx > 0 ? spec.tile_lx : flx;
+  const double tly = spec.tile_ly > 0 ? spec.tile_ly : fly;
+  const long fx = whole_multiple(flx, tlx), fy = whole_multiple(fly, tly);
+  if (fx < 0 || fy < 0)
+    throw PackingError("the tile " + std::to_string(tlx) + " x " + std::to_string(tly) +
+                       " does not divide the data file's box " + std::to_string(flx) + " x " +
+                       std::to_string(fly));
+  const long nx = whole_multiple(spec.plane.lx, tlx), ny = whole_multiple(spec.plane.ly, tly);
+  if (nx < 0 || ny < 0)
+    throw PackingError("the box " + std::to_string(spec.plane.lx) + " x " +
+                       std::to_string(spec.plane.ly) + " is not a whole number of base tiles " +
+                       std::to_string(tlx) + " x " + std::to_string(tly));
+  double dmax = 0;
+  for (const Sphere &s : file.grains) dmax = std::max(dmax, s.diameter);
+  if (tlx < 2 * dmax || tly < 2 * dmax)
+    throw PackingError("the base tile must be at least two grain diameters wide");
+
+  // The tile: the file's grains in its first period, coordinates relative to the tile's corner.
+  std::vector<Sphere> tile;
+  for (Sphere s : file.grains) {
+    s.x = PeriodicPlane::wrap(s.x, file.xlo, flx) - file.xlo;
+    s.y = PeriodicPlane::wrap(s.y, file.ylo, fly) - file.ylo;
+    if (s.x < tlx && s.y < tly) tile.push_back(s);
+  }
+  if (static_cast<double>(tile.size()) * nx * ny > static_cast<double>(spec.max_grains))
+    throw PackingError("tiling gives " + std::to_string(tile.size() * nx * ny) +
+                       " base grains, more than the limit " + std::to_string(spec.max_grains));
+
+  // The file must repeat with the tile's period: every grain has its copy in the tile.
+  if (fx * fy > 1) {
+    if (static_cast<long>(tile.size()) * fx * fy != static_cast<long>(file.grains.size()))
+      throw PackingError("the data file's base does not repeat with the tile's period (" +
+                         std::to_string(tile.size()) + " grains in the tile, " +
+                         std::to_string(file.grains.size()) + " in the file)");
+    std::unordered_map<long, std::vector<int>> cells;
+    const long ncx = std::max(1L, static_cast<long>(tlx)), ncy = std::max(1L, static_cast<long>(tly));
+    auto cell = [&](double x, double y) {
+      long i = std::min(ncx - 1, static_cast<long>(x / tlx * ncx));
+      long j = std::min(ncy - 1, static_cast<long>(y / tly * ncy));
+      return std::make_pair(i, j);
+    };
+    for (size_t k = 0; k < tile.size(); ++k) {
+      auto [i, j] = cell(tile[k].x, tile[k].y);
+      cells[i * ncy + j].push_back(static_cast<int>(k));
+    }
+    const PeriodicPlane tp{0, 0, tlx, tly};
+    const double tol = 1e-3 * dmax;
+    for (Sphere s : file.grains) {
+      s.x = PeriodicPlane::wrap(s.x - file.xlo, 0, tlx);
+      s.y = PeriodicPlane::wrap(s.y - file.ylo, 0, tly);
+      auto [i, j] = cell(s.x, s.y);
+      bool found = false;
+      for (long di = -1; di <= 1 && !found; ++di)
+        for (long dj = -1; dj <= 1 && !found; ++dj) {
+          auto it = cells.find(((i + di + ncx) % ncx) * ncy + (j + dj + ncy) % ncy);
+          if (it == cells.end()) continue;
+          for (int k : it->second) {
+            const Sphere &t = tile[k];
+            if (std::fabs(tp.dx(s.x, t.x)) < tol && std::fabs(tp.dy(s.y, t.y)) < tol &&
+                std::fabs(s.z - t.z) < tol) {
+              found = true;
+              break;
+            }
+          }
+        }
+      if (!found)
+        throw PackingError("the data file's base does not repeat with the tile's period: a grain "
+                           "at (" + std::to_string(s.x) + ", " + std::to_string(s.y) +
+                           ") of the tile frame has no copy");
+    }
+  }
+
+  // Seams: the tile as its own periodic image holds every pair that the tiled base holds.
+  const PeriodicPlane tp{0, 0, tlx, tly};
+  for (size_t i = 0; i < tile.size(); ++i)
+    for (size_t j = i + 1; j < tile.size(); ++j) {
+      double dx = tp.dx(tile[i].x, tile[j].x), dy = tp.dy(tile[i].y, tile[j].y);
+      double dz = tile[i].z - tile[j].z;
+      double depth = 0.5 * (tile[i].diameter + tile[j].diameter) -
+                     std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (depth > spec.max_overlap)
+        throw PackingError("two base grains of the tile overlap by " + std::to_string(depth) +
+                           " (more than " + std::to_string(spec.max_overlap) +
+                           "): the tile's period does not match its grains");
+    }
+
+  std::vector<Sphere> out;
+  out.reserve(tile.size() * nx * ny);
+  for (long a = 0; a < nx; ++a)
+    for (long b = 0; b < ny; ++b)
+      for (const Sphere &s : tile)
+        out.push_back({spec.plane.xlo + s.x + a * tlx, spec.plane.ylo + s.y + b * tly, s.z,
+                       s.diameter});
+  return out;
+}
+
+}  // namespace chutecorr
