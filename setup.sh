@@ -7,14 +7,19 @@
 #   ./setup.sh lammps    install dependencies and build (or reuse) LAMMPS only
 #
 # Environment:
+#   LAMMPS              which LAMMPS to build from Debian's source packages: 2021 (default:
+#                       29 Sep 2021 Update 2, Debian bookworm's) or 2025 (4 Feb 2025, Debian
+#                       trixie's source package, fetched through a temporary deb-src entry)
 #   LAMMPS_SOURCE_DIR   use this LAMMPS source tree (the folder holding cmake/ and src/)
 #                       instead of Debian's source package
+#   CHUTECORR_CMAKE_ARGS  more arguments for the project's cmake configure (words)
 #   CHUTECORR_CACHE     where LAMMPS builds are cached (default ~/.cache/chutecorr)
 #   BUILD_DIR           the project's build folder (default ./build)
 #   JOBS                parallel build jobs (default: number of cores)
 #
 # Idempotent: a second run reuses the apt packages, the LAMMPS build (cached outside the repo,
 # keyed by LAMMPS version and build options) and the project's build folder.
+# Every step that fails stops the set-up with the step's name and the tail of its log.
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -22,9 +27,23 @@ action=${1:-build}
 cache=${CHUTECORR_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/chutecorr}
 build_dir=${BUILD_DIR:-$here/build}
 jobs=${JOBS:-$(nproc)}
+lammps_choice=${LAMMPS:-2021}
+logs=$cache/logs
+mkdir -p "$logs"
 
 say() { printf '[setup] %s\n' "$*"; }
 die() { printf '[setup] ERROR: %s\n' "$*" >&2; exit 1; }
+# run STEP LOG CMD...: run CMD with its output in LOG; on failure name the step, show the log's
+# tail and stop (never `cmd | tail`, whose status is tail's).
+run() {
+  local step=$1 log=$2
+  shift 2
+  if ! "$@" >"$log" 2>&1; then
+    printf '[setup] ERROR: step "%s" failed: %s\n[setup] last lines of %s:\n' "$step" "$*" "$log" >&2
+    tail -n 25 "$log" >&2
+    exit 1
+  fi
+}
 
 # Open MPI refuses to run as root unless told; CI runs as root.
 if [ "$(id -u)" = 0 ]; then
@@ -44,17 +63,64 @@ install_packages() {
   say "installing: ${missing[*]}"
   local sudo=""
   [ "$(id -u)" = 0 ] || sudo=sudo
-  $sudo apt-get update -qq || die "apt-get update failed"
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" \
-    >/dev/null || die "apt-get install failed for: ${missing[*]}"
+  run "apt-get update" "$logs/apt-update.log" $sudo apt-get update
+  run "apt-get install" "$logs/apt-install.log" env DEBIAN_FRONTEND=noninteractive \
+    $sudo apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
 # ---------------------------------------------------------------- 2. LAMMPS sources
 # Options that the plugin must share with lmp (integer sizes, exceptions, MPI) are fixed here and
 # are part of the cache key.
-lammps_options=(-DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=on -DPKG_GRANULAR=on -DPKG_PLUGIN=on
-  -DBUILD_SHARED_LIBS=on -DLAMMPS_EXCEPTIONS=on -DLAMMPS_SIZES=smallbig -DBUILD_OMP=off
-  -DWITH_JPEG=off -DWITH_PNG=off -DWITH_FFMPEG=off -DWITH_GZIP=on)
+# LAMMPS_EXCEPTIONS is an option only before 2023 (always on since); it changes the Error class.
+lammps_options_for() {  # SOURCE_TREE; prints one option a line
+  local year exceptions=()
+  year=$(lammps_version_of "$1" | grep -o '[0-9]\{4\}$' || echo 0)
+  [ "$year" -lt 2023 ] && exceptions=(-DLAMMPS_EXCEPTIONS=on)
+  printf '%s\n' -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=on -DPKG_GRANULAR=on -DPKG_PLUGIN=on \
+    -DBUILD_SHARED_LIBS=on "${exceptions[@]}" -DLAMMPS_SIZES=smallbig -DBUILD_OMP=off \
+    -DWITH_JPEG=off -DWITH_PNG=off -DWITH_FFMPEG=off -DWITH_GZIP=on
+}
+
+lammps_version_of() { sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$1/src/version.h" | tr -d ' '; }
+
+# LAMMPS 4 Feb 2025 from Debian trixie's source package, on bookworm: a temporary deb-src entry
+# for the suite trixie, derived from apt's own Debian entry (no host name of ours), removed after.
+trixie_lammps_version=20250204+dfsg.1-2
+trixie_lammps_source() {
+  local dest=$cache/src/lammps-$trixie_lammps_version
+  if [ -f "$dest/.complete" ]; then echo "$dest"; return; fi
+  say "fetching Debian trixie's source package lammps $trixie_lammps_version" >&2
+  local base=/etc/apt/sources.list.d/debian.sources
+  [ -f "$base" ] || die "no $base to derive a trixie deb-src entry from"
+  local list=/etc/apt/sources.list.d/chutecorr-trixie-src.sources
+  # the first stanza (the main archive), as deb-src for trixie only
+  awk 'BEGIN { RS = ""; ORS = "\n" } NR == 1' "$base" |
+    sed -e 's/^Types: .*/Types: deb-src/' -e 's/^Suites: .*/Suites: trixie/' > "$list"
+  local work=$cache/src/download-trixie
+  rm -rf "$work"; mkdir -p "$work"
+  local ok=1
+  apt-get update >"$logs/apt-update-trixie.log" 2>&1 || ok=0
+  # the .dsc is not always served; the orig tarball is what we need
+  (cd "$work" && apt-get source --download-only "lammps=$trixie_lammps_version") \
+    >"$logs/apt-source-trixie.log" 2>&1 || true
+  rm -f "$list"
+  apt-get update >>"$logs/apt-update-trixie.log" 2>&1 || true
+  local tarball
+  tarball=$(find "$work" -maxdepth 1 -name 'lammps_*.orig.tar.*' | head -1)
+  if [ "$ok" = 0 ] || [ -z "$tarball" ]; then
+    printf '[setup] ERROR: step "fetch LAMMPS 2025 source" failed\n' >&2
+    tail -n 25 "$logs/apt-update-trixie.log" "$logs/apt-source-trixie.log" >&2
+    exit 1
+  fi
+  run "unpack LAMMPS 2025 source" "$logs/unpack-trixie.log" tar -xf "$tarball" -C "$work"
+  local tree
+  tree=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'lammps*' | head -1)
+  [ -n "$tree" ] && [ -d "$tree/cmake" ] && [ -d "$tree/src/PLUGIN" ] ||
+    die "the unpacked trixie source has no cmake/ or src/PLUGIN"
+  rm -rf "$dest"; mv "$tree" "$dest"; rm -rf "$work"
+  touch "$dest/.complete"
+  echo "$dest"
+}
 
 debian_lammps_source() {
   # Debian's source package, unpacked once into the cache.
@@ -79,11 +145,15 @@ debian_lammps_source() {
       die "found no apt sources to derive a deb-src entry from"
     fi
     [ -f "$list.tmp" ] && mv "$list.tmp" "$list"
-    apt-get update -qq || die "apt-get update (with deb-src) failed"
+    run "apt-get update (deb-src)" "$logs/apt-update-src.log" apt-get update
   fi
   local work=$cache/src/download
   rm -rf "$work"; mkdir -p "$work"
-  (cd "$work" && apt-get source -qq lammps >/dev/null) || die "apt-get source lammps failed"
+  (cd "$work" && apt-get source lammps) >"$logs/apt-source.log" 2>&1 || {
+    printf '[setup] ERROR: step "fetch LAMMPS source" failed: apt-get source lammps\n' >&2
+    tail -n 25 "$logs/apt-source.log" >&2
+    exit 1
+  }
   local tree
   tree=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'lammps*' | head -1)
   [ -n "$tree" ] && [ -d "$tree/cmake" ] && [ -d "$tree/src/PLUGIN" ] ||
@@ -93,14 +163,14 @@ debian_lammps_source() {
   echo "$dest"
 }
 
-lammps_version_of() { sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$1/src/version.h" | tr -d ' '; }
-
 build_lammps() {
   local src=$1
   [ -f "$src/cmake/CMakeLists.txt" ] || die "$src is not a LAMMPS source tree (no cmake/CMakeLists.txt)"
   local ver key
   ver=$(lammps_version_of "$src")
-  key=$( (echo "$src"; printf '%s\n' "${lammps_options[@]}") | md5sum | cut -c1-10)
+  local options
+  mapfile -t options < <(lammps_options_for "$src")
+  key=$( (echo "$src"; printf '%s\n' "${options[@]}") | md5sum | cut -c1-10)
   local prefix=$cache/lammps-$ver-$key
   if [ -x "$prefix/install/bin/lmp" ] && [ -f "$prefix/.complete" ]; then
     say "reusing LAMMPS $ver build $prefix" >&2
@@ -108,11 +178,10 @@ build_lammps() {
   fi
   say "building LAMMPS $ver with GRANULAR+PLUGIN+MPI (shared) in $prefix (takes ~6 min on 2 cores)" >&2
   rm -rf "$prefix"; mkdir -p "$prefix/build"
-  (cd "$prefix/build" &&
-    cmake "$src/cmake" "${lammps_options[@]}" -DCMAKE_INSTALL_PREFIX="$prefix/install" \
-      -DCMAKE_INSTALL_RPATH="$prefix/install/lib" >"$prefix/cmake.log" 2>&1 &&
-    make -j"$jobs" >"$prefix/make.log" 2>&1 && make install >>"$prefix/make.log" 2>&1) ||
-    die "LAMMPS build failed; see $prefix/cmake.log and $prefix/make.log"
+  run "LAMMPS configure" "$prefix/cmake.log" cmake -S "$src/cmake" -B "$prefix/build" "${options[@]}" \
+    -DCMAKE_INSTALL_PREFIX="$prefix/install" -DCMAKE_INSTALL_RPATH="$prefix/install/lib"
+  run "LAMMPS build" "$prefix/make.log" cmake --build "$prefix/build" -j"$jobs"
+  run "LAMMPS install" "$prefix/install.log" cmake --install "$prefix/build"
   # (not `lmp -h | grep -q`: grep's early exit kills lmp with SIGPIPE, which pipefail reports)
   "$prefix/install/bin/lmp" -h > "$prefix/lmp-help.txt" 2>&1 ||
     die "the installed lmp does not run; see $prefix/lmp-help.txt"
@@ -126,22 +195,26 @@ build_lammps() {
 build_project() {
   local prefix=$1 src
   src=$(cat "$prefix/source-dir")
+  mkdir -p "$build_dir"
   say "configuring chutecorr in $build_dir"
-  cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release \
-    -DLAMMPS_SOURCE_DIR="$src" -DLAMMPS_BUILD_DIR="$prefix/build" \
-    -DLAMMPS_EXECUTABLE="$prefix/install/bin/lmp" >"$build_dir.cmake.log" 2>&1 ||
-    { cat "$build_dir.cmake.log" >&2; die "cmake configure failed"; }
+  # shellcheck disable=SC2086  # CHUTECORR_CMAKE_ARGS is a list of words on purpose
+  run "project configure" "$build_dir/setup-configure.log" cmake -S "$here" -B "$build_dir" \
+    -DCMAKE_BUILD_TYPE=Release -DLAMMPS_SOURCE_DIR="$src" -DLAMMPS_BUILD_DIR="$prefix/build" \
+    -DLAMMPS_EXECUTABLE="$prefix/install/bin/lmp" ${CHUTECORR_CMAKE_ARGS:-}
   say "building chutecorr"
-  cmake --build "$build_dir" -j"$jobs" 2>&1 | tail -n 3 || true
-  [ "${PIPESTATUS[0]}" = 0 ] || die "build failed (run: cmake --build $build_dir)"
+  run "project build" "$build_dir/setup-build.log" cmake --build "$build_dir" -j"$jobs"
 }
 
 start=$(date +%s)
 install_packages
 if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then
-  lammps_src=$(cd "$LAMMPS_SOURCE_DIR" && pwd)
+  lammps_src=$(cd "$LAMMPS_SOURCE_DIR" && pwd) || die "LAMMPS_SOURCE_DIR=$LAMMPS_SOURCE_DIR is not a folder"
 else
-  lammps_src=$(debian_lammps_source)
+  case $lammps_choice in
+    2021) lammps_src=$(debian_lammps_source) ;;
+    2025) lammps_src=$(trixie_lammps_source) ;;
+    *) die "LAMMPS=$lammps_choice: choose 2021 or 2025 (or set LAMMPS_SOURCE_DIR)" ;;
+  esac
 fi
 prefix=$(build_lammps "$lammps_src")
 say "LAMMPS ready after $(( $(date +%s) - start )) s: $prefix/install/bin/lmp"

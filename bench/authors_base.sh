@@ -21,7 +21,7 @@ cd "$runs"
 common=(-var lx 20 -var ly 10 -var h 20 -var theta 25 -var seed 12345)
 measure() {  # state out
   "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$1" "${common[@]}" \
-    -var run 100000 -var measure 1 -var thermo 10000 -var lags "200 600 2000 6000" -var block 50 \
+    -var run 100000 -var measure 1 -var h5mode overwrite -var thermo 10000 -var lags "200 600 2000 6000" -var block 50 \
     -var out "$2" -log "$2.log" -screen none
 }
 case $what in

@@ -16,7 +16,7 @@ mkdir -p "$runs" "$res"
 cd "$runs"
 measure() {  # state out
   "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$1" -var lx 10 \
-    -var ly 10 -var h 20 -var theta 25 -var run 100000 -var measure 1 -var thermo 10000 \
+    -var ly 10 -var h 20 -var theta 25 -var run 100000 -var measure 1 -var h5mode overwrite -var thermo 10000 \
     -var lags "200 600 2000 6000" -var block 50 -var out "$2" -log "$2.log" -screen none
 }
 case $what in

@@ -31,7 +31,7 @@ fi
 echo "== 2. production from $state: 60000 steps with the measurement (bulk layer at z = 11.5)"
 "${mpi[@]}" "$lmp" -in "$here/inputs/chute.in" -var plugin "$plugin" -var start "$state" \
   -var theta 25 -var h 20 -var run 60000 -var measure 1 -var zlayer 11.5 \
-  -var lags "200 600 2000 6000" -var block 50 -var out production -log production.log -screen none
+  -var lags "200 600 2000 6000" -var block 50 -var out production -var h5mode overwrite -log production.log -screen none
 grep -A1 "^Loop time" production.log | head -2
 
 echo "== 3. fitcorr"

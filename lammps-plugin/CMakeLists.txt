@@ -46,8 +46,8 @@ math(EXPR LAMMPS_VERSION_NUMBER "${lmp_year} * 10000 + ${lmp_month} * 100 + ${lm
 message(STATUS "chutecorr: LAMMPS ${LAMMPS_VERSION_NUMBER} from ${LAMMPS_SOURCE_DIR}, sizes "
   "${LAMMPS_SIZES}, exceptions ${LAMMPS_EXCEPTIONS}, MPI ${LAMMPS_MPI}")
 
-add_library(chuteplugin MODULE
-  chuteplugin.cpp
+# The styles, compiled once; chuteplugin.cpp (the registration and its version check) per module.
+add_library(chuteplugin_styles OBJECT
   fix_chute_base.cpp
   fix_chute_history.cpp
   compute_chute_layer.cpp
@@ -55,18 +55,36 @@ add_library(chuteplugin MODULE
   fix_chute_h5.cpp
 )
 string(TOUPPER "${LAMMPS_SIZES}" sizes_upper)
-target_compile_definitions(chuteplugin PRIVATE LAMMPS_${sizes_upper}
+function(chutecorr_lammps_settings target)
+  target_compile_definitions(${target} PRIVATE LAMMPS_${sizes_upper})
+  if(LAMMPS_EXCEPTIONS)
+    target_compile_definitions(${target} PRIVATE LAMMPS_EXCEPTIONS)
+  endif()
+  target_include_directories(${target} PRIVATE ${lammps_src} ${CMAKE_CURRENT_SOURCE_DIR})
+  if(LAMMPS_MPI)
+    target_link_libraries(${target} PRIVATE MPI::MPI_CXX)
+  else()
+    target_include_directories(${target} PRIVATE ${lammps_src}/STUBS)
+  endif()
+  target_link_libraries(${target} PRIVATE chutecorr_core)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+endfunction()
+chutecorr_lammps_settings(chuteplugin_styles)
+target_compile_definitions(chuteplugin_styles PRIVATE
   CHUTECORR_LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
-if(LAMMPS_EXCEPTIONS)
-  target_compile_definitions(chuteplugin PRIVATE LAMMPS_EXCEPTIONS)
+
+add_library(chuteplugin MODULE chuteplugin.cpp $<TARGET_OBJECTS:chuteplugin_styles>)
+chutecorr_lammps_settings(chuteplugin)
+target_compile_definitions(chuteplugin PRIVATE
+  CHUTECORR_LAMMPS_VERSION_NUMBER=${LAMMPS_VERSION_NUMBER})
+# For the tests: the same plugin claiming to be built for another LAMMPS (its load must refuse).
+if(CHUTECORR_BUILD_TESTS)
+  add_library(chuteplugin_skew MODULE chuteplugin.cpp $<TARGET_OBJECTS:chuteplugin_styles>)
+  chutecorr_lammps_settings(chuteplugin_skew)
+  target_compile_definitions(chuteplugin_skew PRIVATE CHUTECORR_LAMMPS_VERSION_NUMBER=19990101)
+  set_target_properties(chuteplugin_skew PROPERTIES PREFIX "" SUFFIX ".so"
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 endif()
-target_include_directories(chuteplugin PRIVATE ${lammps_src} ${CMAKE_CURRENT_SOURCE_DIR})
-if(LAMMPS_MPI)
-  target_link_libraries(chuteplugin PRIVATE MPI::MPI_CXX)
-else()
-  target_include_directories(chuteplugin PRIVATE ${lammps_src}/STUBS)
-endif()
-target_link_libraries(chuteplugin PRIVATE chutecorr_core)
 # Symbols of LAMMPS itself are resolved from the host lmp when the plugin is loaded.
 set_target_properties(chuteplugin PROPERTIES PREFIX "" SUFFIX ".so"
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -8,7 +8,14 @@
 #include "fix_chute_history.h"
 #include "fix_freeze_chute.h"
 #include "lammpsplugin.h"
+#include "library.h"
 #include "version.h"
+
+#include <string>
+
+#ifndef CHUTECORR_LAMMPS_VERSION_NUMBER
+#error "CHUTECORR_LAMMPS_VERSION_NUMBER (YYYYMMDD of the host LAMMPS) must be defined by CMake"
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -43,6 +50,20 @@ void register_style(void *lmp, void *handle, void *regfunc, const char *style, c
 }  // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
+  // A plugin built for another LAMMPS would use that version's class layouts: refuse it before
+  // touching any LAMMPS object. Only the C library interface is used here, whose functions are
+  // the host's own (LAMMPS itself only notes a version difference and registers the styles).
+  const int host = lammps_version(lmp);
+  if (host != CHUTECORR_LAMMPS_VERSION_NUMBER) {
+    const std::string msg = "print \"ERROR: chuteplugin.so (chutecorr " CHUTECORR_VERSION
+                            ") was built for LAMMPS " LAMMPS_VERSION " (" +
+                            std::to_string(CHUTECORR_LAMMPS_VERSION_NUMBER) +
+                            ") and is not loaded into LAMMPS " + std::to_string(host) +
+                            ": no chutecorr style is registered. Rebuild the plugin against this "
+                            "LAMMPS (./setup.sh build, docs/install.md)\"";
+    lammps_command(lmp, msg.c_str());
+    return;
+  }
   register_style(lmp, handle, regfunc, "fix", "chute/base",
                  CHUTECORR_INFO("rough-base chute scene"),
                  (lammpsplugin_factory2 *)&make_fix<FixChuteBase>);

@@ -41,7 +41,8 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
     } else if (strcmp(kw, "dr") == 0) {
       need(iarg, 1, kw);
       spec_.dr = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(spec_.dr > 0)) error->all(FLERR, "Compute chute/corr: dr must be positive");
+      if (!(spec_.dr > 0) || !std::isfinite(spec_.dr))
+        error->all(FLERR, "Compute chute/corr: dr must be positive, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "nr") == 0) {
       need(iarg, 1, kw);
@@ -51,12 +52,14 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
     } else if (strcmp(kw, "rmax") == 0) {
       need(iarg, 1, kw);
       rmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (rmax < 0) error->all(FLERR, "Compute chute/corr: rmax must not be negative");
+      if (!(rmax >= 0) || !std::isfinite(rmax))
+        error->all(FLERR, "Compute chute/corr: rmax must not be negative, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "width") == 0) {
       need(iarg, 1, kw);
       spec_.width = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(spec_.width > 0)) error->all(FLERR, "Compute chute/corr: width must be positive");
+      if (!(spec_.width > 0) || !std::isfinite(spec_.width))
+        error->all(FLERR, "Compute chute/corr: width must be positive, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "tol") == 0) {
       need(iarg, 1, kw);
@@ -106,9 +109,19 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
   if (rmax > half * (1 + 1e-12))
     error->all(FLERR, "Compute chute/corr: rmax {} exceeds half the box ({})", rmax, half);
   if (rmax < 0 && nr < 0) rmax = half;
-  spec_.nr = nr > 0 ? nr : static_cast<int>(std::floor(rmax / spec_.dr + 1e-9)) + 1;
+  if (nr < 0) {
+    // bounded as a double before the cast: a tiny dr would overflow the int
+    const double points = std::floor(rmax / spec_.dr + 1e-9) + 1;
+    if (!(points <= chutecorr::kMaxCorrelationPoints))
+      error->all(FLERR,
+                 "Compute chute/corr: dr {} gives {:.3g} r points up to rmax {}, more than {:.0f}",
+                 spec_.dr, points, rmax, chutecorr::kMaxCorrelationPoints);
+    nr = static_cast<int>(points);
+  }
+  spec_.nr = nr;
   try {
     spec_.validate();
+    if (method_ == Method::fft) chutecorr::check_fft_grid(spec_);
   } catch (const std::invalid_argument &e) {
     error->all(FLERR, "Compute chute/corr: {}", e.what());
   }

@@ -22,7 +22,13 @@ using namespace LAMMPS_NS;
 
 namespace {
 constexpr int kColumns = 8;
-}
+// Bounds on the size-like arguments, checked before anything is allocated: the history fix keeps
+// 3 + 3 sum_l (K_l + 1) doubles per grain (K_l <= snapshots).
+constexpr int kMaxLags = 64;
+constexpr int kMaxSnapshots = 1000;
+constexpr bigint kMaxSteps = 1000000000000LL;  // every and lags: 10^12 steps
+constexpr double kMaxHistoryDoubles = 4096;     // per grain: 32 kB
+}  // namespace
 
 ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg) {
   auto need = [&](int iarg, int n, const char *kw) {
@@ -35,12 +41,19 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
       need(iarg, 1, kw);
       every_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (every_ <= 0) error->all(FLERR, "Compute chute/layer: every must be positive");
+      if (every_ > kMaxSteps)
+        error->all(FLERR, "Compute chute/layer: every {} exceeds {} steps", every_, kMaxSteps);
       iarg += 2;
     } else if (strcmp(kw, "lags") == 0) {
       need(iarg, 1, kw);
       ++iarg;
       while (iarg < narg && std::isdigit(static_cast<unsigned char>(arg[iarg][0]))) {
         bigint lag = utils::bnumeric(FLERR, arg[iarg++], false, lmp);
+        if (lag <= 0 || lag > kMaxSteps)
+          error->all(FLERR, "Compute chute/layer: lags: each lag must be in 1..{} steps, got {}",
+                     kMaxSteps, lag);
+        if (static_cast<int>(lags_.size()) == kMaxLags)
+          error->all(FLERR, "Compute chute/layer: lags: at most {} lags", kMaxLags);
         lags_.push_back(lag);
       }
       if (lags_.empty())
@@ -50,8 +63,11 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
       layer_.kind = chutecorr::LayerSpec::Kind::bulk;
       layer_.zcenter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       layer_.half = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(layer_.half > 0))
-        error->all(FLERR, "Compute chute/layer: bulk half-width must be positive");
+      if (!(layer_.half > 0) || !std::isfinite(layer_.half) || !std::isfinite(layer_.zcenter))
+        error->all(FLERR,
+                   "Compute chute/layer: bulk half-width must be positive and finite, and the "
+                   "centre finite; got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
       iarg += 3;
     } else if (strcmp(kw, "surface") == 0) {
       need(iarg, 1, kw);
@@ -63,11 +79,15 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
     } else if (strcmp(kw, "zbase") == 0) {
       need(iarg, 1, kw);
       zbase_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!std::isfinite(zbase_))
+        error->all(FLERR, "Compute chute/layer: zbase must be finite, got {}", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "snapshots") == 0) {
       need(iarg, 1, kw);
       snapshots_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (snapshots_ < 1) error->all(FLERR, "Compute chute/layer: snapshots must be at least 1");
+      if (snapshots_ < 1 || snapshots_ > kMaxSnapshots)
+        error->all(FLERR, "Compute chute/layer: snapshots must be in 1..{}, got {}", kMaxSnapshots,
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "mean") == 0) {
       need(iarg, 1, kw);
@@ -97,6 +117,16 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
     if (lag <= 0 || lag % every_)
       error->all(FLERR, "Compute chute/layer: lag {} must be a positive multiple of every ({})",
                  lag, every_);
+  {
+    // the history fix's memory per grain, before it exists
+    double doubles = 3;
+    for (bigint lag : lags_) doubles += 3.0 * (std::min<bigint>(lag / every_, snapshots_) + 1);
+    if (doubles > kMaxHistoryDoubles)
+      error->all(FLERR,
+                 "Compute chute/layer: {} lags with snapshots {} need {:.0f} values per grain "
+                 "({:.1f} MB for 1000 grains), more than {:.0f}: fewer lags or snapshots",
+                 nlags(), snapshots_, doubles, doubles * 8e-3, kMaxHistoryDoubles);
+  }
   if (domain->triclinic) error->all(FLERR, "Compute chute/layer does not support triclinic boxes");
   if (domain->zperiodic)
     error->all(FLERR, "Compute chute/layer requires a non-periodic z boundary");
@@ -138,6 +168,8 @@ void ComputeChuteLayer::init() {
   int i = modify->find_fix(history_id_);
   if (i < 0) error->all(FLERR, "Compute chute/layer: its history fix {} was deleted", history_id_);
   history_ = dynamic_cast<FixChuteHistory *>(modify->fix[i]);
+  if (!history_)
+    error->all(FLERR, "Compute chute/layer: fix {} is no longer its history fix", history_id_);
 }
 
 void ComputeChuteLayer::ensure_current() {

@@ -26,8 +26,14 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int kVectorSize = 11;
+constexpr int kVectorSize = 12;
 constexpr int kStabilityEvery = 10;
+// Bounds on size-like arguments, checked before anything is allocated.
+constexpr bigint kMaxGrains = 100000000;     // fill: 10^8 grains
+constexpr double kMaxBoxInDiameters = 1e4;   // box edge / grain diameter
+constexpr double kMaxBaseThickness = 10.0;   // bthick, in diameters: the base is a thin substrate
+constexpr double kMaxCoverage = 4.0;         // bcover x d^2 (a dense monolayer is ~1.15)
+constexpr double kMaxProbeVoxels = 2.0e8;    // the sealing check's voxel grid
 }  // namespace
 
 FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
@@ -72,7 +78,12 @@ void FixChuteBase::parse(int narg, char **arg) {
     if (iarg + n >= narg) error->all(FLERR, "Fix chute/base: keyword {} needs {} value(s)", kw, n);
   };
   auto positive = [&](double v, const char *kw) {
-    if (!(v > 0.0)) error->all(FLERR, "Fix chute/base: {} must be positive, got {}", kw, v);
+    if (!(v > 0.0) || !std::isfinite(v))
+      error->all(FLERR, "Fix chute/base: {} must be positive and finite, got {}", kw, v);
+    return v;
+  };
+  auto finite = [&](double v, const char *kw) {
+    if (!std::isfinite(v)) error->all(FLERR, "Fix chute/base: {} must be finite, got {}", kw, v);
     return v;
   };
   auto atom_type = [&](const char *s, const char *kw) {
@@ -109,7 +120,7 @@ void FixChuteBase::parse(int narg, char **arg) {
       iarg += 2;
     } else if (strcmp(kw, "bthick") == 0) {
       need(iarg, 1, kw);
-      base_thickness_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      base_thickness_ = finite(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
       if (base_thickness_ < 0.0) error->all(FLERR, "Fix chute/base: bthick must not be negative");
       iarg += 2;
     } else if (strcmp(kw, "bcover") == 0) {
@@ -142,12 +153,14 @@ void FixChuteBase::parse(int narg, char **arg) {
       iarg += 3;
     } else if (strcmp(kw, "zbase") == 0) {
       need(iarg, 1, kw);
-      zbase_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      zbase_ = finite(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
       iarg += 2;
     } else if (strcmp(kw, "fill") == 0) {
       need(iarg, 1, kw);
       fill_count_ = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (fill_count_ < 0) error->all(FLERR, "Fix chute/base: fill must not be negative");
+      if (fill_count_ < 0 || fill_count_ > kMaxGrains)
+        error->all(FLERR, "Fix chute/base: fill must be in 0..{}, got {}", kMaxGrains,
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(kw, "count") == 0) {
       need(iarg, 1, kw);
@@ -170,7 +183,7 @@ void FixChuteBase::parse(int narg, char **arg) {
       iarg += 2;
     } else if (strcmp(kw, "bagnold") == 0) {
       need(iarg, 1, kw);
-      bagnold_speed_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      bagnold_speed_ = finite(utils::numeric(FLERR, arg[iarg + 1], false, lmp), kw);
       if (bagnold_speed_ < 0.0) error->all(FLERR, "Fix chute/base: bagnold must not be negative");
       iarg += 2;
     } else if (strcmp(kw, "seed") == 0) {
@@ -181,23 +194,33 @@ void FixChuteBase::parse(int narg, char **arg) {
     } else if (strcmp(kw, "bgroup") == 0) {
       need(iarg, 1, kw);
       base_group_ = arg[iarg + 1];
+      // the base group gets every grain of btype; a group that holds others would freeze them
+      if (base_group_ == "all" || base_group_ == group->names[igroup])
+        error->all(FLERR,
+                   "Fix chute/base: bgroup {} is the fix's own group or all; name a group of its "
+                   "own for the base",
+                   base_group_);
       iarg += 2;
     } else if (strcmp(kw, "steady") == 0) {
       need(iarg, 3, kw);
       nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       window_ = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       tolerance_ = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
-      if (nevery <= 0 || window_ < 2 || !(tolerance_ > 0.0))
-        error->all(FLERR, "Fix chute/base: steady needs Nevery > 0, Nwindow >= 2, tol > 0");
+      if (nevery <= 0 || window_ < 2 || window_ > 1000000 || !(tolerance_ > 0.0) ||
+          !std::isfinite(tolerance_))
+        error->all(FLERR,
+                   "Fix chute/base: steady needs Nevery > 0, 2 <= Nwindow <= 10^6, finite tol > 0");
       iarg += 4;
     } else if (strcmp(kw, "breathing") == 0) {
       need(iarg, 2, kw);
       breathing_window_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       breathing_threshold_ = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (breathing_window_ != 0 && (breathing_window_ < 32 || !(breathing_threshold_ > 1.0)))
+      if (breathing_window_ != 0 &&
+          (breathing_window_ < 32 || breathing_window_ > 65536 ||
+           !(breathing_threshold_ > 1.0) || !std::isfinite(breathing_threshold_)))
         error->all(FLERR,
-                   "Fix chute/base: breathing needs Nwindow = 0 (off) or >= 32 samples and a "
-                   "threshold > 1, got {} {}",
+                   "Fix chute/base: breathing needs Nwindow = 0 (off) or >= 32 samples (at most "
+                   "65536) and a finite threshold > 1, got {} {}",
                    arg[iarg + 1], arg[iarg + 2]);
       iarg += 3;
     } else if (strcmp(kw, "vunstable") == 0) {
@@ -226,10 +249,37 @@ void FixChuteBase::parse(int narg, char **arg) {
   if (base_coverage_ < 0) base_coverage_ = 1.0 / (diameter_ * diameter_);
   if (probe_ < 0) probe_ = 0.9 * diameter_;
   if (stop_speed_ < 0) stop_speed_ = 0.01 * std::sqrt(g_ * diameter_);
+  const double box_edge = std::max(domain->xprd, domain->yprd);
+  for (auto [value, kw] : {std::pair<double, const char *>{diameter_, "diameter"},
+                           {base_diameter_, "bdiameter"}})
+    if (box_edge / value > kMaxBoxInDiameters)
+      error->all(FLERR, "Fix chute/base: {} {} is below 1/{:.0f} of the box edge {}", kw, value,
+                 kMaxBoxInDiameters, box_edge);
+  if (base_thickness_ > kMaxBaseThickness * base_diameter_)
+    error->all(FLERR, "Fix chute/base: bthick {} exceeds {} base-grain diameters", base_thickness_,
+               kMaxBaseThickness);
+  if (base_coverage_ * base_diameter_ * base_diameter_ > kMaxCoverage)
+    error->all(FLERR, "Fix chute/base: bcover {} exceeds {} grains per bdiameter^2",
+               base_coverage_, kMaxCoverage);
+  {
+    // the sealing check's voxels (spacing probe/20) over the plane and the base's depth
+    const double h = probe_ / 20.0;
+    const double depth = base_thickness_ + 2 * base_diameter_ + probe_;
+    const double voxels = (domain->xprd / h) * (domain->yprd / h) * (depth / h);
+    if (probe_ > 2 * base_diameter_ || voxels > kMaxProbeVoxels)
+      error->all(FLERR,
+                 "Fix chute/base: probe {} needs {:.3g} voxels to check the base's seal (limit "
+                 "{:.0g}); probe must lie in ({:.3g}, {}] for this box",
+                 probe_, voxels, kMaxProbeVoxels,
+                 probe_ * std::cbrt(voxels / kMaxProbeVoxels), 2 * base_diameter_);
+  }
   if (fill_height_ > 0) {
     const double grain_volume = MathConst::MY_PI / 6.0 * diameter_ * diameter_ * diameter_;
-    fill_count_ = static_cast<bigint>(
-        std::llround(fill_height_ * domain->xprd * domain->yprd * packing_ / grain_volume));
+    const double count = fill_height_ * domain->xprd * domain->yprd * packing_ / grain_volume;
+    if (!(count <= kMaxGrains))
+      error->all(FLERR, "Fix chute/base: height {} means {:.3g} grains, more than {}",
+                 fill_height_, count, kMaxGrains);
+    fill_count_ = static_cast<bigint>(std::llround(count));
   }
 }
 
@@ -251,6 +301,14 @@ void FixChuteBase::post_constructor() {
 }
 
 void FixChuteBase::init() {
+  // The base's own freeze fix can be removed behind our back (unfix, or plugin unload of its
+  // style): without it the granular pair styles would give the base a finite mass.
+  if (modify->find_fix(freeze_id_) < 0)
+    error->all(FLERR,
+               "Fix chute/base: its internal fix {} (style freeze/chute) was removed (unfix or "
+               "plugin unload); the base would no longer be immovable. Unfix {} too, or define "
+               "it anew",
+               freeze_id_, id);
   int ifreeze = chutecorr::compat::first_fix_by_style(modify, "^freeze");
   if (ifreeze < 0 || freeze_id_ != modify->fix[ifreeze]->id)
     error->all(FLERR,
@@ -421,6 +479,21 @@ void FixChuteBase::insert_local(const std::vector<chutecorr::Sphere> &grains, in
 }
 
 void FixChuteBase::setup(int vflag) {
+  // The base group freezes what it holds: it must hold base grains only (bgroup names a group
+  // that may have been given other members).
+  bigint strangers = 0, all_strangers = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & base_groupbit_) && atom->type[i] != base_type_) ++strangers;
+  MPI_Allreduce(&strangers, &all_strangers, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all_strangers > 0)
+    error->all(FLERR,
+               "Fix chute/base: bgroup {} holds {} grains that are not of btype {}; they would be "
+               "frozen as base. Name a group of its own for the base",
+               base_group_, all_strangers, base_type_);
+  double lowest = INFINITY;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->type[i] == base_type_) lowest = std::min(lowest, atom->x[i][2]);
+  MPI_Allreduce(&lowest, &base_lowest_, 1, MPI_DOUBLE, MPI_MIN, world);
   // Whatever the data file said, base grains belong to the base group and stand still.
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->type[i] == base_type_) {
@@ -463,20 +536,22 @@ void FixChuteBase::post_force(int /*vflag*/) {
 }
 
 FixChuteBase::Diagnostics FixChuteBase::measure() const {
-  double sum[4] = {0, 0, 0, 0}, all[4];
+  double sum[5] = {0, 0, 0, 0, 0}, all[5];
   double **x = atom->x, **v = atom->v;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i) {
     if ((mask[i] & groupbit) && !(mask[i] & base_groupbit_)) {
       sum[0] += 1.0;
+      if (x[i][2] < base_lowest_) sum[4] += 1.0;
       sum[1] += x[i][2] - zbase_;
       sum[2] += v[i][0];
       sum[3] += 0.5 * atom->rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     }
   }
-  MPI_Allreduce(sum, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(sum, all, 5, MPI_DOUBLE, MPI_SUM, world);
   Diagnostics d;
   d.nflow = all[0];
+  d.below_base = all[4];
   if (all[0] > 0) {
     d.height = 2.0 * all[1] / all[0];  // a slab of uniform density has its centroid at h/2
     d.vx = all[2] / all[0];
@@ -511,6 +586,14 @@ void FixChuteBase::end_of_step() {
   if (!d.finite) check_stability(NAN);
   diag_ = d;
   diag_step_ = update->ntimestep;
+  below_base_max_ = std::max(below_base_max_, d.below_base);
+  if (d.below_base > 0 && !leak_reported_ && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix chute/base: {} flowing grains are below the lowest base grain at step {}: "
+                   "the base leaks (contacts too soft for its gaps: raise kn, or seal it with a "
+                   "smaller probe). fix chute/h5 notes it in the run file; fitcorr warns",
+                   d.below_base, update->ntimestep);
+  leak_reported_ = leak_reported_ || d.below_base > 0;
   monitor_->add({d.vx, d.ke});
   watch_breathing(d.height);
 }
@@ -570,6 +653,8 @@ double FixChuteBase::compute_vector(int n) {
       return breathing_.found ? breathing_.amplitude : 0.0;
     case 10:
       return breathing_.significance;
+    case 11:
+      return diag_.below_base;
     default:
       return 0.0;
   }

@@ -11,6 +11,7 @@ FixStyle(chute/base,FixChuteBase);
 #ifndef LMP_FIX_CHUTE_BASE_H
 #define LMP_FIX_CHUTE_BASE_H
 
+#include <cmath>
 #include <deque>
 #include <memory>
 #include <string>
@@ -43,10 +44,12 @@ class FixChuteBase : public Fix {
   double zbase() const { return zbase_; }
   double theta_degrees() const { return theta_deg_; }
   double gravity() const { return g_; }
+  // Most flowing grains seen below the lowest base-grain centre at once (a leaking base).
+  double below_base_max() const { return below_base_max_; }
 
  private:
   struct Diagnostics {
-    double nflow = 0, height = 0, vx = 0, froude = 0, ke = 0;
+    double nflow = 0, height = 0, vx = 0, froude = 0, ke = 0, below_base = 0;
     bool finite = true;
   };
   void check_stability(double max_transverse) const;
@@ -78,6 +81,9 @@ class FixChuteBase : public Fix {
   std::string base_group_ = "chute_base";
   int base_groupbit_ = 0;
   std::string freeze_id_;
+  double base_lowest_ = -INFINITY;  // lowest base-grain centre (set up at each run)
+  double below_base_max_ = 0;
+  bool leak_reported_ = false;
 
   // flow-state monitor
   int window_ = 50;

@@ -21,6 +21,11 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+namespace {
+constexpr int kMaxHistBins = 100000;
+constexpr double kMaxProfileBins = 1.0e6;
+}  // namespace
+
 FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
   // fix ID group chute/h5 N M file corr CORR-ID keyword value ...
   if (narg < 8) error->all(FLERR, "Illegal fix chute/h5 command: expected N M file corr ID");
@@ -42,8 +47,11 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
       need(iarg, 2, kw);
       hist_bins_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       hist_range_ = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (hist_bins_ < 0 || !(hist_range_ > 0))
-        error->all(FLERR, "Fix chute/h5: hist needs bins >= 0 and a positive range");
+      if (hist_bins_ < 0 || hist_bins_ > kMaxHistBins || !(hist_range_ > 0) ||
+          !std::isfinite(hist_range_))
+        error->all(FLERR,
+                   "Fix chute/h5: hist needs 0..{} bins and a positive finite range, got {} {}",
+                   kMaxHistBins, arg[iarg + 1], arg[iarg + 2]);
       iarg += 3;
     } else if (strcmp(kw, "profile") == 0) {
       need(iarg, 1, kw);
@@ -51,8 +59,9 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
         profile_bin_ = 0;
       else {
         profile_bin_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (!(profile_bin_ > 0))
-          error->all(FLERR, "Fix chute/h5: profile bin must be positive (or none)");
+        if (!(profile_bin_ >= 1e-3) || !std::isfinite(profile_bin_))
+          error->all(FLERR, "Fix chute/h5: profile bin must be at least 0.001 (or none), got {}",
+                     arg[iarg + 1]);
       }
       iarg += 2;
     } else if (strcmp(kw, "mode") == 0) {
@@ -78,7 +87,11 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
       iarg += 2;
     } else if (strcmp(kw, "attr") == 0) {
       need(iarg, 2, kw);
-      user_attrs_.numbers[arg[iarg + 1]] = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      const double v = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!std::isfinite(v))
+        error->all(FLERR, "Fix chute/h5: attr {} must be finite, got {}", arg[iarg + 1],
+                   arg[iarg + 2]);
+      user_attrs_.numbers[arg[iarg + 1]] = v;
       iarg += 3;
     } else {
       error->all(FLERR, "Fix chute/h5: unknown keyword {}", kw);
@@ -98,8 +111,23 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   if (profile_bin_ > 0) {
     grid_.zlo = 0.0;
     grid_.bin = profile_bin_;
-    grid_.nbins = std::max(
-        1, static_cast<int>(std::ceil((domain->boxhi[2] - layer_->zbase()) / profile_bin_)));
+    // bounded as a double before the cast (a tiny bin would overflow the int)
+    const double bins = std::ceil((domain->boxhi[2] - layer_->zbase()) / profile_bin_);
+    if (!(bins <= kMaxProfileBins))
+      error->all(FLERR, "Fix chute/h5: profile bin {} gives {:.3g} bins up to the box top, more "
+                 "than {:.0f}", profile_bin_, bins, kMaxProfileBins);
+    grid_.nbins = std::max(1, static_cast<int>(bins));
+  }
+  {
+    // user attributes may add to the run file's description, never contradict the scene's
+    const chutecorr::RunMetadata scene = scene_metadata();
+    for (const auto &[k, v] : user_attrs_.numbers)
+      if (scene.numbers.count(k) || scene.strings.count(k) || scene.arrays.count(k) ||
+          k == "schema_version" || k == "shape")
+        error->all(FLERR,
+                   "Fix chute/h5: attr {}: the run file's {} is written from the scene itself "
+                   "(keyword attr may only add other names)",
+                   k, k);
   }
   shape_.nlags = layer_->nlags();
   shape_.ncomp = static_cast<int>(corr_->spec().components.size());
@@ -125,7 +153,13 @@ int FixChuteH5::setmask() {
 }
 
 chutecorr::RunMetadata FixChuteH5::metadata() const {
-  chutecorr::RunMetadata m = user_attrs_;
+  chutecorr::RunMetadata m = scene_metadata();
+  for (const auto &[k, v] : user_attrs_.numbers) m.numbers[k] = v;  // none collides (constructor)
+  return m;
+}
+
+chutecorr::RunMetadata FixChuteH5::scene_metadata() const {
+  chutecorr::RunMetadata m;
   const auto &spec = corr_->spec();
   m.strings["creator"] = std::string("chutecorr ") + CHUTECORR_VERSION + " fix chute/h5";
   m.strings["lammps_version"] = lmp->version;
@@ -169,7 +203,7 @@ chutecorr::RunMetadata FixChuteH5::metadata() const {
   if (ib >= 0) {
     auto *base = dynamic_cast<FixChuteBase *>(modify->fix[ib]);
     if (base) {
-      if (!m.numbers.count("theta")) m.numbers["theta"] = base->theta_degrees();
+      m.numbers["theta"] = base->theta_degrees();
       m.numbers["g"] = base->gravity();
     }
   }
@@ -308,6 +342,10 @@ void FixChuteH5::write_block() {
   std::string message;
   if (comm->me == 0) {
     try {
+      // a leaking base is noted in the file, so that fitcorr can warn of it
+      int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
+      if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr)
+        writer_->set_number("grains_below_base_max", base->below_base_max());
       writer_->append(block_);
     } catch (const chutecorr::RunFileError &e) {
       ok = 0;

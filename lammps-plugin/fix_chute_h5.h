@@ -33,7 +33,8 @@ class FixChuteH5 : public Fix {
   void sample();
   void write_block();
   void fail_together(int ok, std::string message, const std::string &prefix);
-  chutecorr::RunMetadata metadata() const;
+  chutecorr::RunMetadata metadata() const;        // scene_metadata() and the user's attr
+  chutecorr::RunMetadata scene_metadata() const;  // what the run file says of the scene
 
   int per_block_;
   std::string path_, corr_id_;

@@ -23,6 +23,19 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
     lags_.push_back(utils::bnumeric(FLERR, arg[iarg++], false, lmp));
   if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix chute/history command");
   int kmax = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+  // normally written by compute chute/layer, which bounds these; a hand-written line is checked
+  if (every_ <= 0 || lags_.empty() || lags_.size() > 64 || kmax < 1 || kmax > 1000)
+    error->all(FLERR,
+               "Illegal fix chute/history command: every > 0, 1..64 lags, snapshots in 1..1000");
+  double doubles = 3;
+  for (bigint lag : lags_) {
+    if (lag <= 0 || lag % every_)
+      error->all(FLERR, "Fix chute/history: lag {} must be a positive multiple of every ({})", lag,
+                 every_);
+    doubles += 3.0 * (std::min<bigint>(lag / every_, kmax) + 1);
+  }
+  if (doubles > 4096)
+    error->all(FLERR, "Fix chute/history: {:.0f} values per grain, more than 4096", doubles);
   // K_l: the largest divisor of lag/every not above kmax, so snapshots fall on sampled steps
   int total = 0;
   for (bigint lag : lags_) {

@@ -19,35 +19,57 @@
 namespace {
 
 // Exit codes: 0 fine, 1 usage (CLI11), 2 unreadable or wrong file, 3 the fits are impossible.
-constexpr int kBadFile = 2, kNoFit = 3;
+constexpr int kUsage = 1, kBadFile = 2, kNoFit = 3;
 
 struct Failure {
   int code;
   std::string message;
 };
 
+// CLI11's number checks let NaN through (every comparison with it is false): these refuse it.
+CLI::Validator finite_number(double lo, double hi, bool lo_open, const std::string &what) {
+  return CLI::Validator(
+      [=](std::string &s) -> std::string {
+        double v;
+        try {
+          size_t used = 0;
+          v = std::stod(s, &used);
+          if (used != s.size()) return "not a number: " + s;
+        } catch (const std::exception &) {
+          return "not a number: " + s;
+        }
+        if (!std::isfinite(v) || v < lo || (lo_open && v == lo) || v > hi)
+          return "must be " + what + ", got " + s;
+        return "";
+      },
+      what);
+}
+const CLI::Validator kFinite = finite_number(-1e300, 1e300, false, "a finite number");
+const CLI::Validator kPositive = finite_number(0, 1e300, true, "a finite number > 0");
+const CLI::Validator kNonNegative = finite_number(0, 1e300, false, "a finite number >= 0");
+
 void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
   cmd->add_option("--points", opt.fit_points, "points of the log-linear fit (paper: 4)")
       ->check(CLI::Range(2, 1000));
   cmd->add_option("--spacing", opt.fit_spacing,
                   "r spacing of the fit's points, a multiple of the file's dr (0: dr); default 0.5")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--rmin", opt.fit_rmin, "smallest r of the fit window");
-  cmd->add_option("--rmax", opt.fit_rmax, "largest r of the fit window");
+      ->check(kNonNegative);
+  cmd->add_option("--rmin", opt.fit_rmin, "smallest r of the fit window")->check(kNonNegative);
+  cmd->add_option("--rmax", opt.fit_rmax, "largest r of the fit window")->check(kPositive);
   cmd->add_option("--epsilon", opt.epsilon, "strain at which lambda_yy is reported")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--bootstrap", opt.bootstrap, "block-bootstrap resamples (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--seed", opt.seed, "seed of the bootstrap");
   cmd->add_option("--bootstrap-block", opt.bootstrap_block,
                   "file blocks per resampled block (0: from a blocking analysis; default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("--gdot-window", opt.gdot_window, "half-width of the local fit of v_x(z)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--phi-window", opt.phi_window, "half-width of the bins averaged into phi_bulk")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--fraction", opt.decay_fraction, "C(L)/C(0) for the decay length L")
-      ->check(CLI::Range(1e-6, 0.999));
+      ->check(finite_number(1e-6, 0.999, false, "in [1e-6, 0.999]"));
   cmd->add_option("--first-blocks", opt.first_blocks,
                   "use only the first N blocks (what a shorter run would have given; 0: all)")
       ->check(CLI::NonNegativeNumber);
@@ -148,7 +170,12 @@ int main(int argc, char **argv) {
   imp->add_option("--format", format, "text or json (what was written)")
       ->check(CLI::IsMember({"text", "json"}));
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    // help and version exit 0; every usage error exits 1 (CLI11's own codes are 100+)
+    return app.exit(e) == 0 ? 0 : kUsage;
+  }
   try {
     if (imp->parsed()) {
       std::stringstream ls(lags);

@@ -25,3 +25,11 @@ target_compile_definitions(fitcorr_cli_tests PRIVATE FITCORR="${CMAKE_BINARY_DIR
 target_link_libraries(fitcorr_cli_tests PRIVATE chutecorr_core nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(fitcorr_cli_tests fitcorr)
 gtest_discover_tests(fitcorr_cli_tests DISCOVERY_TIMEOUT 60)
+
+# setup.sh never hides a failure (reuses the cached LAMMPS build of this configuration).
+if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_SOURCE_DIR)
+  add_test(NAME SetupReportsBrokenBuild
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup/broken_build.sh ${PROJECT_SOURCE_DIR}
+            ${LAMMPS_SOURCE_DIR})
+  set_tests_properties(SetupReportsBrokenBuild PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

@@ -60,7 +60,7 @@ for (( k = 0; k < maxchunks; k++ )); do
   if [ $k = 0 ]; then from=(-var start start.data -var bfile data.chute -var btilex 20 -var btiley 10)
   else from=(-var restart "chunk$((k - 1)).restart"); fi
   if [ ! -f "rep$k.restart" ]; then
-    "${lmp[@]}" "${common[@]}" "${from[@]}" -var measure 1 -var run "$measure" -var out "rep$k" \
+    "${lmp[@]}" "${common[@]}" "${from[@]}" -var measure 1 -var h5mode overwrite -var run "$measure" -var out "rep$k" \
       -var restartevery "$measure" -log "log.rep$k"
     rm -f rep$k.restart.a rep$k.restart.b rep$k.data
   fi

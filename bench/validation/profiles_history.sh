@@ -19,7 +19,7 @@ for c in "${commits[@]}"; do
   git -C "$here" show "$c:inputs/states/$row.data.gz" > "state_$c.data.gz"
   steps=$( { zcat "state_$c.data.gz" || true; } | head -1 | sed "s/.*timestep = //")
   [ -f "p$steps.h5" ] || "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" \
-    -var start "state_$c.data.gz" -var theta "$theta" -var run 20000 -var measure 1 \
+    -var start "state_$c.data.gz" -var theta "$theta" -var run 20000 -var measure 1 -var h5mode overwrite \
     -var lags "200" -var block 20 -var thermo 10000 -var out "p$steps" -log "p$steps.log" -screen none
   "$here/build/fitcorr" fit --format json --bootstrap 0 "p$steps.h5" 2>/dev/null > "p$steps.json"
   jq -r --arg s "$steps" '[$s, .vx.value, .gammadot.value, .phi_bulk.value] | @tsv' "p$steps.json"

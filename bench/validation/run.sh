@@ -43,7 +43,7 @@ lmp=("$here/build/lmp")
 [ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
 # lags: 0.02 .. 2 tau0, with 1 tau0 for Appendix B and for eps = 0.1 at 21 deg (gdot ~ 0.1)
 "${lmp[@]}" -in chute.in -var plugin "$prod_dir/chuteplugin.so" -var start "$state" -var theta "$theta" \
-  -var h "$h" -var lx "$lx" -var ly "$ly" -var seed "$seed" -var run "$prod" -var measure 1 \
+  -var h "$h" -var lx "$lx" -var ly "$ly" -var seed "$seed" -var run "$prod" -var measure 1 -var h5mode overwrite \
   -var zlayer "$zlayer" -var surface "$surface" -var lags "200 600 2000 6000 10000 20000" \
   -var block 100 -var thermo 10000 -var out prod -log prod.log -screen none
 cp prod.log "$out/logs/$name.prod.log"

@@ -29,3 +29,9 @@ check_cxx_compiler_flag(-march=native CHUTECORR_HAS_MARCH_NATIVE)
 if(CHUTECORR_NATIVE AND CHUTECORR_HAS_MARCH_NATIVE)
   target_compile_options(chutecorr_core PRIVATE -march=native)
 endif()
+
+# GCC 12 warns of an uninitialised register inside Eigen's own AVX-512 reduction when fit.cpp is
+# built with -march=native (a known false positive in the system header): keep the build clean.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(fit.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

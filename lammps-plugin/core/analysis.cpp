@@ -237,6 +237,11 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   out.r = ctx.r;
   out.samples = total.samples;
   if (run.shape.nz == 0) out.warnings.push_back("no depth profiles in the file: no phi, gdot, I");
+  if (m.numbers.count("grains_below_base_max") && m.number("grains_below_base_max") > 0)
+    out.warnings.push_back(
+        "up to " + std::to_string(static_cast<long>(m.number("grains_below_base_max"))) +
+        " grains were below the base during the run: the base leaked (contacts too soft for its "
+        "gaps?), so this is not the chute flow it describes");
   Point est = evaluate(ctx, total);
 
   // Moving-block bootstrap: resample runs of `group` consecutive file blocks with replacement,

@@ -42,14 +42,21 @@ std::array<bool, 2> CorrelationSpec::alphas_used() const {
 }
 
 void CorrelationSpec::validate() const {
-  if (!(dr > 0)) throw std::invalid_argument("dr must be positive");
+  if (!(dr > 0) || !std::isfinite(dr)) throw std::invalid_argument("dr must be positive");
   if (nr < 1) throw std::invalid_argument("the r grid needs at least one point");
-  if (!(width > 0)) throw std::invalid_argument("width must be positive");
+  if (nr > kMaxCorrelationPoints)
+    throw std::invalid_argument("the r grid has " + std::to_string(nr) + " points, more than " +
+                                std::to_string(static_cast<long>(kMaxCorrelationPoints)));
+  if (!(width > 0) || !std::isfinite(width)) throw std::invalid_argument("width must be positive");
   if (!(plane.lx > 0 && plane.ly > 0))
     throw std::invalid_argument("the plane must have positive size");
   double half = 0.5 * std::min(plane.lx, plane.ly);
   if (rmax() > half * (1 + 1e-12))
     throw std::invalid_argument("rmax = " + std::to_string(rmax()) + " exceeds half the box (" +
+                                std::to_string(half) + ")");
+  // a kernel wider than the box correlates every grain with its own periodic images
+  if (width > half)
+    throw std::invalid_argument("width " + std::to_string(width) + " exceeds half the box (" +
                                 std::to_string(half) + ")");
   if (components.empty()) throw std::invalid_argument("no components requested");
   if (!(tolerance > 0 && tolerance < 1) || !(fft_tolerance > 0 && fft_tolerance < 1))
@@ -89,6 +96,7 @@ double gaussian_cutoff(double tolerance) {
 }
 
 Kernel choose_kernel(const CorrelationSpec &spec, long n) {
+  if (!(fft_grid_cells(spec) <= kMaxFftCells)) return Kernel::direct;  // no such fft grid
   // Operation counts, weighted by the time per operation measured with bench/kernel_bench at
   // N = 420 on 20 d x 20 d with all six components (direct 17 ms, fft 0.74 ms per frame):
   // direct: ordered pairs inside the transverse strip x bins each pair reaches x (1 + components

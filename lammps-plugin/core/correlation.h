@@ -83,6 +83,16 @@ Kernel choose_kernel(const CorrelationSpec &spec, long n);
 // tolerance (exp(-w^2 q^2 / 2) < tolerance at q = pi / h).
 double fft_grid_spacing(const CorrelationSpec &spec);
 
+// Cells of the fft kernel's grid for `spec` (as a double: it is checked before anything is
+// allocated) and the largest grid it accepts: 2^24 cells, ~1.6 GB of fields for six components.
+double fft_grid_cells(const CorrelationSpec &spec);
+constexpr double kMaxFftCells = 16777216.0;
+// Throws std::invalid_argument naming the width if the fft grid would exceed kMaxFftCells.
+void check_fft_grid(const CorrelationSpec &spec);
+
+// The largest r grid any spec may ask for (nr), checked before it is allocated.
+constexpr double kMaxCorrelationPoints = 1.0e6;
+
 // Half-width of the Gaussian's support, in units of w, for a relative truncation `tolerance`.
 double gaussian_cutoff(double tolerance);
 

@@ -369,6 +369,21 @@ double fft_grid_spacing(const CorrelationSpec &spec) {
   return spec.width * 3.141592653589793 / gaussian_cutoff(spec.fft_tolerance);
 }
 
+double fft_grid_cells(const CorrelationSpec &spec) {
+  const double h = fft_grid_spacing(spec);
+  return std::ceil(spec.plane.lx / h) * std::ceil(spec.plane.ly / h);
+}
+
+void check_fft_grid(const CorrelationSpec &spec) {
+  const double cells = fft_grid_cells(spec);
+  if (!(cells <= kMaxFftCells))
+    throw std::invalid_argument(
+        "width " + std::to_string(spec.width) + " needs an fft grid of " +
+        std::to_string(static_cast<long long>(std::min(cells, 1e18))) + " cells, more than " +
+        std::to_string(static_cast<long>(kMaxFftCells)) +
+        " (raise width or fftol, or use method direct)");
+}
+
 std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel) {
   spec.validate();
   switch (kernel) {
@@ -377,6 +392,7 @@ std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel 
     case Kernel::direct:
       return std::make_unique<Direct>(spec);
     case Kernel::fft:
+      check_fft_grid(spec);
       return std::make_unique<Fft>(spec);
   }
   throw std::invalid_argument("unknown kernel");

@@ -243,16 +243,17 @@ void Block::add(const Block &o) {
     add_vec(this->*m, o.*m);
 }
 
+// The file is open only while a block (and the frames before it) is written, and closed
+// between: a run killed at any other moment leaves a closed, consistent HDF5 file that every
+// tool opens as it is (no SWMR, whose consistency flag a killed writer leaves set, and the
+// default format bounds, whose superblock carries no such flag at all).
 RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
                              const RunMetadata &meta)
-    : shape_(shape) {
+    : path_(path), shape_(shape) {
   QuietHdf5 quiet;
   bool exists = static_cast<bool>(std::ifstream(path));
   if (exists && mode == Mode::create)
     throw RunFileError("run file " + path + " exists; use append or overwrite (or remove it)");
-  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // needed for SWMR
-  hid_t file = -1;
   if (exists && mode == Mode::append) {
     RunFile old = read_run_file(path);
     if (!(old.shape == shape_))
@@ -262,11 +263,9 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
                          " was written by an older chutecorr (no layer/u2_inst); append to a "
                          "new file instead");
     nblocks_ = static_cast<long>(old.blocks.size());
-    file = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     if (file < 0) throw RunFileError("cannot open " + path + " for appending");
     // continue the frame tables after their last complete frame
-    H5Pclose(fapl);
-    fapl = H5Pcreate(H5P_FILE_ACCESS);
     {
       QuietHdf5 q;
       hid_t d = H5Dopen2(file, "frames/index", H5P_DEFAULT);
@@ -283,59 +282,68 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
         H5Dclose(d);
       }
     }
-  } else {
-    file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    if (file < 0) throw RunFileError("cannot create run file " + path);
-    write_attr_number(file, "schema_version", kRunFileSchema);
-    // schema_version and shape are the writer's own (metadata read from a file holds them too)
-    for (const auto &[k, v] : meta.numbers)
-      if (k != "schema_version") write_attr_number(file, k, v);
-    for (const auto &[k, v] : meta.arrays)
-      if (k != "shape") write_attr_array(file, k, v);
-    for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
-    write_attr_array(file, "shape",
-                     {double(shape.nlags), double(shape.ncomp), double(shape.nr),
-                      double(shape.nhist), double(shape.nz)});
-    create_steps(file);
-    for (const Field &f : fields(shape_)) create_extendible(file, f.name, f.dims);
-    auto frames = meta.numbers.find("frames");
-    if (frames != meta.numbers.end() && frames->second != 0) {
-      create_table(file, "frames/index", 4, 64);
-      create_table(file, "frames/data", 6, 4096);
-    }
+    H5Fclose(file);
+    return;
   }
-  H5Pclose(fapl);
-  // From here on the file is always consistent on disk for readers (single writer, many readers).
-  check(H5Fstart_swmr_write(file), "start SWMR write");
-  handle_ = file;
+  // a new file is written under a temporary name and renamed when complete: a killed start
+  // never leaves a half-made file under the run file's name
+  const std::string tmp = path + ".part";
+  hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0) throw RunFileError("cannot create run file " + path);
+  write_attr_number(file, "schema_version", kRunFileSchema);
+  // schema_version and shape are the writer's own (metadata read from a file holds them too)
+  for (const auto &[k, v] : meta.numbers)
+    if (k != "schema_version") write_attr_number(file, k, v);
+  for (const auto &[k, v] : meta.arrays)
+    if (k != "shape") write_attr_array(file, k, v);
+  for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
+  write_attr_array(file, "shape",
+                   {double(shape.nlags), double(shape.ncomp), double(shape.nr),
+                    double(shape.nhist), double(shape.nz)});
+  create_steps(file);
+  for (const Field &f : fields(shape_)) create_extendible(file, f.name, f.dims);
+  auto frames = meta.numbers.find("frames");
+  if (frames != meta.numbers.end() && frames->second != 0) {
+    create_table(file, "frames/index", 4, 64);
+    create_table(file, "frames/data", 6, 4096);
+  }
+  check(H5Fclose(file), "close");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw RunFileError("cannot rename " + tmp + " to " + path);
 }
 
-RunFileWriter::~RunFileWriter() {
-  if (handle_ >= 0) H5Fclose(handle_);
-}
+RunFileWriter::~RunFileWriter() = default;
 
 void RunFileWriter::append(const Block &b) {
   QuietHdf5 quiet;
-  hid_t file = handle_;
-  double first = static_cast<double>(b.step_first), last = static_cast<double>(b.step_last);
   for (const Field &f : fields(shape_))
     if ((b.*f.member).size() != product(f.dims))
       throw RunFileError(std::string("block field ") + f.name + " has the wrong size");
-  // data first, the step index last: a reader sees a block only once its data are there
+  hid_t file = H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file < 0) throw RunFileError("cannot open " + path_ + " to write a block");
+  // the frames sampled since the last block, then the block's data, then its step index: a
+  // reader sees a block only once its data are there
+  for (const LayerFrameRecord &f : pending_frames_) write_frame(file, f);
+  pending_frames_.clear();
+  double first = static_cast<double>(b.step_first), last = static_cast<double>(b.step_last);
   for (const Field &f : fields(shape_))
     append_row(file, f.name, f.dims, nblocks_, (b.*f.member).data());
   append_row(file, "blocks/samples", {}, nblocks_, &b.samples);
   append_row(file, "blocks/step_first", {}, nblocks_, &first);
   append_row(file, "blocks/step_last", {}, nblocks_, &last);
-  check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
+  for (const auto &[name, v] : updated_numbers_) {
+    if (H5Aexists(file, name.c_str()) > 0) H5Adelete(file, name.c_str());
+    write_attr_number(file, name, v);
+  }
+  check(H5Fclose(file), "close");
   ++nblocks_;
 }
 
 void RunFileWriter::append_frame(const LayerFrameRecord &f) {
-  QuietHdf5 quiet;
-  hid_t file = handle_;
-  // (SWMR forbids creating objects once it has started: the tables are made with the file when
-  // its metadata asks for frames)
+  pending_frames_.push_back(f);  // written with the next block
+}
+
+void RunFileWriter::write_frame(long file, const LayerFrameRecord &f) {
   const size_t n = f.ids.size();
   std::vector<double> rows(6 * n);
   for (size_t i = 0; i < n; ++i) {

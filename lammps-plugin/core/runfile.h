@@ -84,17 +84,25 @@ class RunFileWriter {
   ~RunFileWriter();
   RunFileWriter(const RunFileWriter &) = delete;
   RunFileWriter &operator=(const RunFileWriter &) = delete;
-  void append(const Block &b);  // writes and flushes
+  // Opens the file, writes the frames since the last block and the block, and closes it: between
+  // blocks the file is closed and consistent, so a killed run keeps every finished block in a
+  // file that h5dump and h5py open as it is.
+  void append(const Block &b);
   // Raw frames go to frames/index and frames/data, which exist if the metadata number "frames"
-  // was non-zero when the file was created; they are flushed with the next block.
+  // was non-zero when the file was created; they are written with the next block.
   void append_frame(const LayerFrameRecord &f);
   long blocks() const { return nblocks_; }
+  // A file attribute that the run updates (e.g. grains_below_base_max): written with each block.
+  void set_number(const std::string &name, double v) { updated_numbers_[name] = v; }
 
  private:
-  long handle_ = -1;
+  void write_frame(long file, const LayerFrameRecord &f);
+  std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;
   BlockShape shape_;
+  std::vector<LayerFrameRecord> pending_frames_;
+  std::map<std::string, double> updated_numbers_;
 };
 
 struct RunFile {

@@ -99,6 +99,14 @@ void expect_lammps_error(const LmpRun &r, const std::string &message) {
   EXPECT_FALSE(r.crashed()) << r.output;
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(message), std::string::npos) << "expected '" << message << "' in\n"
-                                                       << r.output;
+  // "a || b": either wording (LAMMPS versions word their own checks differently)
+  bool found = false;
+  for (size_t from = 0;;) {
+    size_t bar = message.find(" || ", from);
+    std::string alt = message.substr(from, bar == std::string::npos ? bar : bar - from);
+    found = found || r.output.find(alt) != std::string::npos;
+    if (bar == std::string::npos) break;
+    from = bar + 4;
+  }
+  EXPECT_TRUE(found) << "expected '" << message << "' in\n" << r.output;
 }

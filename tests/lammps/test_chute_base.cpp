@@ -226,7 +226,8 @@ INSTANTIATE_TEST_SUITE_P(
                      "fix s all chute/base 25 btype 2 seed 1 fill 10\n"
                      "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
                      "run 0\n",
-                 "another fix freeze"}),
+                 // ours (29 Sep 2021), or the granular pair style's own check (2023 on)
+                 "another fix freeze || Only one fix freeze"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
 TEST(ChuteBase, AnUnstableTimestepStopsWithAClearError) {

@@ -1,0 +1,237 @@
+// Hostile input (issue #14): every size-like, non-finite or out-of-range value of every style
+// keyword ends in a LAMMPS ERROR that names the keyword, never a crash, a hang or a silent
+// result; internal fixes removed behind a style's back are detected. Each case is one LAMMPS run.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lmp_runner.h"
+
+namespace {
+
+// An 8 d x 8 d chute box with the base and a few grains, as far as each case needs.
+std::string base_line(const std::string &args) {
+  return chute_preamble(8, 8, 16) + "fix s all chute/base " + args + "\n";
+}
+const std::string kBase = "25 btype 2 seed 1 fill 40 ";
+std::string scene_run(const std::string &extra_fix_args, const std::string &after = "run 0\n") {
+  return base_line(kBase + extra_fix_args) +
+         "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+         "timestep 1e-4\nfix i all nve/sphere\n" +
+         after;
+}
+// A free-streaming 4 x 4 x 10 lattice (no chute/base), for the measurement styles.
+std::string streaming(const std::string &lines) {
+  return "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p f\n"
+         "lattice sc 1.0\nregion box block 0 4 0 4 0 10\ncreate_box 1 box\ncreate_atoms 1 box\n"
+         "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
+         "velocity all set 1.0 0.0 0.0\ntimestep 0.01\nfix nve all nve\n" +
+         lines + "run 20\n";
+}
+const std::string kLayer = "compute L all chute/layer every 10 lags 10 20 bulk 5 1\n";
+std::string corr(const std::string &args) {
+  return streaming(kLayer + "compute C all chute/corr L " + args + "\n");
+}
+std::string h5(const std::string &args) {
+  return streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C " +
+                   args + "\n");
+}
+std::string layer(const std::string &args) {
+  return streaming("compute L all chute/layer " + args + "\n");
+}
+
+}  // namespace
+
+class HostileInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(HostileInput, EndsInAClearErrorNamingTheKeyword) {
+  // a hang would hit the wrapper's limit (exit 137): never a pass
+  expect_lammps_error(run_lmp(GetParam().input, 1, "", "timeout -s KILL 120"),
+                      GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ChuteBase, HostileInput,
+    ::testing::Values(
+        BadInput{"ThetaNaN", base_line("nan btype 2 seed 1"), "instead of 'nan' || theta must be in [0, 90)"},
+        BadInput{"ThetaHuge", base_line("1e300 btype 2 seed 1"), "theta must be in [0, 90)"},
+        BadInput{"GravityNaN", base_line(kBase + "g nan"), "instead of 'nan' || g must be positive and finite"},
+        BadInput{"GravityInf", base_line(kBase + "g inf"), "instead of 'inf' || g must be positive and finite"},
+        BadInput{"GravityNegative", base_line(kBase + "g -1"), "g must be positive"},
+        BadInput{"TypeZero", base_line(kBase + "type 0"), "type 0 is not an atom type"},
+        BadInput{"TypeTooLarge", base_line(kBase + "type 9"), "type 9 is not an atom type"},
+        BadInput{"BtypeSameAsType", base_line("25 btype 1 seed 1"), "type and btype must differ"},
+        BadInput{"DiameterTiny", base_line(kBase + "diameter 1e-300"), "diameter 1e-300 is below"},
+        BadInput{"DiameterInf", base_line(kBase + "diameter inf"), "instead of 'inf' || diameter must be positive and"},
+        BadInput{"DensityZero", base_line(kBase + "density 0"), "density must be positive"},
+        BadInput{"BaseDiameterTiny", base_line(kBase + "bdiameter 1e-9"), "bdiameter 1e-09 is"},
+        BadInput{"BaseThicknessHuge", base_line(kBase + "bthick 1000"), "bthick 1000 exceeds"},
+        BadInput{"BaseThicknessNegative", base_line(kBase + "bthick -1"), "bthick must not be"},
+        BadInput{"BaseThicknessNaN", base_line(kBase + "bthick nan"), "instead of 'nan' || bthick must be finite"},
+        BadInput{"CoverageHuge", base_line(kBase + "bcover 100"), "bcover 100 exceeds"},
+        BadInput{"CoverageZero", base_line(kBase + "bcover 0"), "bcover must be positive"},
+        BadInput{"ProbeTiny", base_line(kBase + "probe 0.001"), "probe 0.001 needs"},
+        BadInput{"ProbeHuge", base_line(kBase + "probe 5"), "probe 5 needs"},
+        BadInput{"ProbeNaN", base_line(kBase + "probe nan"), "instead of 'nan' || probe must be positive"},
+        BadInput{"ZbaseNaN", base_line(kBase + "zbase nan"), "instead of 'nan' || zbase must be finite"},
+        BadInput{"FillNegative", base_line("25 btype 2 seed 1 fill -1"), "fill must be in 0.."},
+        BadInput{"FillHuge", base_line("25 btype 2 seed 1 fill 1000000000000"),
+                 "fill must be in 0.."},
+        BadInput{"HeightHuge", base_line("25 btype 2 seed 1 height 1e12"), "means 7.27e+13 grains"},
+        BadInput{"HeightZero", base_line("25 btype 2 seed 1 height 0"), "height must be positive"},
+        BadInput{"FillAndHeight", base_line("25 btype 2 seed 1 fill 3 height 2"),
+                 "either fill or height"},
+        BadInput{"CountUnknown", base_line(kBase + "count some"), "count must be flowing or all"},
+        BadInput{"PackingTooDense", base_line(kBase + "packing 0.8"), "packing must be in"},
+        BadInput{"PackingNaN", base_line(kBase + "packing nan"), "instead of 'nan' || packing must be in"},
+        BadInput{"BagnoldNegative", base_line(kBase + "bagnold -1"), "bagnold must not be"},
+        BadInput{"BagnoldInf", base_line(kBase + "bagnold inf"), "instead of 'inf' || bagnold must be finite"},
+        BadInput{"SeedZero", base_line("25 btype 2 seed 0"), "seed must be a positive"},
+        BadInput{"SeedMissing", base_line("25 btype 2 fill 3"), "keyword seed is required"},
+        BadInput{"BaseGroupAll", base_line(kBase + "bgroup all"), "bgroup all is the fix's own"},
+        BadInput{"BaseGroupOfOthers",
+                 chute_preamble(8, 8, 16) +
+                     "fix s all chute/base 25 btype 2 seed 1 fill 40\ngroup flow type 1\n"
+                     "fix s2 flow chute/base 25 btype 2 seed 1 bgroup flow\n"
+                     "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\n"
+                     "pair_coeff * *\nrun 0\n",
+                 "bgroup flow is the fix's own group || bgroup flow holds"},
+        BadInput{"BaseGroupWithStrangers",
+                 scene_run("", "group flowers type 1\nunfix s\nfix s all chute/base 25 btype 2 "
+                               "bgroup flowers\nrun 0\n"),
+                 "bgroup flowers holds"},
+        BadInput{"SteadyEveryZero", base_line(kBase + "steady 0 50 0.02"), "steady needs"},
+        BadInput{"SteadyWindowOne", base_line(kBase + "steady 1000 1 0.02"), "steady needs"},
+        BadInput{"SteadyWindowHuge", base_line(kBase + "steady 1000 2000000 0.02"),
+                 "steady needs"},
+        BadInput{"SteadyTolNaN", base_line(kBase + "steady 1000 50 nan"), "instead of 'nan' || steady needs"},
+        BadInput{"BreathingWindowHuge", base_line(kBase + "breathing 100000 20"),
+                 "breathing needs"},
+        BadInput{"BreathingThresholdInf", base_line(kBase + "breathing 64 inf"),
+                 "instead of 'inf' || breathing needs"},
+        BadInput{"UnstableZero", base_line(kBase + "vunstable 0"), "vunstable must be positive"},
+        BadInput{"StopSpeedNaN", base_line(kBase + "vstop nan"), "instead of 'nan' || vstop must be positive"},
+        BadInput{"UnknownKeyword", base_line(kBase + "roughness 3"), "unknown keyword roughness"},
+        BadInput{"KeywordWithoutValue", base_line(kBase + "probe"), "keyword probe needs 1"},
+        BadInput{"BaseFileMissing", base_line(kBase + "bfile /nonexistent/base.data 2"),
+                 "cannot open data file '/nonexistent/base.data'"},
+        BadInput{"BaseFileNoSuchType", base_line(kBase + "bfile " CHUTECORR_DATA_CHUTE " 7"),
+                 "no grains of type 7"},
+        BadInput{"BaseFileDoesNotTile",
+                 base_line(kBase + "bfile " CHUTECORR_DATA_CHUTE " 2 btile 20 10"),
+                 "is not a whole number of base tiles"},
+        BadInput{"BaseFileWrongPeriod",
+                 base_line(kBase + "bfile " CHUTECORR_DATA_CHUTE " 2 btile 8 8"),
+                 "does not divide the data file's box"},
+        BadInput{"BaseFileNotData", base_line(kBase + "bfile " CHUTECORR_SOURCE_DIR "/README.md 2"),
+                 "data file:"},
+        BadInput{"BaseFileTypeZero", base_line(kBase + "bfile x.data 0"), "bfile type must be"},
+        BadInput{"TileWithoutFile", base_line(kBase + "btile 20 10"), "btile needs bfile"},
+        BadInput{"TileHalfGiven", base_line(kBase + "bfile x.data 2 btile 20 0"),
+                 "btile needs two positive lengths"},
+        BadInput{"TileNaN", base_line(kBase + "bfile x.data 2 btile nan 10"),
+                 "instead of 'nan' || btile needs two positive lengths"},
+        BadInput{"FileWithThickness", base_line(kBase + "bfile x.data 2 bthick 2"),
+                 "bfile takes the base as it is"},
+        BadInput{"FreezeFixUnfixed",
+                 scene_run("", "unfix s_freeze\nrun 10\n"), "its internal fix s_freeze"},
+        BadInput{"FreezeStyleUnloaded", scene_run("", "plugin unload fix freeze/chute\nrun 10\n"),
+                 "its internal fix s_freeze || Unrecognized fix style"}),
+    [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
+
+INSTANTIATE_TEST_SUITE_P(
+    ChuteLayer, HostileInput,
+    ::testing::Values(
+        BadInput{"EveryZero", layer("every 0 lags 10"), "every must be positive"},
+        BadInput{"EveryBeyondInt", layer("every 3000000000 lags 3000000000"),
+                 "Expected integer || every must be positive || is out of range"},
+        BadInput{"LagZero", layer("every 10 lags 0"), "each lag must be in 1.."},
+        BadInput{"LagHuge", layer("every 10 lags 10000000000000"), "each lag must be in 1.."},
+        BadInput{"TooManyLags",
+                 layer("every 1 lags 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 "
+                       "24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 "
+                       "48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65"),
+                 "at most 64 lags"},
+        BadInput{"SnapshotsZero", layer("every 10 lags 10 snapshots 0"), "snapshots must be in 1.."},
+        BadInput{"SnapshotsHuge", layer("every 10 lags 10 snapshots 2147483647"),
+                 "snapshots must be in 1.."},
+        BadInput{"IssueLagsAndSnapshots",
+                 layer("every 1 lags 2147483647 snapshots 2147483647"), "snapshots must be in 1.."},
+        BadInput{"HistoryTooLarge",
+                 layer("every 1 lags 1000 2000 3000 4000 5000 snapshots 1000"),
+                 "values per grain"},
+        BadInput{"BulkCentreNaN", layer("every 10 lags 10 bulk nan 1"), "instead of 'nan' || centre finite"},
+        BadInput{"BulkHalfInf", layer("every 10 lags 10 bulk 5 inf"), "instead of 'inf' || half-width must be"},
+        BadInput{"BulkHalfNegative", layer("every 10 lags 10 bulk 5 -1"), "half-width must be"},
+        BadInput{"ZbaseNaN", layer("every 10 lags 10 zbase nan"),
+                 "instead of 'nan' || zbase must be finite"},
+        BadInput{"SurfaceZero", layer("every 10 lags 10 surface 0"), "surface count must be"},
+        BadInput{"SurfaceNegative", layer("every 10 lags 10 surface -3"), "surface count must be"},
+        BadInput{"PeratomMaybe", layer("every 10 lags 10 peratom maybe"), "peratom must be yes"},
+        BadInput{"HistoryUnfixed", streaming(kLayer + "unfix L_CHUTE_HISTORY\n"),
+                 "its history fix L_CHUTE_HISTORY was deleted"},
+        BadInput{"HistoryByHandBadLag",
+                 streaming("fix h all chute/history 10 15 snapshots 3\n"),
+                 "must be a positive multiple of every"},
+        BadInput{"HistoryByHandHuge",
+                 streaming("fix h all chute/history 1 2147483647 snapshots 2147483647\n"),
+                 "snapshots in 1..1000"}),
+    [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
+
+INSTANTIATE_TEST_SUITE_P(
+    ChuteCorr, HostileInput,
+    ::testing::Values(
+        BadInput{"DrTiny", corr("dr 1e-12"), "r points up to rmax"},
+        BadInput{"DrNaN", corr("dr nan"), "instead of 'nan' || dr must be positive"},
+        BadInput{"DrInf", corr("dr inf"), "instead of 'inf' || dr must be positive"},
+        BadInput{"WidthTinyFft", corr("width 1e-4 method fft"), "width 0.000100 needs an fft grid"},
+        BadInput{"WidthHugeFft", corr("width 1e6 method fft"), "exceeds half the box"},
+        BadInput{"WidthHugeAuto", corr("width 1e6"), "exceeds half the box"},
+        BadInput{"WidthHugeDirect", corr("width 1e6 method direct"), "exceeds half the box"},
+        BadInput{"WidthNaN", corr("width nan"), "instead of 'nan' || width must be positive"},
+        BadInput{"RmaxNaN", corr("rmax nan"), "instead of 'nan' || rmax must not be negative"},
+        BadInput{"RmaxNegative", corr("rmax -1"), "rmax must not be negative"},
+        BadInput{"NrZero", corr("nr 0"), "nr must be at least 1"},
+        BadInput{"NrHuge", corr("nr 2000000 dr 1e-9"), "more than 1000000"},
+        BadInput{"NrAndRmax", corr("nr 3 rmax 1"), "either nr or rmax"},
+        BadInput{"TolTooLarge", corr("tol 0.5"), "tol must be in (0, 1e-3)"},
+        BadInput{"FftolZero", corr("fftol 0"), "fftol must be in (0, 1e-3)"},
+        BadInput{"ComponentsEmpty", corr("components ,"), "components:"},
+        BadInput{"MeanUnknown", corr("mean global"), "mean must be instant or none"},
+        BadInput{"UnknownKeyword", corr("kernel gauss"), "unknown keyword kernel"},
+        BadInput{"LayerRemoved",
+                 streaming(kLayer + "compute C all chute/corr L\nthermo_style custom step "
+                           "c_C[1][2]\nthermo 10\nuncompute L\n"),
+                 "compute L no longer exists || Could not find thermo custom compute ID"}),
+    [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
+
+INSTANTIATE_TEST_SUITE_P(
+    ChuteH5, HostileInput,
+    ::testing::Values(
+        BadInput{"EveryZero",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 0 5 x.h5 corr "
+                                    "C\n"),
+                 "N must be positive"},
+        BadInput{"PerBlockZero",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 0 x.h5 corr "
+                                    "C\n"),
+                 "M (samples per block) must be positive"},
+        BadInput{"HistHuge", h5("hist 2000000000 6"), "hist needs 0..100000 bins"},
+        BadInput{"HistNegative", h5("hist -1 6"), "hist needs 0..100000 bins"},
+        BadInput{"HistRangeNaN", h5("hist 10 nan"), "instead of 'nan' || hist needs 0..100000 bins"},
+        BadInput{"ProfileTiny", h5("profile 1e-9"), "profile bin must be at least 0.001"},
+        BadInput{"ProfileNaN", h5("profile nan"), "instead of 'nan' || profile bin must be at least 0.001"},
+        BadInput{"ProfileNegative", h5("profile -1"), "profile bin must be at least 0.001"},
+        BadInput{"FramesMaybe", h5("frames maybe"), "frames must be yes or no"},
+        BadInput{"AttrNaN", h5("attr kn nan"), "instead of 'nan' || attr kn must be finite"},
+        BadInput{"AttrContradictsDt", h5("attr dt 5"), "attr dt: the run file's dt is written"},
+        BadInput{"AttrContradictsWidth", h5("attr width 2"), "attr width: the run file's width"},
+        BadInput{"AttrContradictsSchema", h5("attr schema_version 9"), "attr schema_version:"},
+        BadInput{"AttrMissingValue", h5("attr kn"), "keyword attr needs 2"},
+        BadInput{"UnknownKeyword", h5("compress 9"), "unknown keyword compress"},
+        BadInput{"AttrThetaOfTheScene",
+                 scene_run("", "compute L all chute/layer every 10 lags 10 bulk 2 1\n"
+                               "compute C all chute/corr L\n"
+                               "fix H all chute/h5 10 5 x.h5 corr C attr theta 99\nrun 10\n"),
+                 "attr theta: the run file's theta is written from the scene"}),
+    [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
