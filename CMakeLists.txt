@@ -11,6 +11,16 @@ include(GNUInstallDirs)
 
 option(CHUTECORR_BUILD_PLUGIN "Build the LAMMPS plugin (needs LAMMPS_SOURCE_DIR)" ON)
 option(CHUTECORR_BUILD_TESTS "Build the tests" ON)
+# AddressSanitizer for the core and the plugin (a build folder of its own, outside the default CI
+# path): cmake -S . -B build-asan -DCHUTECORR_ASAN=ON ...; ctest -R Migration. The host lmp is not
+# instrumented, so the LAMMPS tests preload the sanitizer's runtime into it.
+option(CHUTECORR_ASAN "Build core and plugin with AddressSanitizer" OFF)
+if(CHUTECORR_ASAN)
+  add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE CHUTECORR_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
 
 # Dependencies: Debian packages only (setup.sh installs them).
 find_package(MPI REQUIRED COMPONENTS C CXX)

@@ -18,7 +18,8 @@ target_compile_definitions(lammps_tests PRIVATE
   CHUTECORR_FITCORR="${CMAKE_BINARY_DIR}/fitcorr"
   CHUTECORR_DATA_CHUTE="${CMAKE_BINARY_DIR}/data.chute"
   CHUTECORR_SKEW_PLUGIN="${CMAKE_BINARY_DIR}/tests/chuteplugin_skew.so"
-  CHUTECORR_FOREIGN_PLUGIN="${CHUTECORR_FOREIGN_PLUGIN}")
+  CHUTECORR_FOREIGN_PLUGIN="${CHUTECORR_FOREIGN_PLUGIN}"
+  CHUTECORR_ASAN_RUNTIME="${CHUTECORR_ASAN_RUNTIME}")
 target_link_libraries(lammps_tests PRIVATE chutecorr_core GTest::gtest_main)
 add_dependencies(lammps_tests chuteplugin chuteplugin_skew fitcorr)
 gtest_discover_tests(lammps_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -57,7 +57,13 @@ LmpRun run_lmp(const std::string &input, int nprocs, const std::string &vars,
   std::string text = replace_all(input, "PLUGIN", CHUTECORR_PLUGIN);
   text = replace_all(text, "SOURCE", CHUTECORR_SOURCE_DIR);
   std::ofstream(run.dir + "/in.test") << text;
-  std::string cmd = "cd '" + run.dir + "' && " + (wrapper.empty() ? "" : wrapper + " ");
+  std::string cmd = "cd '" + run.dir + "' && ";
+  // an AddressSanitizer build of the plugin runs inside an uninstrumented lmp: preload its runtime
+  // (leaks are LAMMPS's own business here; any memory error aborts the run)
+  if (std::string(CHUTECORR_ASAN_RUNTIME).size() > 0)
+    cmd += std::string("env LD_PRELOAD=") + CHUTECORR_ASAN_RUNTIME +
+           " ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
+  cmd += wrapper.empty() ? "" : wrapper + " ";
   if (nprocs > 1)
     cmd += std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
            CHUTECORR_MPIEXEC + " --oversubscribe -np " + std::to_string(nprocs) + " ";

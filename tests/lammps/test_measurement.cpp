@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "lmp_runner.h"
 #include "runfile.h"
@@ -357,4 +359,119 @@ TEST(InputScript, ChuteInMakesASceneAndARunFile) {
   EXPECT_EQ(rf.blocks.size(), 5u);  // 1000 steps / (10 x 20)
   EXPECT_DOUBLE_EQ(rf.meta.number("layer_zcenter"), 2.0);
   EXPECT_EQ(rf.shape.nlags, 2);
+}
+
+namespace {
+std::string tiny_chute_vars(const std::string &out, const std::string &extra = "",
+                            const std::string &run = "1000") {
+  return std::string("-var plugin ") + CHUTECORR_PLUGIN +
+         " -var lx 6 -var ly 6 -var h 4 -var n 150 -var count all -var theta 25"
+         " -var bagnold 1.0 -var run " + run + " -var measure 1 -var zlayer 2.0"
+         " -var lags \"50 100\" -var every 10 -var block 20 -var thermo 500 -var out " +
+         out + " " + extra;
+}
+}  // namespace
+
+// No silent data loss: a second run with the same -var out refuses to replace the run file (and
+// names the variable that would allow it), and leaves the first file as it was.
+TEST(InputScript, ChuteInNeverReplacesARunFileUnasked) {
+  LmpRun first = run_lmp("include SOURCE/inputs/chute.in\n", 1, tiny_chute_vars("t"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string out = first.dir + "/t";
+  const auto before = chutecorr::read_run_file(out + ".h5");
+  LmpRun again = run_lmp("include SOURCE/inputs/chute.in\n", 1, tiny_chute_vars(out));
+  expect_lammps_error(again, "exists");
+  const auto after = chutecorr::read_run_file(out + ".h5");
+  ASSERT_EQ(after.blocks.size(), before.blocks.size());
+  EXPECT_EQ(after.total().corr_numerator, before.total().corr_numerator);
+  // asked to: -var h5mode overwrite replaces it
+  LmpRun asked = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                         tiny_chute_vars(out, "-var h5mode overwrite -var seed 777"));
+  ASSERT_EQ(asked.exit_code, 0) << asked.output;
+  EXPECT_NE(chutecorr::read_run_file(out + ".h5").total().corr_numerator,
+            before.total().corr_numerator);
+}
+
+// A -var restart continuation appends its blocks to the same run file; the earlier blocks stay
+// exactly as they were.
+TEST(InputScript, RestartContinuationAppendsToTheRunFile) {
+  LmpRun first = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                         tiny_chute_vars("t", "-var restartevery 1000"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string out = first.dir + "/t";
+  const auto before = chutecorr::read_run_file(out + ".h5");
+  ASSERT_EQ(before.blocks.size(), 5u);
+  LmpRun next = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                        tiny_chute_vars(out, "-var restart " + out + ".restart"));
+  ASSERT_EQ(next.exit_code, 0) << next.output;
+  const auto after = chutecorr::read_run_file(out + ".h5");
+  ASSERT_EQ(after.blocks.size(), 10u);
+  for (size_t b = 0; b < before.blocks.size(); ++b) {
+    EXPECT_EQ(after.blocks[b].step_first, before.blocks[b].step_first);
+    EXPECT_EQ(after.blocks[b].corr_numerator, before.blocks[b].corr_numerator);
+    EXPECT_EQ(after.blocks[b].layer_u2, before.blocks[b].layer_u2);
+  }
+  // the continuation's blocks follow on in time
+  EXPECT_EQ(after.blocks[5].step_first, before.blocks[4].step_last + 10);
+}
+
+// A killed run's file opens with the standard tools as it is (no h5clear).
+TEST(RunFileFromLammps, AKilledRunsFileOpensInH5dump) {
+  std::string in =
+      free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C\nrun 100000000\n";
+  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 3");
+  ASSERT_EQ(r.exit_code, 128 + 9) << r.output;
+  std::string cmd = "h5dump -H '" + r.dir + "/run.h5' > '" + r.dir + "/dump.txt' 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << "h5dump refused the killed run's file";
+  cmd = "h5dump -d /blocks/samples '" + r.dir + "/run.h5' > /dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+// A leaking base (a grain below the lowest base grain) is flagged: a warning, the run file's
+// grains_below_base_max, and fitcorr's warning.
+TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
+  LmpRun r = run_lmp(chute_preamble(6, 6, 12) +
+                         "fix s all chute/base 25 btype 2 seed 3 fill 60\n"
+                         "create_atoms 1 single 3.0 3.0 -2.5\n"  // under the base
+                         "group flow type 1\n"
+                         "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\n"
+                         "pair_coeff * *\nneigh_modify exclude type 2 2\ntimestep 1e-4\n"
+                         "fix i flow nve/sphere\nfix s2 all setforce NULL NULL NULL\n"
+                         "compute L flow chute/layer every 10 lags 10 bulk 2 0.5\n"
+                         "compute C flow chute/corr L\n"
+                         "fix H flow chute/h5 10 5 run.h5 corr C\nrun 2000\n",
+                     1);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("below the lowest base grain"), std::string::npos) << r.output;
+  auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
+  EXPECT_GE(rf.meta.number("grains_below_base_max"), 1);
+  std::string cmd = std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 > " + r.dir +
+                    "/fit.txt 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream f(r.dir + "/fit.txt");
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("below the base during the run"), std::string::npos) << text;
+}
+
+// The crash: 2 ranks, grains migrating with a long history (many lags), a surface layer
+// and several bulk layers at once. Before maxexchange was declared this aborted in
+// CommBrick::exchange ("realloc(): invalid next size") or silently corrupted memory.
+TEST(Migration, TwoRanksWithManyLagsSurfaceAndBulkLayers) {
+  // the command on a tiny scene: chute.in with a surface layer and bench/zscan.inc's four
+  // bulk layers, lags up to 1000 steps with 40 snapshots each (hundreds of values per grain)
+  LmpRun r = run_lmp(
+      "include SOURCE/inputs/chute.in\nprint \"RESULT natoms $(atoms)\"\n", 2,
+      tiny_chute_vars("t", std::string("-var surface 1 -var surfacelags \"10 100 1000\" ") +
+                               "-var nsurface 40 -var extra " CHUTECORR_SOURCE_DIR
+                               "/bench/zscan.inc -var zscan \"1.5 2.0 2.5 3.0\" "
+                               "-var zlags \"10 20 50 100 200 500 1000\" -var bagnold 6",
+                      "20000"));
+  ASSERT_FALSE(r.crashed()) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("natoms"), 150);
+  for (int k = 1; k <= 4; ++k) {
+    auto rf = chutecorr::read_run_file(r.dir + "/t.z" + std::to_string(k) + ".h5");
+    EXPECT_EQ(rf.blocks.size(), 100u);  // 20000 steps / (10 x 20)
+  }
+  EXPECT_EQ(chutecorr::read_run_file(r.dir + "/t.surface.h5").blocks.size(), 100u);
 }
