@@ -1,4 +1,4 @@
-add_library(fitcorr_report STATIC report.cpp svg.cpp import_text.cpp)
+add_library(fitcorr_report STATIC report.cpp replicas.cpp svg.cpp import_text.cpp)
 target_include_directories(fitcorr_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fitcorr_report PUBLIC chutecorr_core nlohmann_json::nlohmann_json)
 

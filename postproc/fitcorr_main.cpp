@@ -13,6 +13,7 @@
 #include "analysis.h"
 #include "chutecorr_version.h"
 #include "import_text.h"
+#include "replicas.h"
 #include "report.h"
 #include "runfile.h"
 
@@ -138,6 +139,10 @@ int main(int argc, char **argv) {
   tab->add_option("--format", table_format, "md, csv, tex or json")
       ->check(CLI::IsMember({"md", "csv", "tex", "json"}));
   tab->add_option("-o,--output", output, "write to this file instead of standard output");
+  bool replicas = false;
+  tab->add_flag("--replicas", replicas,
+                "the files are independent replicas of one state: one column of their mean, the "
+                "standard error across them and the bootstrap bar (md, csv, json)");
   add_analysis_options(tab, opt);
 
   auto *plt = app.add_subcommand(
@@ -215,7 +220,13 @@ int main(int argc, char **argv) {
     } else if (tab->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
       for (const auto &f : files) runs.push_back(load(f, opt));
-      std::string text = fitcorr::table(files, runs, table_format);
+      std::string text;
+      try {
+        text = replicas ? fitcorr::replicas_table(files, runs, table_format)
+                        : fitcorr::table(files, runs, table_format);
+      } catch (const std::invalid_argument &e) {
+        throw Failure{kUsage, e.what()};
+      }
       if (output.empty())
         std::cout << text;
       else

@@ -149,14 +149,8 @@ std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
   return o.str();
 }
 
-std::string table(const std::vector<std::string> &files,
-                  const std::vector<chutecorr::RunAnalysis> &runs, const std::string &format) {
-  struct Row {
-    std::string key, label, tex;
-    std::function<std::pair<double, double>(const chutecorr::RunAnalysis &)> get;
-    int digits;
-  };
-  std::vector<Row> rows = {
+const std::vector<TableRow> &table_rows() {
+  static const std::vector<TableRow> rows = {
       {"theta", "theta (deg)", "$\\theta$", [](auto &a) { return std::make_pair(a.theta, NAN); },
        1},
       {"h", "h/d", "$h/d$", [](auto &a) { return std::make_pair(a.h_nominal, NAN); }, 1},
@@ -186,6 +180,13 @@ std::string table(const std::vector<std::string> &files,
       {"lambda_yy", "lambda_yy(eps)/d", "$\\lambda_{yy}^{\\epsilon}/d$",
        [](auto &a) { return std::make_pair(a.lambda_yy_eps, a.lambda_yy_eps_err); }, 2},
   };
+  return rows;
+}
+
+std::string table(const std::vector<std::string> &files,
+                  const std::vector<chutecorr::RunAnalysis> &runs, const std::string &format) {
+  using Row = TableRow;
+  const std::vector<Row> &rows = table_rows();
   std::ostringstream o;
   if (format == "json") {
     json j = json::array();

@@ -192,3 +192,101 @@ TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   EXPECT_FALSE(std::ifstream(dir + "/table.md").good());
   EXPECT_FALSE(std::ifstream(dir + "/table.md.tmp").good());
 }
+
+// --replicas: the mean and standard error across files equal those computed from each file's own
+// fit (fitcorr fit --format json, an independent path), and the bootstrap bar is sqrt(sum e^2)/n.
+TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
+  std::vector<std::string> files;
+  std::string args;
+  for (int k = 0; k < 3; ++k) {
+    SyntheticRun s;
+    s.noise = 0.02;
+    s.seed = 11 + k;
+    s.bagnold_a = 0.3 + 0.01 * k;  // replicas that differ: the profile's gdot changes
+    files.push_back(dir + "/rep" + std::to_string(k) + ".h5");
+    s.write(files.back());
+    args += " " + files.back();
+  }
+  double sum = 0, boot2 = 0;
+  std::vector<double> vx;
+  for (const auto &f : files) {
+    Result r = run("fit " + f + " --format json --seed 5");
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto j = nlohmann::json::parse(r.out);
+    vx.push_back(j["gammadot"]["value"].get<double>());
+    boot2 += std::pow(j["gammadot"]["err"].get<double>(), 2);
+    sum += vx.back();
+  }
+  const double mean = sum / 3;
+  double ss = 0;
+  for (double v : vx) ss += (v - mean) * (v - mean);
+  Result r = run("table" + args + " --replicas --format json --seed 5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["n"], 3);
+  const auto &q = j["quantities"]["gammadot"];
+  EXPECT_NEAR(q["mean"].get<double>(), mean, 1e-12 * std::fabs(mean));
+  EXPECT_NEAR(q["se_replicas"].get<double>(), std::sqrt(ss / 2 / 3), 1e-12);
+  EXPECT_NEAR(q["se_bootstrap"].get<double>(), std::sqrt(boot2) / 3, 1e-12);
+  // rising a from replica to replica: a positive drift of gdot
+  EXPECT_GT(q["drift"].get<double>(), 0);
+  EXPECT_EQ(q["values"].size(), 3u);
+  // md and csv too; one file is a usage error; tex is not offered
+  EXPECT_EQ(run("table" + args + " --replicas").code, 0);
+  EXPECT_EQ(run("table" + args + " --replicas --format csv").code, 0);
+  EXPECT_EQ(run("table " + files[0] + " --replicas").code, 1);
+  EXPECT_EQ(run("table" + args + " --replicas --format tex").code, 1);
+}
+
+// Hostile options (issue #14): every bad value of every analysis option is a usage error (exit 1)
+// whose message names the option; none is accepted silently.
+struct BadOption {
+  const char *name, *args, *message;
+};
+class FitcorrBadOption : public FitcorrCli, public ::testing::WithParamInterface<BadOption> {};
+
+TEST_P(FitcorrBadOption, IsAUsageErrorNamingTheOption) {
+  std::string args = GetParam().args;
+  for (size_t p = args.find("FILE"); p != std::string::npos; p = args.find("FILE"))
+    args.replace(p, 4, file);
+  Result r = run(args);
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hostile, FitcorrBadOption,
+    ::testing::Values(
+        BadOption{"GdotWindowNaN", "fit FILE --gdot-window nan", "--gdot-window"},
+        BadOption{"GdotWindowInf", "fit FILE --gdot-window inf", "--gdot-window"},
+        BadOption{"GdotWindowZero", "fit FILE --gdot-window 0", "--gdot-window"},
+        BadOption{"PhiWindowNaN", "fit FILE --phi-window nan", "--phi-window"},
+        BadOption{"PhiWindowNegative", "fit FILE --phi-window -1", "--phi-window"},
+        BadOption{"EpsilonNaN", "fit FILE --epsilon nan", "--epsilon"},
+        BadOption{"EpsilonZero", "fit FILE --epsilon 0", "--epsilon"},
+        BadOption{"EpsilonText", "fit FILE --epsilon small", "--epsilon"},
+        BadOption{"SpacingNaN", "fit FILE --spacing nan", "--spacing"},
+        BadOption{"SpacingNegative", "fit FILE --spacing -0.5", "--spacing"},
+        BadOption{"RminNaN", "fit FILE --rmin nan", "--rmin"},
+        BadOption{"RminNegative", "fit FILE --rmin -1", "--rmin"},
+        BadOption{"RmaxNaN", "fit FILE --rmax nan", "--rmax"},
+        BadOption{"RmaxZero", "fit FILE --rmax 0", "--rmax"},
+        BadOption{"FractionNaN", "fit FILE --fraction nan", "--fraction"},
+        BadOption{"FractionOne", "fit FILE --fraction 1", "--fraction"},
+        BadOption{"PointsOne", "fit FILE --points 1", "--points"},
+        BadOption{"PointsHuge", "fit FILE --points 2000000000", "--points"},
+        BadOption{"PointsText", "fit FILE --points four", "--points"},
+        BadOption{"BootstrapNegative", "fit FILE --bootstrap -1", "--bootstrap"},
+        BadOption{"BootstrapHuge", "fit FILE --bootstrap 2000000000", "--bootstrap"},
+        BadOption{"BootstrapBlockHuge", "fit FILE --bootstrap-block 2000000000",
+                  "--bootstrap-block"},
+        BadOption{"FirstBlocksNegative", "fit FILE --first-blocks -3", "--first-blocks"},
+        BadOption{"SeedText", "fit FILE --seed abc", "--seed"},
+        BadOption{"UnknownOption", "fit FILE --lambda=3", "--lambda"},
+        BadOption{"UnknownOptionSpaced", "fit FILE --lambda 3", "Run with --help"},
+        BadOption{"TableFormat", "table FILE --format xml", "--format"},
+        BadOption{"FitFormat", "fit FILE --format yaml", "--format"},
+        BadOption{"TableReplicasTex", "table FILE FILE --replicas --format tex", "--replicas"},
+        BadOption{"TableOneReplica", "table FILE --replicas", "--replicas"},
+        BadOption{"NoSubcommandFile", "FILE", "subcommand"}),
+    [](const ::testing::TestParamInfo<BadOption> &info) { return std::string(info.param.name); });
