@@ -1,7 +1,11 @@
 // fix chute/base in LAMMPS: the scene, its physics over short runs, MPI, and bad input.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "lmp_runner.h"
 
@@ -245,4 +249,46 @@ TEST(ChuteBase, FarAboveReposeTheIndicatorSaysAccelerating) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.result("state"), 2);
   EXPECT_GT(r.result("drift"), 0.02);
+}
+
+// The authors' base (bfile): LAMMPS bench/data.chute's type-2 grains, tiled 1 x 2 onto the paper's
+// 20 d x 20 d in the file's z frame; the totals count it (count all). Checked against the file
+// itself: 912 grains on 40 x 20 are 456 per 20 x 20, centres in [0, 1.18]; the flowing grains
+// start above the base and none of them overlaps it (brute force over the written data file).
+TEST(ChuteBase, AuthorsBaseFromTheBenchmarkDataFile) {
+  LmpRun r = run_lmp(chute_preamble(20, 20, 30) +
+                     "fix s all chute/base 25 btype 2 seed 4 fill 1500 count all bfile "
+                     CHUTECORR_DATA_CHUTE " 2 btile 20 10\n"
+                     "group b type 2\ngroup f type 1\n"
+                     "variable zmin equal bound(b,zmin)\nvariable zmax equal bound(b,zmax)\n"
+                     "variable fmin equal bound(f,zmin)\n"
+                     "print \"RESULT nbase $(count(b))\"\nprint \"RESULT nflow $(count(f))\"\n"
+                     "print \"RESULT zmin ${zmin}\"\nprint \"RESULT zmax ${zmax}\"\n"
+                     "print \"RESULT fmin ${fmin}\"\nwrite_data scene.data\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("nbase"), 456);
+  EXPECT_EQ(r.result("nbase") + r.result("nflow"), 1500);
+  EXPECT_NEAR(r.result("zmin"), 0.0, 1e-4);
+  EXPECT_NEAR(r.result("zmax"), 1.18034, 1e-4);
+  EXPECT_GE(r.result("fmin"), r.result("zmax") + 0.5 - 1e-9);
+  // no flowing grain overlaps a base grain, across the periodic seams too
+  std::ifstream in(r.dir + "/scene.data");
+  std::string line;
+  std::vector<std::array<double, 4>> base, flow;
+  bool atoms = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("Atoms", 0) == 0) { atoms = true; continue; }
+    if (line.rfind("Velocities", 0) == 0) break;
+    std::istringstream w(line);
+    double id, type, d, rho, x, y, z;
+    if (atoms && (w >> id >> type >> d >> rho >> x >> y >> z))
+      (type == 2 ? base : flow).push_back({x, y, z, d});
+  }
+  ASSERT_EQ(base.size(), 456u);
+  auto mi = [](double d) { return d - 20.0 * std::nearbyint(d / 20.0); };
+  for (const auto &f : flow)
+    for (const auto &b : base) {
+      double dx = mi(f[0] - b[0]), dy = mi(f[1] - b[1]), dz = f[2] - b[2];
+      ASSERT_GE(dx * dx + dy * dy + dz * dz, 0.25 * (f[3] + b[3]) * (f[3] + b[3]) - 1e-9);
+    }
 }
