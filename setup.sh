@@ -53,7 +53,8 @@ fi
 # ---------------------------------------------------------------- 1. Debian packages
 packages=(build-essential cmake pkg-config dpkg-dev xz-utils jq
   openmpi-bin libopenmpi-dev libfftw3-dev libhdf5-dev libeigen3-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev googletest gzip hdf5-tools)
+  libcli11-dev nlohmann-json3-dev libgtest-dev googletest gzip hdf5-tools
+  python3 python3-h5py python3-numpy)
 install_packages() {
   local missing=()
   for p in "${packages[@]}"; do

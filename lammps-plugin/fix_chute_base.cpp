@@ -11,6 +11,7 @@
 #include "core/base_file.h"
 #include "core/breathing.h"
 #include "core/packing.h"
+#include "core/stationarity.h"
 #include "core/steady_state.h"
 #include "domain.h"
 #include "error.h"
@@ -26,7 +27,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int kVectorSize = 12;
+constexpr int kVectorSize = 19;
 constexpr int kStabilityEvery = 10;
 // Bounds on size-like arguments, checked before anything is allocated.
 constexpr bigint kMaxGrains = 100000000;     // fill: 10^8 grains
@@ -61,6 +62,7 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   freeze_id_ = std::string(id) + "_freeze";
   monitor_ = std::make_unique<chutecorr::SteadyStateMonitor>(window_, tolerance_, stop_speed_);
 
+  restart_global = 1;
   vector_flag = 1;
   size_vector = kVectorSize;
   global_freq = 1;
@@ -211,6 +213,17 @@ void FixChuteBase::parse(int narg, char **arg) {
         error->all(FLERR,
                    "Fix chute/base: steady needs Nevery > 0, 2 <= Nwindow <= 10^6, finite tol > 0");
       iarg += 4;
+    } else if (strcmp(kw, "stationary") == 0) {
+      need(iarg, 2, kw);
+      stationary_window_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      stationary_limit_ = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(stationary_window_ >= 0) || stationary_window_ > 1e12 ||
+          !(stationary_limit_ > 0 && stationary_limit_ < 1))
+        error->all(FLERR,
+                   "Fix chute/base: stationary needs a window of 0 (from h) .. 1e12 steps and a "
+                   "limit in (0, 1), got {} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      iarg += 3;
     } else if (strcmp(kw, "breathing") == 0) {
       need(iarg, 2, kw);
       breathing_window_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -595,6 +608,14 @@ void FixChuteBase::end_of_step() {
                    d.below_base, update->ntimestep);
   leak_reported_ = leak_reported_ || d.below_base > 0;
   monitor_->add({d.vx, d.ke});
+  if (!stationarity_ && d.nflow > 0) {
+    // the window is set by the first height seen (the pile's relaxation time grows as h^2)
+    const double w = stationary_window_ > 0
+                         ? stationary_window_
+                         : chutecorr::stationarity_window_steps(d.height, update->dt);
+    stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_limit_);
+  }
+  if (stationarity_) stationarity_->add(update->ntimestep, {d.height, d.vx, d.ke});
   watch_breathing(d.height);
 }
 
@@ -655,7 +676,55 @@ double FixChuteBase::compute_vector(int n) {
       return breathing_.significance;
     case 11:
       return diag_.below_base;
+    case 12:
+      return stationarity();
+    case 13:  // elements 14..19: <v_x>, kinetic energy, h: drift per 1e6 steps, its error
+    case 14:
+    case 15:
+    case 16:
+    case 17:
+    case 18: {
+      static constexpr int kQuantity[3] = {1, 2, 0};  // the monitor holds h, <v_x>, ke
+      return drift_per_million(kQuantity[(n - 13) / 2], (n - 13) % 2 == 1);
+    }
     default:
       return 0.0;
   }
+}
+
+int FixChuteBase::stationarity() const {
+  return stationarity_ ? static_cast<int>(stationarity_->verdict()) : 0;
+}
+
+double FixChuteBase::drift_per_million(int q, bool error) const {
+  if (!stationarity_ || !stationarity_->full()) return 0.0;
+  chutecorr::Drift d = stationarity_->drift(q);
+  if (!d.ok) return 0.0;
+  return (error ? d.drift_se : d.drift) * 1e6 / stationarity_->window_steps();
+}
+
+// The stationarity window goes into restart files, so a chunked run keeps its verdict; the
+// flow-state and breathing windows start anew. Layout: count of the values that follow, the
+// window in steps (0: none yet), then the samples (step, h, <v_x>, ke).
+void FixChuteBase::write_restart(FILE *fp) {
+  std::vector<double> buf{0.0, stationarity_ ? stationarity_->window_steps() : 0.0};
+  if (stationarity_) {
+    std::vector<double> flat = stationarity_->pack();
+    buf.insert(buf.end(), flat.begin(), flat.end());
+  }
+  buf[0] = static_cast<double>(buf.size() - 1);
+  if (comm->me == 0) {
+    int size = static_cast<int>(buf.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  }
+}
+
+void FixChuteBase::restart(char *raw) {
+  const double *buf = reinterpret_cast<const double *>(raw);
+  const size_t n = static_cast<size_t>(buf[0]);
+  if (n < 1 || !(buf[1] > 0)) return;
+  const double w = stationary_window_ > 0 ? stationary_window_ : buf[1];
+  stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_limit_);
+  stationarity_->unpack(std::vector<double>(buf + 2, buf + 1 + n));
 }

@@ -22,6 +22,7 @@ FixStyle(chute/base,FixChuteBase);
 
 namespace chutecorr {
 class SteadyStateMonitor;
+class StationarityMonitor;
 struct Sphere;
 struct PeriodicPlane;
 }  // namespace chutecorr
@@ -39,6 +40,8 @@ class FixChuteBase : public Fix {
   void post_force(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   // For other chutecorr styles: base top, tilt and gravity of this scene.
   double zbase() const { return zbase_; }
@@ -46,6 +49,10 @@ class FixChuteBase : public Fix {
   double gravity() const { return g_; }
   // Most flowing grains seen below the lowest base-grain centre at once (a leaking base).
   double below_base_max() const { return below_base_max_; }
+  // The stationarity verdict (0 unknown, 1 stationary, 2 relaxing) and, for quantity q = 0 (h),
+  // 1 (<v_x>), 2 (kinetic energy per grain), the relative drift per 10^6 steps and its error.
+  int stationarity() const;
+  double drift_per_million(int q, bool error) const;
 
  private:
   struct Diagnostics {
@@ -91,6 +98,9 @@ class FixChuteBase : public Fix {
   double local_vt2max_ = 0.0;
   double tolerance_ = 0.02, stop_speed_ = -1, unstable_speed_ = -1, box_height_ = 0;
   std::unique_ptr<chutecorr::SteadyStateMonitor> monitor_;
+  // stationarity verdict over a window of 200 tau0 (h/20)^2 (or keyword stationary)
+  std::unique_ptr<chutecorr::StationarityMonitor> stationarity_;
+  double stationary_window_ = 0, stationary_limit_ = 0.01;
   bigint diag_step_ = -1;
   Diagnostics diag_;
 

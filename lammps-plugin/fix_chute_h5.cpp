@@ -345,7 +345,18 @@ void FixChuteH5::write_block() {
       // a leaking base is noted in the file, so that fitcorr can warn of it
       int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
       if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr)
+      {
         writer_->set_number("grains_below_base_max", base->below_base_max());
+        // the pile's stationarity verdict and drifts as of this block (fix chute/base)
+        writer_->set_number("stationarity_verdict", base->stationarity());
+        const char *names[3] = {"h", "vx", "ke"};
+        for (int q = 0; q < 3; ++q) {
+          writer_->set_number(std::string("drift_per_1e6_") + names[q],
+                              base->drift_per_million(q, false));
+          writer_->set_number(std::string("drift_per_1e6_") + names[q] + "_err",
+                              base->drift_per_million(q, true));
+        }
+      }
       writer_->append(block_);
     } catch (const chutecorr::RunFileError &e) {
       ok = 0;

@@ -5,6 +5,7 @@ add_executable(core_tests
   unit/test_packing.cpp
   unit/test_base_file.cpp
   unit/test_steady_state.cpp
+  unit/test_stationarity.cpp
   unit/test_layer.cpp
   unit/test_correlation.cpp
   unit/test_runfile.cpp
@@ -32,4 +33,12 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_SOURCE_DIR)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup/broken_build.sh ${PROJECT_SOURCE_DIR}
             ${LAMMPS_SOURCE_DIR})
   set_tests_properties(SetupReportsBrokenBuild PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
+
+# The h5py example of docs/run-file.md, run as it is printed there, against fitcorr.
+if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
+  add_test(NAME PythonReadsTheRunFile
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_doc_example.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/lmp ${CMAKE_BINARY_DIR}/chuteplugin.so ${CMAKE_BINARY_DIR}/fitcorr)
+  set_tests_properties(PythonReadsTheRunFile PROPERTIES TIMEOUT 300)
 endif()

@@ -5,6 +5,7 @@ add_library(chutecorr_core STATIC
   packing.cpp
   base_file.cpp
   steady_state.cpp
+  stationarity.cpp
   layer.cpp
   correlation.cpp
   correlation_kernels.cpp

@@ -292,3 +292,29 @@ TEST(ChuteBase, AuthorsBaseFromTheBenchmarkDataFile) {
       ASSERT_GE(dx * dx + dy * dy + dz * dz, 0.25 * (f[3] + b[3]) * (f[3] + b[3]) - 1e-9);
     }
 }
+
+// The stationarity verdict (vector element 13) and its drifts: known once the window is full, and
+// kept through a restart file (a chunked run does not start its window anew). A pile falling from
+// rest onto the base accelerates over these 0.3 tau0: "relaxing", with <v_x> drifting upward.
+TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
+  LmpRun r = run_lmp(small_scene(25, "steady 100 8 0.02 stationary 2500 0.01") +
+                     "thermo_style custom step f_scene[13] f_scene[14]\nthermo 500\n"
+                     "run 1000\nprint \"RESULT early $(f_scene[13])\"\n"
+                     "run 2000\nprint \"RESULT verdict $(f_scene[13])\"\n"
+                     "print \"RESULT vxdrift $(f_scene[14])\"\n"
+                     "print \"RESULT vxerr $(f_scene[15])\"\nwrite_restart s.restart\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("early"), 0);    // window not full: unknown
+  EXPECT_EQ(r.result("verdict"), 2);  // relaxing
+  EXPECT_GT(r.result("vxdrift"), 0);
+  EXPECT_GT(r.result("vxdrift"), 2 * r.result("vxerr"));
+  // from the restart file: the window is there at once (100 more steps, one new sample)
+  LmpRun next = run_lmp(
+      "plugin load PLUGIN\nread_restart " + r.dir + "/s.restart\ngroup flow type 1\n"
+      "fix scene flow chute/base 25 btype 2 steady 100 8 0.02 stationary 2500 0.01\n"
+      "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+      "neigh_modify exclude type 2 2\ntimestep 1.0e-4\nfix integrate flow nve/sphere\n"
+      "run 100\nprint \"RESULT verdict $(f_scene[13])\"\n");
+  ASSERT_EQ(next.exit_code, 0) << next.output;
+  EXPECT_NE(next.result("verdict"), 0);
+}
