@@ -49,6 +49,9 @@ message(STATUS "chutecorr: LAMMPS ${LAMMPS_VERSION_NUMBER} from ${LAMMPS_SOURCE_
 # The styles, compiled once; chuteplugin.cpp (the registration and its version check) per module.
 add_library(chuteplugin_styles OBJECT
   fix_chute_base.cpp
+  fix_chute_base_parse.cpp
+  fix_chute_base_scene.cpp
+  fix_chute_base_monitor.cpp
   fix_chute_history.cpp
   compute_chute_layer.cpp
   compute_chute_corr.cpp

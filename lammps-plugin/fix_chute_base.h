@@ -31,6 +31,33 @@ namespace LAMMPS_NS {
 
 class FixChuteBase : public Fix {
  public:
+  // The global vector, element by element (f_ID[i] is element i - 1; docs/fix_chute_base.md
+  // "Output" and the thermo line of inputs/chute.in follow this order).
+  enum Element {
+    kHeight,              // 1: flow height h = 2 <z - z0>
+    kFlowing,             // 2: flowing grains
+    kVx,                  // 3: <v_x>
+    kFroude,              // 4: <v_x> / sqrt(g h)
+    kKineticEnergy,       // 5: kinetic energy per flowing grain
+    kDriftKeHalves,       // 6: flow-state window: newer against older half, kinetic energy
+    kDriftVxHalves,       // 7: the same for <v_x>
+    kFlowState,           // 8: 0 undetermined, 1 steady, 2 accelerating, 3 decelerating, 4 stopped
+    kBreathingPeriod,     // 9
+    kBreathingAmplitude,  // 10
+    kBreathingSignificance,  // 11
+    kBelowBase,              // 12: flowing grains below the lowest base centre
+    kStationarity,           // 13: 0 unknown, 1 stationary, 2 relaxing
+    kDriftVx,                // 14: relative drift per 1e6 steps, and its error (15)
+    kDriftVxError,
+    kDriftKe,  // 16, 17
+    kDriftKeError,
+    kDriftHeight,  // 18, 19 (phi of the pile drifts by minus this)
+    kDriftHeightError,
+    kElements
+  };
+  // The stationarity monitor's series, in the order it is given them.
+  enum MonitorQuantity { kMonitorHeight, kMonitorVx, kMonitorKe };
+
   FixChuteBase(class LAMMPS *, int, char **);
   ~FixChuteBase() override;
   int setmask() override;

@@ -349,7 +349,7 @@ void FixChuteH5::write_block() {
         writer_->set_number("grains_below_base_max", base->below_base_max());
         // the pile's stationarity verdict and drifts as of this block (fix chute/base)
         writer_->set_number("stationarity_verdict", base->stationarity());
-        const char *names[3] = {"h", "vx", "ke"};
+        const char *names[3] = {"h", "vx", "ke"};  // FixChuteBase::MonitorQuantity order
         for (int q = 0; q < 3; ++q) {
           writer_->set_number(std::string("drift_per_1e6_") + names[q],
                               base->drift_per_million(q, false));

@@ -17,7 +17,9 @@ std::string fixed(double v, int digits) {
   return o.str();
 }
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -51,8 +53,9 @@ std::string replicas_table(const std::vector<std::string> &files,
                            const std::vector<chutecorr::RunAnalysis> &runs,
                            const std::string &format) {
   if (runs.size() < 2)
-    throw std::invalid_argument("--replicas needs at least two run files (three or more for a "
-                                "meaningful standard error)");
+    throw std::invalid_argument(
+        "--replicas needs at least two run files (three or more for a "
+        "meaningful standard error)");
   std::ostringstream o;
   if (format == "json") {
     nlohmann::json j;

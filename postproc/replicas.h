@@ -14,7 +14,7 @@ namespace fitcorr {
 struct ReplicaStat {
   std::vector<double> values;  // one per replica, in the order given
   double mean = 0;
-  double se_replicas = 0;  // s / sqrt(n), s the sample standard deviation (n - 1)
+  double se_replicas = 0;   // s / sqrt(n), s the sample standard deviation (n - 1)
   double se_bootstrap = 0;  // sqrt(sum e_i^2) / n from the replicas' own bootstrap bars
   // least-squares line through the values against the replica's index: its change from the
   // first to the last replica, relative to the mean (the order is time if the files are)

@@ -19,13 +19,31 @@ std::string trimmed(const std::string &s) {
 
 // Section names of the LAMMPS data format that may follow the header; "Atoms" is the one we read.
 bool is_section_name(const std::string &word) {
-  static const char *names[] = {"Atoms",     "Velocities", "Masses",    "Ellipsoids",
-                                "Lines",     "Triangles",  "Bodies",    "Bonds",
-                                "Angles",    "Dihedrals",  "Impropers", "Pair",
-                                "PairIJ",    "Bond",       "Angle",     "Dihedral",
-                                "Improper",  "BondBond",   "BondAngle", "MiddleBondTorsion",
-                                "EndBondTorsion", "AngleTorsion", "AngleAngleTorsion",
-                                "BondBond13", "AngleAngle"};
+  static const char *names[] = {"Atoms",
+                                "Velocities",
+                                "Masses",
+                                "Ellipsoids",
+                                "Lines",
+                                "Triangles",
+                                "Bodies",
+                                "Bonds",
+                                "Angles",
+                                "Dihedrals",
+                                "Impropers",
+                                "Pair",
+                                "PairIJ",
+                                "Bond",
+                                "Angle",
+                                "Dihedral",
+                                "Improper",
+                                "BondBond",
+                                "BondAngle",
+                                "MiddleBondTorsion",
+                                "EndBondTorsion",
+                                "AngleTorsion",
+                                "AngleAngleTorsion",
+                                "BondBond13",
+                                "AngleAngle"};
   for (const char *n : names)
     if (word == n) return true;
   return false;
@@ -49,7 +67,8 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
     ++lineno;
     if (lineno == 1) continue;  // the title line
     std::string body = trimmed(line.substr(0, line.find('#')));
-    std::string comment = line.find('#') == std::string::npos ? "" : line.substr(line.find('#') + 1);
+    std::string comment =
+        line.find('#') == std::string::npos ? "" : line.substr(line.find('#') + 1);
     if (body.empty()) continue;
     std::istringstream words(body);
     std::string first;
@@ -93,8 +112,8 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
       throw PackingError("data file: line " + std::to_string(lineno) +
                          " has a grain with a non-positive diameter or non-finite position");
     if (static_cast<long>(out.grains.size()) >= max_grains)
-      throw PackingError("data file: more than " + std::to_string(max_grains) +
-                         " grains of type " + std::to_string(type));
+      throw PackingError("data file: more than " + std::to_string(max_grains) + " grains of type " +
+                         std::to_string(type));
     out.grains.push_back({x, y, z, diameter});
   }
   if (!have_x || !have_y || !have_z)
@@ -151,7 +170,8 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
                          std::to_string(tile.size()) + " grains in the tile, " +
                          std::to_string(file.grains.size()) + " in the file)");
     std::unordered_map<long, std::vector<int>> cells;
-    const long ncx = std::max(1L, static_cast<long>(tlx)), ncy = std::max(1L, static_cast<long>(tly));
+    const long ncx = std::max(1L, static_cast<long>(tlx)),
+               ncy = std::max(1L, static_cast<long>(tly));
     auto cell = [&](double x, double y) {
       long i = std::min(ncx - 1, static_cast<long>(x / tlx * ncx));
       long j = std::min(ncy - 1, static_cast<long>(y / tly * ncy));
@@ -182,9 +202,10 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
           }
         }
       if (!found)
-        throw PackingError("the data file's base does not repeat with the tile's period: a grain "
-                           "at (" + std::to_string(s.x) + ", " + std::to_string(s.y) +
-                           ") of the tile frame has no copy");
+        throw PackingError(
+            "the data file's base does not repeat with the tile's period: a grain "
+            "at (" +
+            std::to_string(s.x) + ", " + std::to_string(s.y) + ") of the tile frame has no copy");
     }
   }
 
@@ -194,8 +215,8 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
     for (size_t j = i + 1; j < tile.size(); ++j) {
       double dx = tp.dx(tile[i].x, tile[j].x), dy = tp.dy(tile[i].y, tile[j].y);
       double dz = tile[i].z - tile[j].z;
-      double depth = 0.5 * (tile[i].diameter + tile[j].diameter) -
-                     std::sqrt(dx * dx + dy * dy + dz * dz);
+      double depth =
+          0.5 * (tile[i].diameter + tile[j].diameter) - std::sqrt(dx * dx + dy * dy + dz * dz);
       if (depth > spec.max_overlap)
         throw PackingError("two base grains of the tile overlap by " + std::to_string(depth) +
                            " (more than " + std::to_string(spec.max_overlap) +
@@ -207,8 +228,8 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
   for (long a = 0; a < nx; ++a)
     for (long b = 0; b < ny; ++b)
       for (const Sphere &s : tile)
-        out.push_back({spec.plane.xlo + s.x + a * tlx, spec.plane.ylo + s.y + b * tly, s.z,
-                       s.diameter});
+        out.push_back(
+            {spec.plane.xlo + s.x + a * tlx, spec.plane.ylo + s.y + b * tly, s.z, s.diameter});
   return out;
 }
 

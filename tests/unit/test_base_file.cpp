@@ -105,8 +105,8 @@ TEST(BaseFile, WholeFileIsTheTileByDefault) {
 TEST(BaseFile, BadInputsAreRefusedWithTheirReason) {
   auto tile = sealed_tile(6, 5, 11);
   const std::string good = data_file(tile, 6, 5, 2, 2);
-  EXPECT_THROW(read(good, 3), PackingError);                    // no grains of that type
-  EXPECT_THROW(read(good, 2, 10), PackingError);                // more than the bound
+  EXPECT_THROW(read(good, 3), PackingError);                          // no grains of that type
+  EXPECT_THROW(read(good, 2, 10), PackingError);                      // more than the bound
   EXPECT_THROW(read("title\n\n1 atoms\n\nAtoms\n\n"), PackingError);  // no box
   EXPECT_THROW(read("title\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n"), PackingError);  // no Atoms
   EXPECT_THROW(read("t\n0 9 xlo xhi\n0 9 ylo yhi\n0 9 zlo zhi\nAtoms # atomic\n\n1 2 1 1 1\n"),

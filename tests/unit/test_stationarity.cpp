@@ -72,7 +72,7 @@ TEST(Stationarity, FewFalseAlarmsOnStationaryNoise) {
     relaxing += v == Stationarity::relaxing;
     stationary += v == Stationarity::stationary;
   }
-  EXPECT_LE(relaxing, 0.03 * trials);    // measured 2 of 300 (0.7 %)
+  EXPECT_LE(relaxing, 0.03 * trials);  // measured 2 of 300 (0.7 %)
   EXPECT_GE(stationary, 0.95 * trials);
 }
 
@@ -80,8 +80,8 @@ TEST(Stationarity, DetectsADriftOfThreePercent) {
   Random rng(7);
   int relaxing = 0;
   const int trials = 300;
-  for (int t = 0; t < trials; ++t) relaxing += series(rng, 0.03, 0.01, 0.9).verdict() ==
-                                               Stationarity::relaxing;
+  for (int t = 0; t < trials; ++t)
+    relaxing += series(rng, 0.03, 0.01, 0.9).verdict() == Stationarity::relaxing;
   EXPECT_GE(relaxing, 0.99 * trials);  // measured 300 of 300
   // at the limit (1 %) it cannot tell, and says so rather than "stationary" most of the time
   int stationary_at_limit = 0;

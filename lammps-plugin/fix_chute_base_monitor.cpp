@@ -1,0 +1,129 @@
+// fix chute/base: the flow monitor - the pile's diagnostics, the flow state, the breathing-mode
+// detector, the stationarity verdict and what of it goes into restart files.
+#include <algorithm>
+#include <cmath>
+
+#include "atom.h"
+#include "comm.h"
+#include "core/breathing.h"
+#include "core/stationarity.h"
+#include "core/steady_state.h"
+#include "error.h"
+#include "fix_chute_base.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+FixChuteBase::Diagnostics FixChuteBase::measure() const {
+  double sum[5] = {0, 0, 0, 0, 0}, all[5];
+  double **x = atom->x, **v = atom->v;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if ((mask[i] & groupbit) && !(mask[i] & base_groupbit_)) {
+      sum[0] += 1.0;
+      if (x[i][2] < base_lowest_) sum[4] += 1.0;
+      sum[1] += x[i][2] - zbase_;
+      sum[2] += v[i][0];
+      sum[3] += 0.5 * atom->rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    }
+  }
+  MPI_Allreduce(sum, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  Diagnostics d;
+  d.nflow = all[0];
+  d.below_base = all[4];
+  if (all[0] > 0) {
+    d.height = 2.0 * all[1] / all[0];  // a slab of uniform density has its centroid at h/2
+    d.vx = all[2] / all[0];
+    d.ke = all[3] / all[0];
+    d.froude = d.height > 0 ? d.vx / std::sqrt(g_ * d.height) : 0.0;
+  }
+  d.finite = std::isfinite(all[1]) && std::isfinite(all[2]) && std::isfinite(all[3]);
+  return d;
+}
+
+void FixChuteBase::end_of_step() {
+  if (update->ntimestep % nevery) return;
+  Diagnostics d = measure();
+  if (!d.finite) check_stability(NAN);
+  diag_ = d;
+  diag_step_ = update->ntimestep;
+  below_base_max_ = std::max(below_base_max_, d.below_base);
+  if (d.below_base > 0 && !leak_reported_ && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix chute/base: {} flowing grains are below the lowest base grain at step {}: "
+                   "the base leaks (contacts too soft for its gaps: raise kn, or seal it with a "
+                   "smaller probe). fix chute/h5 notes it in the run file; fitcorr warns",
+                   d.below_base, update->ntimestep);
+  leak_reported_ = leak_reported_ || d.below_base > 0;
+  monitor_->add({d.vx, d.ke});
+  if (!stationarity_ && d.nflow > 0) {
+    // the window is set by the first height seen (the pile's relaxation time grows as h^2)
+    const double w = stationary_window_ > 0
+                         ? stationary_window_
+                         : chutecorr::stationarity_window_steps(d.height, update->dt);
+    stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_limit_);
+  }
+  if (stationarity_)
+    stationarity_->add(update->ntimestep, {d.height, d.vx, d.ke});  // MonitorQuantity order
+  watch_breathing(d.height);
+}
+
+// The breathing mode: a periodic dilation of the whole pile, seen in the flow height sampled with
+// the flow-state monitor. Checked every eighth of a window once the window is full.
+void FixChuteBase::watch_breathing(double height) {
+  if (breathing_window_ <= 0) return;
+  heights_.push_back(height);
+  if (static_cast<int>(heights_.size()) > breathing_window_) heights_.pop_front();
+  if (static_cast<int>(heights_.size()) < breathing_window_ ||
+      ++breathing_countdown_ < std::max(1, breathing_window_ / 8))
+    return;
+  breathing_countdown_ = 0;
+  std::vector<double> series(heights_.begin(), heights_.end());
+  chutecorr::Oscillation o = chutecorr::find_oscillation(series, nevery * update->dt,
+                                                         breathing_threshold_, 3, 1e-3 * diameter_);
+  breathing_ = o;
+  if (o.found && !breathing_reported_ && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix chute/base: breathing mode at step {}: the flow height oscillates with "
+                   "period {:.4g} tau0, amplitude {:.3g} d ({:.3g} x the spectral background); "
+                   "it adds a common z motion to every layer (Baran et al. 2006, Sec. I)",
+                   update->ntimestep, o.period, o.amplitude, o.significance);
+  breathing_reported_ = breathing_reported_ || o.found;
+}
+
+int FixChuteBase::stationarity() const {
+  return stationarity_ ? static_cast<int>(stationarity_->verdict()) : 0;
+}
+
+double FixChuteBase::drift_per_million(int q, bool error) const {
+  if (!stationarity_ || !stationarity_->full()) return 0.0;
+  chutecorr::Drift d = stationarity_->drift(q);
+  if (!d.ok) return 0.0;
+  return (error ? d.drift_se : d.drift) * 1e6 / stationarity_->window_steps();
+}
+
+// The stationarity window goes into restart files, so a chunked run keeps its verdict; the
+// flow-state and breathing windows start anew. Layout: count of the values that follow, the
+// window in steps (0: none yet), then the samples (step, h, <v_x>, ke).
+void FixChuteBase::write_restart(FILE *fp) {
+  std::vector<double> buf{0.0, stationarity_ ? stationarity_->window_steps() : 0.0};
+  if (stationarity_) {
+    std::vector<double> flat = stationarity_->pack();
+    buf.insert(buf.end(), flat.begin(), flat.end());
+  }
+  buf[0] = static_cast<double>(buf.size() - 1);
+  if (comm->me == 0) {
+    int size = static_cast<int>(buf.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  }
+}
+
+void FixChuteBase::restart(char *raw) {
+  const double *buf = reinterpret_cast<const double *>(raw);
+  const size_t n = static_cast<size_t>(buf[0]);
+  if (n < 1 || !(buf[1] > 0)) return;
+  const double w = stationary_window_ > 0 ? stationary_window_ : buf[1];
+  stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_limit_);
+  stationarity_->unpack(std::vector<double>(buf + 2, buf + 1 + n));
+}
