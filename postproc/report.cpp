@@ -1,5 +1,7 @@
 #include "report.h"
 
+#include "paper_table.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -283,15 +285,32 @@ std::pair<Series, Series> lambda_yy_series(const chutecorr::RunAnalysis &a,
   return {st, se};
 }
 
-std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string &dir) {
-  std::vector<std::string> written;
-  auto save = [&](const Plot &p, const std::string &name) {
-    std::string path = dir + "/" + name;
-    std::string tmp = path + ".tmp";
-    p.save(tmp);
+namespace {
+// A figure and the numbers it draws, DIR/NAME.svg and DIR/NAME.csv, each through a temporary file
+// and a rename (never half-written).
+void save_figure(const Plot &p, const std::string &dir, const std::string &name,
+                 std::vector<std::string> &written) {
+  const std::string base = dir + "/" + name.substr(0, name.size() - 4);  // name ends in .svg
+  for (const char *ext : {".svg", ".csv"}) {
+    const std::string path = base + ext, tmp = path + ".tmp";
+    if (std::string(ext) == ".svg")
+      p.save(tmp);
+    else
+      p.save_csv(tmp);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
       throw std::runtime_error("cannot write " + path);
     written.push_back(path);
+  }
+}
+}  // namespace
+
+std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string &dir) {
+  std::vector<std::string> written;
+  auto save = [&](const Plot &p, const std::string &name) { save_figure(p, dir, name, written); };
+  // the paper's value where a figure shows a Table I number of this run's column
+  const PaperColumn *paper = paper_column(a.theta, a.h_nominal);
+  auto mark = [&](Plot &p, double x, double y) {
+    if (paper) p.references.push_back({"paper (Table I)", x, y});
   };
   std::string run = "theta " + fmt(a.theta, 1) + ", z_layer " + fmt(a.z_layer, 1);
   // Fig. surf: normalised C_ab(r), log scale, with the fitted exponentials
@@ -301,7 +320,7 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     p.title = "C_ab(r)/C_ab(0), dt = " + fmt(lag.lag_tau, 3) +
               " tau0 (eps = " + fmt(lag.strain, 3) + "), " + run;
     p.xlabel = "r / d";
-    p.ylabel = "C(r) / C(0)";
+    p.ylabel = "C(r) / C(0) (dimensionless)";
     p.log_y = true;
     for (size_t ci = 0; ci < lag.comps.size(); ++ci) {
       const auto &c = lag.comps[ci];
@@ -327,8 +346,11 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   }
   // Figs. lyy_surf and lyy_epsilon
   Plot pt{"lambda_yy against dt, " + run, "dt / tau0", "lambda_yy / d", false, {}};
-  Plot pe{"lambda_yy against strain, " + run, "strain eps = gdot dt", "lambda_yy / d", false, {}};
-  Plot ps{"sigma^2_a = <u_a^2>/(gdot d)^2, " + run, "strain eps", "sigma^2", true, {}};
+  Plot pe{"lambda_yy against strain, " + run, "strain eps = gdot dt (dimensionless)",
+          "lambda_yy / d", false, {}};
+  Plot ps{"sigma^2_a = <u_a^2>/(gdot d)^2, " + run, "strain eps (dimensionless)",
+          "sigma^2 (dimensionless)", true, {}};
+  if (paper) mark(pe, 0.1, paper->lambda_yy);
   auto [st, se] = lambda_yy_series(a, "lambda_yy");
   Series sig[3] = {{"sigma^2_x", {}, {}}, {"sigma^2_y", {}, {}}, {"sigma^2_z", {}, {}}};
   for (const auto &l : a.lags) {
@@ -347,8 +369,8 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   // velocity PDFs (inset of Fig. cyy0_epsilon)
   if (!a.lags.empty() && !a.lags[0].hist_centres.empty()) {
     Plot pp{"PDF of u_y / sqrt(<u_y^2>), " + run,
-            "u_y / sqrt(<u_y^2>)",
-            "probability density",
+            "u_y / sqrt(<u_y^2>) (dimensionless)",
+            "probability density (dimensionless)",
             true,
             {}};
     for (const auto &l : a.lags)
@@ -362,24 +384,30 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     save(pp, "velocity_pdf.svg");
   }
   if (!a.profile.z.empty()) {
-    save(Plot{"volume fraction phi(z), " + run,
-              "z / d",
-              "phi",
-              false,
-              {{"phi", a.profile.z, a.profile.phi}}},
-         "profile_phi.svg");
-    save(Plot{"velocity v_x(z), " + run,
-              "z / d",
-              "v_x / sqrt(g d)",
-              false,
-              {{"v_x", a.profile.z, a.profile.vx}}},
-         "profile_vx.svg");
-    save(Plot{"inertial number I(z), " + run,
-              "z / d",
-              "I",
-              false,
-              {{"I", a.profile.z, a.profile.inertial}}},
-         "profile_I.svg");
+    Plot phi{"volume fraction phi(z), " + run,
+             "z / d",
+             "phi (dimensionless)",
+             false,
+             {{"phi", a.profile.z, a.profile.phi}}};
+    Plot vx{"velocity v_x(z), " + run,
+            "z / d",
+            "v_x / sqrt(g d)",
+            false,
+            {{"v_x", a.profile.z, a.profile.vx}}};
+    Plot inertial{"inertial number I(z) (P / rho_g), " + run,
+                  "z / d",
+                  "I (dimensionless)",
+                  false,
+                  {{"I", a.profile.z, a.profile.inertial}}};
+    if (paper) {
+      mark(phi, paper->z_layer, paper->phi_bulk);
+      mark(vx, paper->z_layer, paper->vx);
+      // Table I's I is I_bulk (P / (phi rho_g)): drawn on this P / rho_g curve as I_bulk / sqrt(phi)
+      mark(inertial, paper->z_layer, paper->inertial / std::sqrt(paper->phi_bulk));
+    }
+    save(phi, "profile_phi.svg");
+    save(vx, "profile_vx.svg");
+    save(inertial, "profile_I.svg");
   }
   return written;
 }
@@ -389,23 +417,20 @@ std::vector<std::string> plot_compare(const std::vector<std::string> &files,
                                       const std::string &dir) {
   // Figs. lyy_surf and lyy_epsilon: lambda_yy of several runs on one set of axes
   Plot pt{"lambda_yy against dt", "dt / tau0", "lambda_yy / d", false, {}, true};
-  Plot pe{"lambda_yy against strain", "strain eps = gdot dt", "lambda_yy / d", false, {}, true};
+  Plot pe{"lambda_yy against strain", "strain eps = gdot dt (dimensionless)", "lambda_yy / d",
+          false, {}, true};
   for (size_t k = 0; k < runs.size(); ++k) {
     const auto &a = runs[k];
     auto [st, se] = lambda_yy_series(a, "theta " + fmt(a.theta, 1) + ", z " + fmt(a.z_layer, 1));
     if (st.x.empty()) throw std::runtime_error(files[k] + " holds no yy component");
     pt.series.push_back(st);
     pe.series.push_back(se);
+    if (const PaperColumn *paper = paper_column(a.theta, a.h_nominal))
+      pe.references.push_back({"paper " + fmt(a.theta, 1) + " deg", 0.1, paper->lambda_yy});
   }
   std::vector<std::string> written;
-  for (auto [p, name] : {std::pair{&pt, "compare_lambda_yy_vs_dt.svg"},
-                         std::pair{&pe, "compare_lambda_yy_vs_strain.svg"}}) {
-    std::string path = dir + "/" + name, tmp = path + ".tmp";
-    p->save(tmp);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw std::runtime_error("cannot write " + path);
-    written.push_back(path);
-  }
+  save_figure(pt, dir, "compare_lambda_yy_vs_dt.svg", written);
+  save_figure(pe, dir, "compare_lambda_yy_vs_strain.svg", written);
   return written;
 }
 

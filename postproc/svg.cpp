@@ -30,6 +30,23 @@ std::vector<double> ticks(double lo, double hi) {
   return t;
 }
 
+// Ticks of a log axis, as log10 positions in [lo, hi] (log10 units): 1-2-5 in each decade when the
+// axis spans up to three decades, 1-3 up to six, decades beyond; labelled with the plain values.
+std::vector<double> log_ticks(double lo, double hi) {
+  const double span = hi - lo;
+  std::vector<double> mantissas = span <= 3 ? std::vector<double>{1, 2, 5}
+                                  : span <= 6 ? std::vector<double>{1, 3}
+                                              : std::vector<double>{1};
+  std::vector<double> t;
+  for (double d = std::floor(lo); d <= std::ceil(hi); d += 1)
+    for (double m : mantissas) {
+      const double v = d + std::log10(m);
+      if (v >= lo - 1e-9 && v <= hi + 1e-9) t.push_back(v);
+    }
+  if (t.size() < 2) return ticks(lo, hi);  // less than a decade: linear-looking ticks
+  return t;
+}
+
 std::string escape(const std::string &s) {
   std::string o;
   for (char c : s) {
@@ -89,14 +106,14 @@ void Plot::save(const std::string &path) const {
     << escape(title) << "</text>\n";
   o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (double t : ticks(xlo, xhi)) {
+  for (double t : log_x ? log_ticks(xlo, xhi) : ticks(xlo, xhi)) {
     double x = left + (t - xlo) / (xhi - xlo) * pw;
     o << "<line x1=\"" << x << "\" y1=\"" << top + ph << "\" x2=\"" << x << "\" y2=\""
       << top + ph + 5 << "\" stroke=\"black\"/>"
       << "<text x=\"" << x << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">"
       << (log_x ? num(std::pow(10.0, t)) : num(t)) << "</text>\n";
   }
-  for (double t : ticks(ylo, yhi)) {
+  for (double t : log_y ? log_ticks(ylo, yhi) : ticks(ylo, yhi)) {
     double y = top + (1 - (t - ylo) / (yhi - ylo)) * ph;
     o << "<line x1=\"" << left - 5 << "\" y1=\"" << y << "\" x2=\"" << left << "\" y2=\"" << y
       << "\" stroke=\"black\"/>"
@@ -129,6 +146,9 @@ void Plot::save(const std::string &path) const {
         if (log_y && lo <= 0) lo = s.y[i] / 10;
         o << "<line x1=\"" << px(s.x[i]) << "\" y1=\"" << py(lo) << "\" x2=\"" << px(s.x[i])
           << "\" y2=\"" << py(hi) << "\" stroke=\"" << col << "\"/>\n";
+        for (double yb : {lo, hi})  // caps, so that short bars are seen
+          o << "<line x1=\"" << px(s.x[i]) - 4 << "\" y1=\"" << py(yb) << "\" x2=\""
+            << px(s.x[i]) + 4 << "\" y2=\"" << py(yb) << "\" stroke=\"" << col << "\"/>\n";
       }
     }
     if (s.line && !path.str().empty())
@@ -142,7 +162,47 @@ void Plot::save(const std::string &path) const {
       << "<text x=\"" << W - right + 42 << "\" y=\"" << ly + 4 << "\">" << escape(s.label)
       << "</text>\n";
   }
+  for (const Reference &r : references) {
+    if (!(std::isfinite(r.x) && std::isfinite(r.y)) || (log_x && r.x <= 0) || (log_y && r.y <= 0))
+      continue;
+    const double cx = px(r.x), cy = py(r.y);
+    o << "<path d=\"M" << cx << "," << cy - 7 << " L" << cx + 7 << "," << cy << " L" << cx << ","
+      << cy + 7 << " L" << cx - 7 << "," << cy << " Z\" fill=\"none\" stroke=\"black\" "
+      << "stroke-width=\"1.5\"/>\n";
+    double ly = top + 10 + 18 * (legend_row++);
+    o << "<path d=\"M" << W - right + 24 << "," << ly - 6 << " L" << W - right + 30 << "," << ly
+      << " L" << W - right + 24 << "," << ly + 6 << " L" << W - right + 18 << "," << ly
+      << " Z\" fill=\"none\" stroke=\"black\"/><text x=\"" << W - right + 42 << "\" y=\""
+      << ly + 4 << "\">" << escape(r.label) << "</text>\n";
+  }
   o << "</svg>\n";
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << o.str();
+}
+
+}  // namespace fitcorr
+
+namespace fitcorr {
+
+void Plot::save_csv(const std::string &path) const {
+  // one row per drawn point: which series, x, y and y's error bar, in the axes' own units
+  std::ostringstream o;
+  o << "series,x: " << xlabel << ",y: " << ylabel << ",y error (+-)\n";
+  auto quoted = [](const std::string &v) {
+    std::string q = "\"";
+    for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  o << std::setprecision(10);
+  for (const Series &s : series)
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      o << quoted(s.label) << "," << s.x[i] << "," << s.y[i] << ",";
+      if (i < s.err.size() && std::isfinite(s.err[i])) o << s.err[i];
+      o << "\n";
+    }
+  for (const Reference &r : references)
+    o << quoted(r.label) << "," << r.x << "," << r.y << ",\n";
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << o.str();

@@ -16,13 +16,22 @@ struct Series {
   std::vector<double> err;  // optional vertical error bars (+-), same length as y
 };
 
+// A marked point (an open diamond, in the legend too): e.g. the paper's value of a Table I number.
+struct Reference {
+  std::string label;
+  double x = 0, y = 0;
+};
+
 struct Plot {
   std::string title, xlabel, ylabel;
   bool log_y = false;
   std::vector<Series> series;
   bool log_x = false;
+  std::vector<Reference> references;
   // Writes the SVG; throws std::runtime_error if the file cannot be written.
   void save(const std::string &path) const;
+  // The numbers drawn, as CSV with a header naming the columns and their units (the axis labels).
+  void save_csv(const std::string &path) const;
 };
 
 }  // namespace fitcorr

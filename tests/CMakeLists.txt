@@ -42,3 +42,11 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
             ${CMAKE_BINARY_DIR}/lmp ${CMAKE_BINARY_DIR}/chuteplugin.so ${CMAKE_BINARY_DIR}/fitcorr)
   set_tests_properties(PythonReadsTheRunFile PROPERTIES TIMEOUT 300)
 endif()
+# The quick start's snippet (docs/quickstart.md) on LAMMPS's own bench/in.chute.
+if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE AND EXISTS "${LAMMPS_SOURCE_DIR}/bench/in.chute")
+  add_test(NAME QuickStartSnippetRuns
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/quickstart.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_BINARY_DIR}/lmp ${CMAKE_BINARY_DIR}/chuteplugin.so ${CMAKE_BINARY_DIR}/fitcorr
+            ${LAMMPS_SOURCE_DIR})
+  set_tests_properties(QuickStartSnippetRuns PROPERTIES TIMEOUT 600)
+endif()

@@ -109,12 +109,64 @@ TEST_F(FitcorrCli, PlotWritesSvgFiles) {
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   ASSERT_GE(j["figures"].size(), 7u);
+  int svgs = 0, csvs = 0;
   for (const auto &f : j["figures"]) {
-    std::ifstream in(f.get<std::string>());
+    const std::string path = f.get<std::string>();
+    std::ifstream in(path);
     std::string head;
     std::getline(in, head);
-    EXPECT_EQ(head.rfind("<svg", 0), 0u) << f;
+    if (path.size() > 4 && path.substr(path.size() - 4) == ".svg") {
+      ++svgs;
+      EXPECT_EQ(head.rfind("<svg", 0), 0u) << f;
+      // every figure has the numbers it draws next to it, with a header naming the columns
+      std::ifstream csv(path.substr(0, path.size() - 4) + ".csv");
+      std::string h;
+      ASSERT_TRUE(std::getline(csv, h)) << "no CSV beside " << path;
+      EXPECT_EQ(h.rfind("series,x: ", 0), 0u) << h;
+    } else {
+      ++csvs;
+    }
   }
+  EXPECT_EQ(svgs, csvs);
+}
+
+// The CSV of lambda_yy against strain holds fitcorr's own lambda_yy and its bootstrap bar per lag,
+// and the paper's Table I value at eps = 0.1 for this run's column (theta 25, h 20).
+TEST_F(FitcorrCli, FigureCsvHoldsTheFittedNumbersAndThePapersValue) {
+  Result fit = run("fit " + file + " --format json --seed 3");
+  ASSERT_EQ(fit.code, 0) << fit.err;
+  auto j = nlohmann::json::parse(fit.out);
+  ASSERT_EQ(run("plot " + file + " -o " + dir + "/fig --seed 3").code, 0);
+  std::ifstream csv(dir + "/fig/lambda_yy_vs_strain.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_NE(line.find("strain"), std::string::npos);
+  size_t lag = 0;
+  bool paper = false;
+  while (std::getline(csv, line)) {
+    std::stringstream w(line);
+    std::string label, x, y, e;
+    std::getline(w, label, ',');
+    std::getline(w, x, ',');
+    std::getline(w, y, ',');
+    std::getline(w, e, ',');
+    if (label == "\"paper (Table I)\"") {
+      paper = true;
+      EXPECT_DOUBLE_EQ(std::stod(x), 0.1);
+      EXPECT_DOUBLE_EQ(std::stod(y), 1.02);
+      continue;
+    }
+    ASSERT_LT(lag, j["lags"].size());
+    for (const auto &c : j["lags"][lag]["components"])
+      if (c["name"] == "yy") {
+        EXPECT_NEAR(std::stod(y), c["lambda"]["value"].get<double>(), 1e-8);
+        EXPECT_NEAR(std::stod(e), c["lambda"]["err"].get<double>(), 1e-8);
+      }
+    EXPECT_NEAR(std::stod(x), j["lags"][lag]["strain"].get<double>(), 1e-8);
+    ++lag;
+  }
+  EXPECT_EQ(lag, j["lags"].size());
+  EXPECT_TRUE(paper);
 }
 
 // Several run files: one lambda_yy series per run on the comparison figures, with error bars.
@@ -128,7 +180,7 @@ TEST_F(FitcorrCli, PlotOfSeveralRunsComparesTheirLambda) {
       run("plot " + file + " " + second + " -o " + dir + "/cmp --format json --bootstrap 20");
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["figures"].size(), 2u);
+  ASSERT_EQ(j["figures"].size(), 4u);  // two SVGs and their CSVs
   std::ifstream in(dir + "/cmp/compare_lambda_yy_vs_dt.svg");
   std::stringstream ss;
   ss << in.rdbuf();
