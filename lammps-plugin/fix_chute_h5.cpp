@@ -135,6 +135,7 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   shape_.nhist = hist_bins_;
   shape_.nz = grid_.nbins;
   block_.resize(shape_);
+  dt_at_open_ = update->dt;
   open_file();
 }
 
@@ -239,7 +240,14 @@ void FixChuteH5::init() {
   int ic = modify->find_compute(corr_id_);
   if (ic < 0) error->all(FLERR, "Fix chute/h5: compute {} no longer exists", corr_id_);
   corr_ = dynamic_cast<ComputeChuteCorr *>(modify->compute[ic]);
+  if (!corr_) error->all(FLERR, "Fix chute/h5: compute {} is no longer a chute/corr", corr_id_);
   layer_ = corr_->layer();
+  // the file says what dt its lags are in (lags_tau): a changed timestep would make them wrong
+  if (std::fabs(update->dt - dt_at_open_) > 1e-12 * dt_at_open_)
+    error->all(FLERR,
+               "Fix chute/h5: the timestep changed from {} to {} since {} was opened; its lags "
+               "in tau0 and strains would be wrong. Start a new run file (unfix, fix anew)",
+               dt_at_open_, update->dt, path_);
 }
 
 void FixChuteH5::end_of_step() {

@@ -35,6 +35,7 @@ class FixChuteH5 : public Fix {
   void fail_together(int ok, std::string message, const std::string &prefix);
   chutecorr::RunMetadata metadata() const;        // scene_metadata() and the user's attr
   chutecorr::RunMetadata scene_metadata() const;  // what the run file says of the scene
+  double dt_at_open_ = 0;
 
   int per_block_;
   std::string path_, corr_id_;

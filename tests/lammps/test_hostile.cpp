@@ -242,6 +242,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"AttrContradictsSchema", h5("attr schema_version 9"), "attr schema_version:"},
         BadInput{"AttrMissingValue", h5("attr kn"), "keyword attr needs 2"},
         BadInput{"UnknownKeyword", h5("compress 9"), "unknown keyword compress"},
+        BadInput{"AppendWithAnotherTimestep",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\nrun 20\nunfix H\ntimestep 0.02\n"
+                                    "fix H2 all chute/h5 10 5 x.h5 corr C mode append\n"),
+                 "was written with dt = 0.010000, this run has 0.020000"},
+        BadInput{"AppendWithOtherLags",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\nrun 20\nunfix H\nuncompute C\nuncompute L\n"
+                                    "compute L2 all chute/layer every 10 lags 10 30 bulk 5 1\n"
+                                    "compute C2 all chute/corr L2\n"
+                                    "fix H2 all chute/h5 10 5 x.h5 corr C2 mode append\n"),
+                 "was written with other lags"},
+        BadInput{"TimestepChangedMidFile",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\nrun 20\ntimestep 0.02\n"),
+                 "the timestep changed from 0.01 to 0.02"},
         BadInput{"AttrThetaOfTheScene",
                  scene_run("",
                            "compute L all chute/layer every 10 lags 10 bulk 2 1\n"
