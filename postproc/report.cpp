@@ -94,6 +94,11 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
       cj["c0"] = number(c.c.empty() ? NAN : c.c[0]);
       cj["c0_fit_ratio"] = number(c.c0_fit);
       cj["residual"] = number(c.residual);
+      // Pouliquen's L over lambda (2.66 = ln(1/0.07) for an exponential), and what an exponential
+      // with the fit's own intercept would give: the difference is C(r)'s tail beyond the fit
+      // window (docs/validation.md, "L against lambda")
+      cj["L_over_lambda"] = number(c.length_L / c.lambda);
+      cj["L_over_lambda_exponential"] = number(std::log(c.c0_fit / a.decay_fraction));
       cj["points"] = c.points;
       json cs = json::array();
       for (double v : c.c) cs.push_back(number(v));

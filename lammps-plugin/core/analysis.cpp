@@ -233,6 +233,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   out.z_layer = ctx.z_layer;
   out.h_nominal = m.numbers.count("h") ? m.number("h") : NAN;
   out.epsilon = opt.epsilon;
+  out.decay_fraction = opt.decay_fraction;
   out.blocks = static_cast<long>(run.blocks.size());
   out.r = ctx.r;
   out.samples = total.samples;

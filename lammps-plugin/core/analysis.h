@@ -69,6 +69,7 @@ struct RunAnalysis {
   double lambda_yy_eps = 0, lambda_yy_eps_err = 0;
   bool lambda_yy_extrapolated = false;
   double epsilon = 0.1;
+  double decay_fraction = 0.07;  // C(L) / C(0) of the decay length L (Pouliquen's 0.07)
   long blocks = 0;
   int bootstrap_block = 0;               // file blocks per resampled block
   bool bootstrap_block_resolved = true;  // false: the blocking analysis found no plateau

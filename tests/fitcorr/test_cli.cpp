@@ -342,3 +342,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"TableOneReplica", "table FILE --replicas", "--replicas"},
         BadOption{"NoSubcommandFile", "FILE", "subcommand"}),
     [](const ::testing::TestParamInfo<BadOption> &info) { return std::string(info.param.name); });
+
+// L / lambda (issue #16): an exactly exponential C(r) gives ln(1/0.07) = 2.66, and the fit's own
+// intercept accounts for all of it (no tail beyond the fit window).
+TEST_F(FitcorrCli, LOverLambdaOfAnExponentialIsLnOfOneOverTheFraction) {
+  SyntheticRun s;  // noise 0: C(r) = c0 exp(-r / lambda) exactly
+  const std::string exact = dir + "/exact.h5";
+  s.write(exact);
+  Result r = run("fit " + exact + " --format json --bootstrap 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  int checked = 0;
+  for (const auto &l : j["lags"])
+    for (const auto &c : l["components"]) {
+      if (c["L_over_lambda"].is_null()) continue;
+      ++checked;
+      // L is interpolated linearly between r points 0.25 d apart: within 1 %
+      EXPECT_NEAR(c["L_over_lambda"].get<double>(), std::log(1 / 0.07), 0.03) << c["name"];
+      EXPECT_NEAR(c["L_over_lambda_exponential"].get<double>(), std::log(1 / 0.07), 1e-9);
+    }
+  EXPECT_GT(checked, 0);
+}
