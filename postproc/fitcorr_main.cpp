@@ -162,15 +162,16 @@ int main(int argc, char **argv) {
   imp->add_option("--lags", lags, "lags of the compute chute/layer in steps, e.g. 200,2000")
       ->required();
   imp->add_option("--components", text.components, "as given to compute chute/corr (default all)");
-  imp->add_option("--dt", text.dt, "timestep")->check(CLI::PositiveNumber);
-  imp->add_option("--theta", text.theta, "incline angle (degrees)");
-  imp->add_option("--z-layer", text.z_layer, "layer centre above the base");
-  imp->add_option("--area", text.area, "base area Lx Ly")->check(CLI::PositiveNumber);
+  imp->add_option("--dt", text.dt, "timestep")->check(kPositive);
+  imp->add_option("--theta", text.theta, "incline angle (degrees)")
+      ->check(finite_number(0, 90, false, "an angle in [0, 90)"));
+  imp->add_option("--z-layer", text.z_layer, "layer centre above the base")->check(kFinite);
+  imp->add_option("--area", text.area, "base area Lx Ly")->check(kPositive);
   imp->add_option("--profile", text.profile_file,
                   "fix ave/chunk output (bin/1d z): Chunk Coord1 Ncount ... vx");
   imp->add_option("--vx-column", text.profile_vx_column, "1-based column of v_x in the chunk rows")
       ->check(CLI::Range(3, 1000));
-  imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(CLI::PositiveNumber);
+  imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(kPositive);
   imp->add_option("-o,--output", output, "the run file to write")->required();
   imp->add_option("--format", format, "text or json (what was written)")
       ->check(CLI::IsMember({"text", "json"}));
@@ -185,7 +186,19 @@ int main(int argc, char **argv) {
     if (imp->parsed()) {
       std::stringstream ls(lags);
       std::string item;
-      while (std::getline(ls, item, ',')) text.lags_steps.push_back(std::stod(item));
+      while (std::getline(ls, item, ',')) {
+        // lags in steps: positive whole numbers (stod alone would take "nan" or "1e400")
+        double v = NAN;
+        size_t used = 0;
+        try {
+          v = std::stod(item, &used);
+        } catch (const std::exception &) {
+        }
+        if (used != item.size() || !std::isfinite(v) || v < 1 || v > 1e12 || v != std::floor(v))
+          throw Failure{kUsage, "--lags: '" + item + "' is not a lag in steps (a whole number "
+                                "from 1 to 1e12)"};
+        text.lags_steps.push_back(v);
+      }
       chutecorr::RunFile rf;
       try {
         rf = fitcorr::import_text(text);

@@ -340,7 +340,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"FitFormat", "fit FILE --format yaml", "--format"},
         BadOption{"TableReplicasTex", "table FILE FILE --replicas --format tex", "--replicas"},
         BadOption{"TableOneReplica", "table FILE --replicas", "--replicas"},
-        BadOption{"NoSubcommandFile", "FILE", "subcommand"}),
+        BadOption{"NoSubcommandFile", "FILE", "subcommand"},
+        BadOption{"ImportLagNaN", "import FILE --lags nan -o x.h5", "--lags"},
+        BadOption{"ImportLagNegative", "import FILE --lags 200,-5 -o x.h5", "--lags"},
+        BadOption{"ImportLagFraction", "import FILE --lags 2.5 -o x.h5", "--lags"},
+        BadOption{"ImportLagEmpty", "import FILE --lags 200,,300 -o x.h5", "--lags"},
+        BadOption{"ImportDtNaN", "import FILE --lags 200 --dt nan -o x.h5", "--dt"},
+        BadOption{"ImportAreaZero", "import FILE --lags 200 --area 0 -o x.h5", "--area"},
+        BadOption{"ImportThetaNinety", "import FILE --lags 200 --theta 95 -o x.h5", "--theta"},
+        BadOption{"ImportZLayerInf", "import FILE --lags 200 --z-layer inf -o x.h5", "--z-layer"},
+        BadOption{"ImportBinNaN", "import FILE --lags 200 --bin nan -o x.h5", "--bin"}),
     [](const ::testing::TestParamInfo<BadOption> &info) { return std::string(info.param.name); });
 
 // L / lambda (issue #16): an exactly exponential C(r) gives ln(1/0.07) = 2.66, and the fit's own
