@@ -84,6 +84,18 @@ lammps_options_for() {  # SOURCE_TREE; prints one option a line
 
 lammps_version_of() { sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$1/src/version.h" | tr -d ' '; }
 
+# keep_unpacked_tree WORK DEST: the LAMMPS tree unpacked in WORK becomes the cached DEST (marked
+# complete), if it is one; prints DEST
+keep_unpacked_tree() {
+  local work=$1 dest=$2 tree
+  tree=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'lammps*' | head -1)
+  [ -n "$tree" ] && [ -d "$tree/cmake" ] && [ -d "$tree/src/PLUGIN" ] ||
+    die "the unpacked source in $work has no cmake/ or src/PLUGIN"
+  rm -rf "$dest"; mv "$tree" "$dest"; rm -rf "$work"
+  touch "$dest/.complete"
+  echo "$dest"
+}
+
 # LAMMPS 4 Feb 2025 from Debian trixie's source package, on bookworm: a temporary deb-src entry
 # for the suite trixie, derived from apt's own Debian entry (no host name of ours), removed after.
 trixie_lammps_version=20250204+dfsg.1-2
@@ -114,13 +126,7 @@ trixie_lammps_source() {
     exit 1
   fi
   run "unpack LAMMPS 2025 source" "$logs/unpack-trixie.log" tar -xf "$tarball" -C "$work"
-  local tree
-  tree=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'lammps*' | head -1)
-  [ -n "$tree" ] && [ -d "$tree/cmake" ] && [ -d "$tree/src/PLUGIN" ] ||
-    die "the unpacked trixie source has no cmake/ or src/PLUGIN"
-  rm -rf "$dest"; mv "$tree" "$dest"; rm -rf "$work"
-  touch "$dest/.complete"
-  echo "$dest"
+  keep_unpacked_tree "$work" "$dest"
 }
 
 debian_lammps_source() {
@@ -155,13 +161,7 @@ debian_lammps_source() {
     tail -n 25 "$logs/apt-source.log" >&2
     exit 1
   }
-  local tree
-  tree=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'lammps*' | head -1)
-  [ -n "$tree" ] && [ -d "$tree/cmake" ] && [ -d "$tree/src/PLUGIN" ] ||
-    die "the unpacked source has no cmake/ or src/PLUGIN"
-  rm -rf "$dest"; mv "$tree" "$dest"; rm -rf "$work"
-  touch "$dest/.complete"
-  echo "$dest"
+  keep_unpacked_tree "$work" "$dest"
 }
 
 build_lammps() {
