@@ -13,6 +13,7 @@
 #include "fix_chute_base.h"
 #include "force.h"
 #include "lammps.h"
+#include "core/run_description.h"
 #include "lammps_compat.h"
 #include "modify.h"
 #include "update.h"
@@ -160,55 +161,48 @@ chutecorr::RunMetadata FixChuteH5::metadata() const {
 }
 
 chutecorr::RunMetadata FixChuteH5::scene_metadata() const {
-  chutecorr::RunMetadata m;
+  chutecorr::RunDescription d;
   const auto &spec = corr_->spec();
-  m.strings["creator"] = std::string("chutecorr ") + CHUTECORR_VERSION + " fix chute/h5";
-  m.strings["lammps_version"] = lmp->version;
-  m.strings["plugin_version"] = CHUTECORR_VERSION;
-  m.strings["components"] = "";
+  d.creator = std::string("chutecorr ") + CHUTECORR_VERSION + " fix chute/h5";
+  d.lammps_version = lmp->version;
+  d.plugin_version = CHUTECORR_VERSION;
   for (size_t c = 0; c < spec.components.size(); ++c)
-    m.strings["components"] += (c ? "," : "") + spec.components[c].name();
-  m.strings["layer"] = layer_->layer().describe();
-  m.strings["method"] = corr_->method_name();
-  m.strings["mean"] = layer_->subtracts_instant_mean() ? "instant" : "none";
-  m.strings["pair_style"] = force->pair_style ? force->pair_style : "none";
-  m.numbers["dt"] = update->dt;
-  m.numbers["every"] = nevery;
-  m.numbers["samples_per_block"] = per_block_;
-  m.numbers["dr"] = spec.dr;
-  m.numbers["nr"] = spec.nr;
-  m.numbers["width"] = spec.width;
-  m.numbers["tolerance"] = spec.tolerance;
-  m.numbers["fft_tolerance"] = spec.fft_tolerance;
-  m.numbers["zbase"] = layer_->zbase();
-  m.numbers["layer_half"] = layer_->layer().half;
-  m.numbers["layer_zcenter"] = layer_->layer().zcenter;
-  m.numbers["layer_surface_count"] = static_cast<double>(layer_->layer().surface_count);
-  m.numbers["layer_is_surface"] = layer_->layer().kind == chutecorr::LayerSpec::Kind::surface;
-  m.numbers["snapshots"] = layer_->snapshots();
-  m.numbers["hist_range"] = hist_range_;
-  m.numbers["frames"] = frames_ ? 1 : 0;
-  m.numbers["profile_bin"] = grid_.bin;
-  m.numbers["profile_zlo"] = grid_.zlo;
-  m.numbers["area"] = domain->xprd * domain->yprd;
-  std::vector<double> lags, lags_tau;
+    d.components += (c ? "," : "") + spec.components[c].name();
+  d.layer = layer_->layer().describe();
+  d.method = corr_->method_name();
+  d.mean = layer_->subtracts_instant_mean() ? "instant" : "none";
+  d.pair_style = force->pair_style ? force->pair_style : "none";
+  d.dt = update->dt;
+  d.every = nevery;
+  d.samples_per_block = per_block_;
+  d.dr = spec.dr;
+  d.nr = spec.nr;
+  d.width = spec.width;
+  d.tolerance = spec.tolerance;
+  d.fft_tolerance = spec.fft_tolerance;
+  d.zbase = layer_->zbase();
+  d.layer_half = layer_->layer().half;
+  d.layer_zcenter = layer_->layer().zcenter;
+  d.layer_surface_count = static_cast<double>(layer_->layer().surface_count);
+  d.layer_is_surface = layer_->layer().kind == chutecorr::LayerSpec::Kind::surface;
+  d.snapshots = layer_->snapshots();
+  d.hist_range = hist_range_;
+  d.frames = frames_ ? 1 : 0;
+  d.profile_bin = grid_.bin;
+  d.profile_zlo = grid_.zlo;
+  d.area = domain->xprd * domain->yprd;
   for (int l = 0; l < layer_->nlags(); ++l) {
-    lags.push_back(static_cast<double>(layer_->lag_steps(l)));
-    lags_tau.push_back(layer_->lag_steps(l) * update->dt);
+    d.lags_steps.push_back(static_cast<double>(layer_->lag_steps(l)));
+    d.lags_tau.push_back(layer_->lag_steps(l) * update->dt);
   }
-  m.arrays["lags_steps"] = lags;
-  m.arrays["lags_tau"] = lags_tau;
-  m.arrays["box"] = {domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
-                     domain->boxhi[1], domain->boxlo[2], domain->boxhi[2]};
+  d.box = {domain->boxlo[0], domain->boxhi[0], domain->boxlo[1],
+           domain->boxhi[1], domain->boxlo[2], domain->boxhi[2]};
   int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
-  if (ib >= 0) {
-    auto *base = dynamic_cast<FixChuteBase *>(modify->fix[ib]);
-    if (base) {
-      m.numbers["theta"] = base->theta_degrees();
-      m.numbers["g"] = base->gravity();
-    }
+  if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr) {
+    d.theta = base->theta_degrees();
+    d.g = base->gravity();
   }
-  return m;
+  return d.to_metadata();
 }
 
 // Only rank 0 touches the file: it tells the others, and all stop with its message.
@@ -354,16 +348,20 @@ void FixChuteH5::write_block() {
       int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
       if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr)
       {
-        writer_->set_number("grains_below_base_max", base->below_base_max());
-        // the pile's stationarity verdict and drifts as of this block (fix chute/base)
-        writer_->set_number("stationarity_verdict", base->stationarity());
-        const char *names[3] = {"h", "vx", "ke"};  // FixChuteBase::MonitorQuantity order
-        for (int q = 0; q < 3; ++q) {
-          writer_->set_number(std::string("drift_per_1e6_") + names[q],
-                              base->drift_per_million(q, false));
-          writer_->set_number(std::string("drift_per_1e6_") + names[q] + "_err",
-                              base->drift_per_million(q, true));
-        }
+        // the pile's state as of this block: the description's per-block attributes
+        chutecorr::RunDescription now;
+        now.grains_below_base_max = base->below_base_max();
+        now.stationarity_verdict = base->stationarity();
+        using Q = FixChuteBase::MonitorQuantity;
+        now.drift_h = base->drift_per_million(Q::kMonitorHeight, false);
+        now.drift_h_err = base->drift_per_million(Q::kMonitorHeight, true);
+        now.drift_vx = base->drift_per_million(Q::kMonitorVx, false);
+        now.drift_vx_err = base->drift_per_million(Q::kMonitorVx, true);
+        now.drift_ke = base->drift_per_million(Q::kMonitorKe, false);
+        now.drift_ke_err = base->drift_per_million(Q::kMonitorKe, true);
+        const chutecorr::RunMetadata m = now.to_metadata();
+        for (const std::string &name : chutecorr::RunDescription::per_block_names())
+          if (m.numbers.count(name)) writer_->set_number(name, m.numbers.at(name));
       }
       writer_->append(block_);
     } catch (const chutecorr::RunFileError &e) {

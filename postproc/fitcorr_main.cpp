@@ -14,6 +14,7 @@
 #include "chutecorr_version.h"
 #include "import_text.h"
 #include "replicas.h"
+#include "run_description.h"
 #include "report.h"
 #include "runfile.h"
 
@@ -87,7 +88,7 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
     run.blocks.resize(opt.first_blocks);
   int stride = 1;
   try {
-    stride = chutecorr::fit_stride(opt, run.meta.number("dr"));
+    stride = chutecorr::fit_stride(opt, chutecorr::RunDescription::from_metadata(run.meta).dr);
   } catch (const chutecorr::RunFileError &e) {
     throw Failure{kBadFile, path + ": " + e.what()};
   }
@@ -217,7 +218,8 @@ int main(int argc, char **argv) {
         std::cout << nlohmann::json{{"file", output},
                                     {"blocks", rf.blocks.size()},
                                     {"lags", rf.shape.nlags},
-                                    {"components", rf.meta.string("components")},
+                                    {"components",
+                                     chutecorr::RunDescription::from_metadata(rf.meta).components},
                                     {"nr", rf.shape.nr},
                                     {"profiles", rf.shape.nz > 0}}
                          .dump(2)

@@ -1,5 +1,7 @@
 #include "import_text.h"
 
+#include "run_description.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -95,20 +97,17 @@ chutecorr::RunFile import_text(const TextImport &in) {
   if (rf.blocks.empty())
     throw chutecorr::RunFileError(in.corr_file + " holds no output of fix ave/time");
 
-  auto &m = rf.meta;
-  std::string names;
-  for (int c = 0; c < nc; ++c) names += (c ? "," : "") + comps[c].name();
-  m.strings["components"] = names;
-  m.strings["creator"] = "fitcorr import of fix ave/time text";
-  m.numbers["dr"] = r.size() > 1 ? r[1] - r[0] : 1.0;
-  m.numbers["theta"] = in.theta;
-  m.numbers["g"] = in.g;
-  m.numbers["layer_zcenter"] = in.z_layer;
-  m.numbers["area"] = in.area;
-  m.arrays["lags_steps"] = in.lags_steps;
-  std::vector<double> tau;
-  for (double s : in.lags_steps) tau.push_back(s * in.dt);
-  m.arrays["lags_tau"] = tau;
+  chutecorr::RunDescription d;
+  for (int c = 0; c < nc; ++c) d.components += (c ? "," : "") + comps[c].name();
+  d.creator = "fitcorr import of fix ave/time text";
+  d.dr = r.size() > 1 ? r[1] - r[0] : 1.0;
+  d.theta = in.theta;
+  d.g = in.g;
+  d.layer_zcenter = in.z_layer;
+  d.area = in.area;
+  d.dt = in.dt;
+  d.lags_steps = in.lags_steps;
+  for (double s : in.lags_steps) d.lags_tau.push_back(s * in.dt);
 
   if (!in.profile_file.empty()) {
     if (!(in.area > 0)) throw chutecorr::RunFileError("profiles need the base area (--area)");
@@ -152,9 +151,10 @@ chutecorr::RunFile import_text(const TextImport &in) {
         b.profile_vx[i] = vx[i] / outputs;
       }
     }
-    m.numbers["profile_bin"] = in.profile_bin;
-    m.numbers["profile_zlo"] = 0;
+    d.profile_bin = in.profile_bin;
+    d.profile_zlo = 0;
   }
+  rf.meta = d.to_metadata();
   return rf;
 }
 

@@ -10,6 +10,7 @@ add_library(chutecorr_core STATIC
   correlation.cpp
   correlation_kernels.cpp
   runfile.cpp
+  run_description.cpp
   profile.cpp
   fit.cpp
   analysis.cpp

@@ -1,5 +1,7 @@
 #include "analysis.h"
 
+#include "run_description.h"
+
 #include <cmath>
 #include <numeric>
 
@@ -202,45 +204,46 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   if (run.blocks.empty()) throw RunFileError("the run file holds no finished block yet");
   Context ctx{run, opt, {}, {}, {}, {}, 0, 0, 0, 1, 0, 0};
   const RunMetadata &m = run.meta;
-  double dr = m.number("dr");
-  for (int k = 0; k < run.shape.nr; ++k) ctx.r.push_back(k * dr);
-  ctx.lags_tau = m.array("lags_tau");
-  ctx.lags_steps = m.array("lags_steps");
-  std::string comps = m.string("components");
+  const RunDescription d = RunDescription::from_metadata(m);
+  if (!std::isfinite(d.dr) || d.lags_tau.empty() || d.components.empty())
+    throw RunFileError("the run file lacks dr, lags_tau or components");
+  for (int k = 0; k < run.shape.nr; ++k) ctx.r.push_back(k * d.dr);
+  ctx.lags_tau = d.lags_tau;
+  ctx.lags_steps = d.lags_steps;
+  const std::string &comps = d.components;
   for (size_t p = 0; p < comps.size(); p += 3) ctx.names.push_back(comps.substr(p, 2));
   if (static_cast<int>(ctx.names.size()) != run.shape.ncomp)
     throw RunFileError("the run file's components attribute does not match its shape");
   for (int c = 0; c < run.shape.ncomp; ++c)
     if (ctx.names[c] == "yy") ctx.yy = c;
-  ctx.area = m.number("area");
-  ctx.bin = m.numbers.count("profile_bin") ? m.number("profile_bin") : 0;
-  ctx.zlo = m.numbers.count("profile_zlo") ? m.number("profile_zlo") : 0;
-  ctx.g = m.numbers.count("g") ? m.number("g") : 1.0;
-  ctx.theta = m.numbers.count("theta") ? m.number("theta") : NAN;
-  ctx.z_layer = m.numbers.count("layer_zcenter") ? m.number("layer_zcenter") : NAN;
+  ctx.area = d.area;
+  ctx.bin = d.profile_bin;
+  ctx.zlo = d.profile_zlo;
+  ctx.g = std::isfinite(d.g) ? d.g : 1.0;
+  ctx.theta = d.theta;
+  ctx.z_layer = d.layer_zcenter;
 
   Block total = run.total();
   // A surface layer has no fixed centre: read its shear rate and strain at its mean height.
-  if (m.numbers.count("layer_is_surface") && m.number("layer_is_surface") != 0 &&
-      run.shape.nz > 0 && total.samples > 0) {
+  if (d.layer_is_surface != 0 && run.shape.nz > 0 && total.samples > 0) {
     std::vector<double> per_sample(run.shape.nz);
     for (int i = 0; i < run.shape.nz; ++i) per_sample[i] = total.profile_count[i] / total.samples;
-    ctx.z_layer = top_layer_height(per_sample, ctx.zlo, ctx.bin, m.number("layer_surface_count"));
+    ctx.z_layer = top_layer_height(per_sample, ctx.zlo, ctx.bin, d.layer_surface_count);
   }
 
   RunAnalysis out;
   out.theta = ctx.theta;
   out.z_layer = ctx.z_layer;
-  out.h_nominal = m.numbers.count("h") ? m.number("h") : NAN;
+  out.h_nominal = d.user_number("h");
   out.epsilon = opt.epsilon;
   out.decay_fraction = opt.decay_fraction;
   out.blocks = static_cast<long>(run.blocks.size());
   out.r = ctx.r;
   out.samples = total.samples;
   if (run.shape.nz == 0) out.warnings.push_back("no depth profiles in the file: no phi, gdot, I");
-  if (m.numbers.count("grains_below_base_max") && m.number("grains_below_base_max") > 0)
+  if (d.grains_below_base_max > 0)
     out.warnings.push_back(
-        "up to " + std::to_string(static_cast<long>(m.number("grains_below_base_max"))) +
+        "up to " + std::to_string(static_cast<long>(d.grains_below_base_max)) +
         " grains were below the base during the run: the base leaked (contacts too soft for its "
         "gaps?), so this is not the chute flow it describes");
   Point est = evaluate(ctx, total);
@@ -366,7 +369,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
       lr.comps.push_back(cc);
     }
     if (run.shape.nhist > 0) {
-      double range = m.numbers.count("hist_range") ? m.number("hist_range") : 6.0;
+      double range = d.hist_range;
       double width = 2 * range / run.shape.nhist;
       for (int i = 0; i < run.shape.nhist; ++i)
         lr.hist_centres.push_back(-range + (i + 0.5) * width);

@@ -1,5 +1,7 @@
 #include "runfile.h"
 
+#include "run_description.h"
+
 #include <cmath>
 
 #include <hdf5.h>
@@ -262,9 +264,7 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
       throw RunFileError("run file " + path + " holds blocks of another shape; cannot append");
     // the blocks of one file must measure the same thing: the description that the analysis
     // reads from the file's attributes must hold for the new blocks too
-    for (const char *k : {"dt", "every", "samples_per_block", "dr", "width", "theta", "g",
-                          "layer_zcenter", "layer_half", "layer_surface_count", "zbase",
-                          "profile_bin", "hist_range", "area"}) {
+    for (const std::string &k : RunDescription::measurement_names()) {
       const auto &on = old.meta.numbers;
       auto a = on.find(k), b = meta.numbers.find(k);
       if (a != on.end() && b != meta.numbers.end() &&
@@ -273,19 +273,16 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
                            std::to_string(a->second) + ", this run has " +
                            std::to_string(b->second) + "; cannot append (a new file, or the "
                            "same settings)");
-    }
-    for (const char *k : {"components", "layer", "mean"}) {
       const auto &os = old.meta.strings;
-      auto a = os.find(k), b = meta.strings.find(k);
-      if (a != os.end() && b != meta.strings.end() && a->second != b->second)
-        throw RunFileError("run file " + path + " was written with " + k + " '" + a->second +
-                           "', this run has '" + b->second + "'; cannot append");
-    }
-    {
+      auto sa = os.find(k), sb = meta.strings.find(k);
+      if (sa != os.end() && sb != meta.strings.end() && sa->second != sb->second)
+        throw RunFileError("run file " + path + " was written with " + k + " '" + sa->second +
+                           "', this run has '" + sb->second + "'; cannot append");
       const auto &oa = old.meta.arrays;
-      auto a = oa.find("lags_steps"), b = meta.arrays.find("lags_steps");
-      if (a != oa.end() && b != meta.arrays.end() && a->second != b->second)
-        throw RunFileError("run file " + path + " was written with other lags; cannot append");
+      auto aa = oa.find(k), ab = meta.arrays.find(k);
+      if (aa != oa.end() && ab != meta.arrays.end() && aa->second != ab->second)
+        throw RunFileError("run file " + path + " was written with other " + k +
+                           (k == "lags_steps" ? " (other lags)" : "") + "; cannot append");
     }
     if (!old.has_u2_inst)
       throw RunFileError("run file " + path +

@@ -10,6 +10,7 @@
 
 #include "analysis.h"
 #include "random.h"
+#include "run_description.h"
 #include "runfile.h"
 
 struct SyntheticRun {
@@ -43,23 +44,19 @@ struct SyntheticRun {
   void write(const std::string &path) const {
     using namespace chutecorr;
     BlockShape shape{static_cast<int>(lags_tau.size()), static_cast<int>(comps.size()), nr, 0, nz};
-    RunMetadata m;
-    std::string names;
-    for (size_t c = 0; c < comps.size(); ++c) names += (c ? "," : "") + comps[c];
-    m.strings["components"] = names;
-    m.numbers["dr"] = dr;
-    m.numbers["area"] = area;
-    m.numbers["profile_bin"] = bin;
-    m.numbers["profile_zlo"] = 0;
-    m.numbers["theta"] = theta;
-    m.numbers["g"] = 1;
-    m.numbers["h"] = h;
-    m.numbers["layer_zcenter"] = z_layer;
-    m.arrays["lags_tau"] = lags_tau;
-    std::vector<double> steps;
-    for (double t : lags_tau) steps.push_back(t / dt);
-    m.arrays["lags_steps"] = steps;
-    RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, m);
+    RunDescription d;
+    for (size_t c = 0; c < comps.size(); ++c) d.components += (c ? "," : "") + comps[c];
+    d.dr = dr;
+    d.area = area;
+    d.profile_bin = bin;
+    d.profile_zlo = 0;
+    d.theta = theta;
+    d.g = 1;
+    d.user["h"] = h;
+    d.layer_zcenter = z_layer;
+    d.lags_tau = lags_tau;
+    for (double t : lags_tau) d.lags_steps.push_back(t / dt);
+    RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, d.to_metadata());
     Random rng(seed);
     auto gauss = [&] {  // Box-Muller from the portable uniform stream
       double u1 = 1.0 - rng.uniform(), u2 = rng.uniform();

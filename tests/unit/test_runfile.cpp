@@ -4,10 +4,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "analysis.h"
+#include "run_description.h"
 #include "runfile.h"
 #include "synthetic_run.h"
 
@@ -161,4 +163,49 @@ TEST(RunFile, FilesWithoutInstantaneousFluctuationsReadAndWarn) {
   EXPECT_TRUE(warned);
   EXPECT_THROW(RunFileWriter(path, RunFileWriter::Mode::append, old.shape, old.meta), RunFileError);
   std::remove(path.c_str());
+}
+
+// The run description is the one owner of the attribute names: what it writes, it reads back, a
+// user attribute stays a user attribute, and the names it owns are reserved.
+TEST(RunDescription, RoundTripsThroughARunFileAndKeepsUserAttributesApart) {
+  RunDescription d;
+  d.theta = 23;
+  d.dt = 1e-4;
+  d.dr = 0.25;
+  d.components = "yy,xx";
+  d.layer = "bulk z 11.5 half 0.5";
+  d.lags_steps = {200, 2000};
+  d.lags_tau = {0.02, 0.2};
+  d.stationarity_verdict = 1;
+  d.drift_vx = 0.003;
+  d.user["h"] = 20;
+  d.user["kn"] = 2e5;
+  BlockShape shape{2, 2, 5, 0, 0};
+  const std::string path = "/tmp/chutecorr-rundesc-" + std::to_string(getpid()) + ".h5";
+  {
+    RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, d.to_metadata());
+    Block b;
+    b.resize(shape);
+    b.samples = 1;
+    w.append(b);
+  }
+  RunDescription back = RunDescription::from_metadata(read_run_file(path).meta);
+  std::remove(path.c_str());
+  EXPECT_EQ(back.theta, 23);
+  EXPECT_EQ(back.dt, 1e-4);
+  EXPECT_EQ(back.components, "yy,xx");
+  EXPECT_EQ(back.layer, d.layer);
+  EXPECT_EQ(back.lags_steps, d.lags_steps);
+  EXPECT_EQ(back.stationarity_verdict, 1);
+  EXPECT_EQ(back.drift_vx, 0.003);
+  EXPECT_TRUE(std::isnan(back.width));  // not given: not written, NaN again
+  EXPECT_TRUE(std::isnan(back.g));
+  EXPECT_EQ(back.user_number("h"), 20);
+  EXPECT_EQ(back.user.size(), 2u);  // h and kn, nothing the description owns
+  EXPECT_TRUE(RunDescription::is_reserved("theta"));
+  EXPECT_TRUE(RunDescription::is_reserved("schema_version"));
+  EXPECT_FALSE(RunDescription::is_reserved("kn"));
+  const auto &m = RunDescription::measurement_names();
+  EXPECT_NE(std::find(m.begin(), m.end(), "dt"), m.end());
+  EXPECT_EQ(std::find(m.begin(), m.end(), "creator"), m.end());
 }
