@@ -21,7 +21,7 @@ struct Result {
 };
 
 Result run(const std::string &args) {
-  std::string errfile = "/tmp/fitcorr-err-" + std::to_string(getpid());
+  std::string errfile = ::testing::TempDir() + "fitcorr-err-" + std::to_string(getpid());
   std::string cmd = std::string(FITCORR) + " " + args + " 2>" + errfile;
   FILE *p = popen(cmd.c_str(), "r");
   Result r;
@@ -41,7 +41,7 @@ Result run(const std::string &args) {
 class FitcorrCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = "/tmp/fitcorr-cli-" + std::to_string(getpid());
+    dir = ::testing::TempDir() + "fitcorr-cli-" + std::to_string(getpid());
     std::string cmd = "mkdir -p " + dir;
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     file = dir + "/run.h5";

@@ -181,7 +181,7 @@ TEST(RunDescription, RoundTripsThroughARunFileAndKeepsUserAttributesApart) {
   d.user["h"] = 20;
   d.user["kn"] = 2e5;
   BlockShape shape{2, 2, 5, 0, 0};
-  const std::string path = "/tmp/chutecorr-rundesc-" + std::to_string(getpid()) + ".h5";
+  const std::string path = temp_path("rundesc.h5");
   {
     RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, d.to_metadata());
     Block b;
