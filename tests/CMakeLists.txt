@@ -13,7 +13,7 @@ add_executable(core_tests
   unit/test_breathing.cpp
   unit/test_blocking.cpp
 )
-target_link_libraries(core_tests PRIVATE chutecorr_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE chutecorr_core fitcorr_analysis GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
@@ -23,7 +23,7 @@ endif()
 add_executable(fitcorr_cli_tests fitcorr/test_cli.cpp)
 target_include_directories(fitcorr_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(fitcorr_cli_tests PRIVATE FITCORR="${CMAKE_BINARY_DIR}/fitcorr")
-target_link_libraries(fitcorr_cli_tests PRIVATE chutecorr_core nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(fitcorr_cli_tests PRIVATE chutecorr_core fitcorr_analysis nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(fitcorr_cli_tests fitcorr)
 gtest_discover_tests(fitcorr_cli_tests DISCOVERY_TIMEOUT 60)
 

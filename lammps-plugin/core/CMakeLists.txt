@@ -1,5 +1,6 @@
 # The LAMMPS-free numerical core: one implementation of each equation, linked by the plugin and
-# by fitcorr, unit-tested without LAMMPS.
+# by fitcorr, unit-tested without LAMMPS. What only fitcorr uses (the analysis, the fits, the
+# blocking analysis) is in postproc/.
 add_library(chutecorr_core STATIC
   overlap_grid.cpp
   packing.cpp
@@ -12,14 +13,11 @@ add_library(chutecorr_core STATIC
   runfile.cpp
   run_description.cpp
   profile.cpp
-  fit.cpp
-  analysis.cpp
   breathing.cpp
-  blocking.cpp
 )
 target_include_directories(chutecorr_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(chutecorr_core PUBLIC Eigen3::Eigen PkgConfig::FFTW3 ${HDF5_C_LIBRARIES})
+target_link_libraries(chutecorr_core PUBLIC PkgConfig::FFTW3 ${HDF5_C_LIBRARIES})
 target_include_directories(chutecorr_core PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_options(chutecorr_core PRIVATE -Wall -Wextra)
 
@@ -32,8 +30,3 @@ if(CHUTECORR_NATIVE AND CHUTECORR_HAS_MARCH_NATIVE)
   target_compile_options(chutecorr_core PRIVATE -march=native)
 endif()
 
-# GCC 12 warns of an uninitialised register inside Eigen's own AVX-512 reduction when fit.cpp is
-# built with -march=native (a known false positive in the system header): keep the build clean.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(fit.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()
