@@ -1,5 +1,5 @@
 /* compute chute/corr: per-frame numerator and denominator sums of C_ab(r) (Baran et al. 2006,
-   Eq. cxx) for the layers and lags of a compute chute/layer. Global array: row k is r_k;
+   Sec. II.B, Eq. (8)) for the layers and lags of a compute chute/layer. Global array: row k is r_k;
    column 1 is r, then for each lag its numerators (one per component) and its denominators (one
    per separation direction used). fix ave/time ... mode vector sums them over time; the ratio
    is taken at the end. See docs/compute_chute_corr.md. */

@@ -318,7 +318,7 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     if (paper) p.references.push_back({"paper (Table I)", x, y});
   };
   std::string run = "theta " + fmt(a.theta, 1) + ", z_layer " + fmt(a.z_layer, 1);
-  // Fig. surf: normalised C_ab(r), log scale, with the fitted exponentials
+  // Fig. 5 (surf): normalised C_ab(r), log scale, with the fitted exponentials
   for (size_t l = 0; l < a.lags.size(); ++l) {
     const auto &lag = a.lags[l];
     Plot p;
@@ -349,7 +349,7 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     }
     save(p, "corr_lag" + std::to_string(l) + ".svg");
   }
-  // Figs. lyy_surf and lyy_epsilon
+  // Figs. 8 (lyy_surf) and 10 (lyy_epsilon)
   Plot pt{"lambda_yy against dt, " + run, "dt / tau0", "lambda_yy / d", false, {}};
   Plot pe{"lambda_yy against strain, " + run, "strain eps = gdot dt (dimensionless)",
           "lambda_yy / d", false, {}};
@@ -371,7 +371,7 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   save(pt, "lambda_yy_vs_dt.svg");
   save(pe, "lambda_yy_vs_strain.svg");
   save(ps, "sigma2_vs_strain.svg");
-  // velocity PDFs (inset of Fig. cyy0_epsilon)
+  // velocity PDFs (inset of Fig. 12 (cyy0_epsilon))
   if (!a.lags.empty() && !a.lags[0].hist_centres.empty()) {
     Plot pp{"PDF of u_y / sqrt(<u_y^2>), " + run,
             "u_y / sqrt(<u_y^2>) (dimensionless)",
@@ -420,7 +420,7 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
 std::vector<std::string> plot_compare(const std::vector<std::string> &files,
                                       const std::vector<chutecorr::RunAnalysis> &runs,
                                       const std::string &dir) {
-  // Figs. lyy_surf and lyy_epsilon: lambda_yy of several runs on one set of axes
+  // Figs. 8 (lyy_surf) and 10 (lyy_epsilon): lambda_yy of several runs on one set of axes
   Plot pt{"lambda_yy against dt", "dt / tau0", "lambda_yy / d", false, {}, true};
   Plot pe{"lambda_yy against strain", "strain eps = gdot dt (dimensionless)", "lambda_yy / d",
           false, {}, true};

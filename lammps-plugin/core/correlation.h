@@ -1,4 +1,4 @@
-// Two-point velocity correlations in a layer (Baran et al. 2006, Eq. cxx):
+// Two-point velocity correlations in a layer (Baran et al. 2006, Sec. II.B, Eq. (8)):
 //
 //   C_ab(r) = sum_t sum_ij u_b^i u_b^j D(dx_ij + [a=x] r) D(dy_ij + [a=y] r)
 //             / sum_t sum_ij D(dx_ij + [a=x] r) D(dy_ij + [a=y] r),
