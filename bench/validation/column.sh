@@ -13,13 +13,14 @@
 # then the rest unmeasured; after it stationarity.py judges the logs so far (span: the last
 # three replicas). It stops once the verdict is "stationary" with three replicas in the window,
 # or after MAXCHUNKS chunks (default 12). Rerunning the command resumes after the last finished
-# part. Everything goes to $CHUTECORR_RUNS/columns/NAME (outside git); the script runs from a
+# part, and inside a chunk from its newest restart file (every RESTART_EVERY steps, default 2e5). Everything goes to $CHUTECORR_RUNS/columns/NAME (outside git); the script runs from a
 # private copy of itself, of inputs/chute.in and of the plugin, so the tree may change meanwhile.
 set -euo pipefail
 name=$1 theta=$2 h=$3 parent=$4 np=${5:-1}
 here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 chunk=${CHUNK:-1000000} measure=${MEASURE:-200000} maxchunks=${MAXCHUNKS:-12}
+restart_every=${RESTART_EVERY:-200000}  # restart files inside a chunk, to resume a stopped one
 mkdir -p "$runs"
 if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   # private copies, then run the copy
@@ -64,15 +65,33 @@ for (( k = 0; k < maxchunks; k++ )); do
       -var restartevery "$measure" -log "log.rep$k"
     rm -f rep$k.restart.a rep$k.restart.b rep$k.data
   fi
-  "${lmp[@]}" "${common[@]}" -var restart "rep$k.restart" -var measure 0 -var run "$((chunk - measure))" \
-    -var out "chunk$k" -var restartevery "$((chunk - measure))" -log "log.chunk$k"
+  # the unmeasured part runs up to the chunk's last step, from the newest restart file inside it
+  # (a run stopped mid-chunk goes on where its last restart file left it; its log is a new one)
+  from_file=rep$k.restart log=log.chunk$k
+  for f in chunk$k.restart.a chunk$k.restart.b; do
+    if [ -f "$f" ] && [ "$f" -nt "$from_file" ]; then from_file=$f; fi
+  done
+  if [ "$from_file" != "rep$k.restart" ]; then
+    n=0
+    while [ -f "log.chunk$k.resume$n" ]; do n=$((n + 1)); done
+    log=log.chunk$k.resume$n
+    cp "$from_file" "resume$k.restart"
+    from_file=resume$k.restart
+    echo "$(date -u +%FT%TZ) chunk $k resumed from its restart file" >> progress.log
+  fi
+  "${lmp[@]}" "${common[@]}" -var restart "$from_file" -var measure 0 -var run "$(( (k + 1) * chunk ))" \
+    -var upto 1 -var out "chunk$k" -var restartevery "$(( restart_every ))" -log "$log"
+  rm -f "resume$k.restart"
   rm -f chunk$k.restart.a chunk$k.restart.b
   # the end state of the last chunk (a parent for a neighbouring column)
   gzip -c "chunk$k.data" > state.data.gz
   rm -f "chunk$k.data"
   touch "chunk$k.done"
   logs=()
-  for (( j = 0; j <= k; j++ )); do logs+=("log.rep$j" "log.chunk$j"); done
+  for (( j = 0; j <= k; j++ )); do
+    logs+=("log.rep$j" "log.chunk$j")
+    for f in log.chunk$j.resume*; do [ -f "$f" ] && logs+=("$f"); done
+  done
   python3 stationarity.py --span $(( 3 * chunk )) --json verdict.json "${logs[@]}" > /dev/null
   v=$(python3 -c 'import json; print(json.load(open("verdict.json"))["verdict"])')
   echo "$(date -u +%FT%TZ) chunk $k done ($(( (k + 1) * chunk )) steps): $v" >> progress.log
