@@ -50,3 +50,8 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE AND EXISTS "${LAMMPS_SOURCE_DIR}
             ${LAMMPS_SOURCE_DIR})
   set_tests_properties(QuickStartSnippetRuns PROPERTIES TIMEOUT 600)
 endif()
+
+# bench/validation/results.json is generated: it must be what collect.sh makes of the committed
+# fits (fails if either changed without the other).
+add_test(NAME ValidationResultsAreRegenerated
+  COMMAND bash -c "out=$(mktemp) && bash '${PROJECT_SOURCE_DIR}/bench/validation/collect.sh' \"$out\" && cmp \"$out\" '${PROJECT_SOURCE_DIR}/bench/validation/results.json'; s=$?; rm -f \"$out\"; exit $s")

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Gathers the rows that bench/validation/run.sh produced (ROW.fit.json, ROW.run.json) into
 # bench/validation/results.json, next to the paper's values (paper.json). Needs jq.
+#   bench/validation/collect.sh [OUT]   (default results.json; ctest regenerates into a temporary
+#   file and compares it with the committed one)
 #   results.json: a list, one object per row, keys theta h z_layer phi_bulk vx gammadot I u2
 #   lambda_yy lambda_yy_err equil_steps prod_steps seed convention paper (+ errors, and for the
 #   Appendix B rows lambda_yy_dt1 / lambda_xx_dt1; surface rows lambda_yy_vs_dt). Rows ROWnb
@@ -9,6 +11,7 @@
 # I is gdot d / sqrt(P / (phi_bulk rho_g)), the convention that reproduces the paper's column
 # (docs/validation.md); I_rho_g uses P / rho_g. u2 is <(u^inst)^2> from the grains' velocities.
 set -euo pipefail
+out=$(realpath -m "${1:-$(dirname "$0")/results.json}")
 val=$(cd "$(dirname "$0")" && pwd)
 cd "$val"
 rows=()
@@ -51,5 +54,5 @@ for name in $(jq -r '.rows | keys[]' paper.json); do
     {name: $name, theta: $paper.theta, h: $paper.h, z_layer: $paper.z_layer,
      status: "not run: equilibration not finished (docs/validation.md)", paper: $paper}')")
 done
-printf '%s\n' "${rows[@]}" | jq -s . > results.json
-jq -r '.[] | select(.paper | type == "object") | [.name, .phi_bulk, .paper.phi_bulk, .vx, .paper.vx, .lambda_yy, .paper.lambda_yy] | @tsv' results.json
+printf '%s\n' "${rows[@]}" | jq -s . > "$out"
+[ -n "${1:-}" ] || jq -r '.[] | select(.paper | type == "object") | [.name, .phi_bulk, .paper.phi_bulk, .vx, .paper.vx, .lambda_yy, .paper.lambda_yy] | @tsv' "$out"
