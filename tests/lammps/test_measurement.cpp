@@ -160,15 +160,18 @@ TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
   }
 }
 
+// A kill lands between blocks in all but the few milliseconds a block takes to be written
+// (docs/run-file.md): blocks of 500 samples (~0.4 s of this run apart, ~4 ms to write) keep the
+// chance of killing a write below 1 %, as in a real run (a block every ~10 s).
 TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
-  // 5 samples per block every 10 steps; SIGKILL after about two seconds of a long run
+  // 500 samples per block every 10 steps; SIGKILL after about five seconds of a long run
   std::string in =
-      free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C\nrun 100000000\n";
-  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 3");
+      free_streaming() + kMeasure + "fix H all chute/h5 10 500 run.h5 corr C\nrun 100000000\n";
+  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 5");
   EXPECT_EQ(r.exit_code, 128 + 9) << r.output;
   chutecorr::RunFile rf = chutecorr::read_run_file(r.dir + "/run.h5");
   ASSERT_GE(rf.blocks.size(), 1u);
-  for (const auto &b : rf.blocks) EXPECT_EQ(b.samples, 5);
+  for (const auto &b : rf.blocks) EXPECT_EQ(b.samples, 500);
   EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
 }
 
@@ -418,9 +421,10 @@ TEST(InputScript, RestartContinuationAppendsToTheRunFile) {
 // A killed run's file opens with the standard tools as it is (no h5clear).
 TEST(RunFileFromLammps, AKilledRunsFileOpensInH5dump) {
   std::string in =
-      free_streaming() + kMeasure + "fix H all chute/h5 10 5 run.h5 corr C\nrun 100000000\n";
-  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 3");
+      free_streaming() + kMeasure + "fix H all chute/h5 10 500 run.h5 corr C\nrun 100000000\n";
+  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 5");
   ASSERT_EQ(r.exit_code, 128 + 9) << r.output;
+  ASSERT_GE(chutecorr::read_run_file(r.dir + "/run.h5").blocks.size(), 1u);
   std::string cmd = "h5dump -H '" + r.dir + "/run.h5' > '" + r.dir + "/dump.txt' 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << "h5dump refused the killed run's file";
   cmd = "h5dump -d /blocks/samples '" + r.dir + "/run.h5' > /dev/null 2>&1";
