@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Keeps a column's progress in the repository, so that another machine can go on with it: the end
+# state of its last finished chunk as inputs/states/NAME.data.gz (+ NAME.steps), its thermo logs,
+# progress and verdict in bench/validation/logs/columns/NAME/ (absolute paths replaced by
+# $CHUTECORR_RUNS, $CHUTECORR_CACHE, $HOME). Run files and restart files stay outside git.
+# Commit a state only when it changed meaningfully (at most once per column per session).
+#   bench/validation/archive_column.sh NAME
+set -euo pipefail
+here=$(cd "$(dirname "$0")/../.." && pwd)
+name=$1
+runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
+[ -f "$runs/state.data.gz" ] || { echo "archive_column.sh: $name has no finished chunk yet" >&2; exit 1; }
+done_chunks=$(ls "$runs"/chunk*.done 2>/dev/null | wc -l)
+chunk=${CHUNK:-1000000}
+cp "$runs/state.data.gz" "$here/inputs/states/$name.data.gz"
+echo $(( done_chunks * chunk )) > "$here/inputs/states/$name.steps"
+out=$here/bench/validation/logs/columns/$name
+mkdir -p "$out"
+scrub() { sed -e "s|${CHUTECORR_RUNS:-$HOME/chutecorr-runs}|\$CHUTECORR_RUNS|g" \
+  -e "s|${CHUTECORR_CACHE:-$HOME/.cache/chutecorr}|\$CHUTECORR_CACHE|g" -e "s|$HOME|\$HOME|g" "$1"; }
+for f in "$runs"/log.* "$runs"/progress.log "$runs"/verdict.json; do
+  [ -f "$f" ] && scrub "$f" > "$out/$(basename "$f")"
+done
+echo "archive_column.sh: $name: $done_chunks chunks ($(cat "$here/inputs/states/$name.steps") steps)"
