@@ -24,10 +24,9 @@ namespace {
 constexpr int kColumns = 8;
 // Bounds on the size-like arguments, checked before anything is allocated: the history fix keeps
 // 3 + 3 sum_l (K_l + 1) doubles per grain (K_l <= snapshots).
-constexpr int kMaxLags = 64;
-constexpr int kMaxSnapshots = 1000;
+constexpr int kMaxLags = FixChuteHistory::kMaxLags;
+constexpr int kMaxSnapshots = FixChuteHistory::kMaxSnapshots;
 constexpr bigint kMaxSteps = 1000000000000LL;  // every and lags: 10^12 steps
-constexpr double kMaxHistoryDoubles = 4096;     // per grain: 32 kB
 }  // namespace
 
 ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg) {
@@ -119,13 +118,12 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
                  lag, every_);
   {
     // the history fix's memory per grain, before it exists
-    double doubles = 3;
-    for (bigint lag : lags_) doubles += 3.0 * (std::min<bigint>(lag / every_, snapshots_) + 1);
-    if (doubles > kMaxHistoryDoubles)
+    const double doubles = FixChuteHistory::values_per_grain(lags_, every_, snapshots_);
+    if (doubles > FixChuteHistory::kMaxValuesPerGrain)
       error->all(FLERR,
                  "Compute chute/layer: {} lags with snapshots {} need {:.0f} values per grain "
                  "({:.1f} MB for 1000 grains), more than {:.0f}: fewer lags or snapshots",
-                 nlags(), snapshots_, doubles, doubles * 8e-3, kMaxHistoryDoubles);
+                 nlags(), snapshots_, doubles, doubles * 8e-3, FixChuteHistory::kMaxValuesPerGrain);
   }
   if (domain->triclinic) error->all(FLERR, "Compute chute/layer does not support triclinic boxes");
   if (domain->zperiodic)

@@ -1,5 +1,6 @@
 #include "fix_chute_history.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -24,18 +25,19 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix chute/history command");
   int kmax = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
   // normally written by compute chute/layer, which bounds these; a hand-written line is checked
-  if (every_ <= 0 || lags_.empty() || lags_.size() > 64 || kmax < 1 || kmax > 1000)
+  if (every_ <= 0 || lags_.empty() || static_cast<int>(lags_.size()) > kMaxLags || kmax < 1 ||
+      kmax > kMaxSnapshots)
     error->all(FLERR,
-               "Illegal fix chute/history command: every > 0, 1..64 lags, snapshots in 1..1000");
-  double doubles = 3;
-  for (bigint lag : lags_) {
+               "Illegal fix chute/history command: every > 0, 1..{} lags, snapshots in 1..{}",
+               kMaxLags, kMaxSnapshots);
+  for (bigint lag : lags_)
     if (lag <= 0 || lag % every_)
       error->all(FLERR, "Fix chute/history: lag {} must be a positive multiple of every ({})", lag,
                  every_);
-    doubles += 3.0 * (std::min<bigint>(lag / every_, kmax) + 1);
-  }
-  if (doubles > 4096)
-    error->all(FLERR, "Fix chute/history: {:.0f} values per grain, more than 4096", doubles);
+  const double doubles = values_per_grain(lags_, every_, kmax);
+  if (doubles > kMaxValuesPerGrain)
+    error->all(FLERR, "Fix chute/history: {:.0f} values per grain, more than {:.0f}", doubles,
+               kMaxValuesPerGrain);
   // K_l: the largest divisor of lag/every not above kmax, so snapshots fall on sampled steps
   int total = 0;
   for (bigint lag : lags_) {
@@ -61,6 +63,13 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+}
+
+double FixChuteHistory::values_per_grain(const std::vector<bigint> &lags, bigint every,
+                                         int snapshots) {
+  double doubles = 3;
+  for (bigint lag : lags) doubles += 3.0 * (std::min<bigint>(lag / every, snapshots) + 1);
+  return doubles;
 }
 
 FixChuteHistory::~FixChuteHistory() {

@@ -40,6 +40,13 @@ class FixChuteHistory : public Fix {
   void restart(char *) override;
   double memory_usage() override;
 
+  // Its bounds (compute chute/layer checks its keywords against them before making the fix) and
+  // the values it keeps per grain: 3 + 3 sum_l (min(lag_l / every, snapshots) + 1).
+  static constexpr int kMaxLags = 64;
+  static constexpr int kMaxSnapshots = 1000;
+  static constexpr double kMaxValuesPerGrain = 4096;  // 32 kB a grain
+  static double values_per_grain(const std::vector<bigint> &lags, bigint every, int snapshots);
+
   int nlags() const { return static_cast<int>(lags_.size()); }
   bigint lag(int l) const { return lags_[l]; }
   int every() const { return every_; }

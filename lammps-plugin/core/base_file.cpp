@@ -163,44 +163,52 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
     throw PackingError("tiling gives " + std::to_string(tile.size() * nx * ny) +
                        " base grains, more than the limit " + std::to_string(spec.max_grains));
 
+  // One cell list over the tile (periodic, cells at least a diameter wide) serves both checks
+  // below: each visits only the grains of its 3 x 3 neighbouring cells, never all pairs.
+  const PeriodicPlane tp{0, 0, tlx, tly};
+  const long ncx = std::clamp(static_cast<long>(tlx / dmax), 1L, 1000000L);
+  const long ncy = std::clamp(static_cast<long>(tly / dmax), 1L, 1000000L);
+  std::unordered_map<long, std::vector<int>> cells;
+  auto cell = [&](double x, double y) {
+    return std::make_pair(std::min(ncx - 1, static_cast<long>(x / tlx * ncx)),
+                          std::min(ncy - 1, static_cast<long>(y / tly * ncy)));
+  };
+  for (size_t k = 0; k < tile.size(); ++k) {
+    auto [i, j] = cell(tile[k].x, tile[k].y);
+    cells[i * ncy + j].push_back(static_cast<int>(k));
+  }
+  // calls f(k) for the tile grains near (x, y), each neighbouring cell once (fewer than 3 cells
+  // along an axis wrap onto each other)
+  auto for_near = [&](double x, double y, auto &&f) {
+    auto [i, j] = cell(x, y);
+    std::vector<long> seen;
+    for (long di = -1; di <= 1; ++di)
+      for (long dj = -1; dj <= 1; ++dj) {
+        long c = ((i + di + ncx) % ncx) * ncy + (j + dj + ncy) % ncy;
+        if (std::find(seen.begin(), seen.end(), c) != seen.end()) continue;
+        seen.push_back(c);
+        auto it = cells.find(c);
+        if (it != cells.end())
+          for (int k : it->second) f(k);
+      }
+  };
+
   // The file must repeat with the tile's period: every grain has its copy in the tile.
   if (fx * fy > 1) {
     if (static_cast<long>(tile.size()) * fx * fy != static_cast<long>(file.grains.size()))
       throw PackingError("the data file's base does not repeat with the tile's period (" +
                          std::to_string(tile.size()) + " grains in the tile, " +
                          std::to_string(file.grains.size()) + " in the file)");
-    std::unordered_map<long, std::vector<int>> cells;
-    const long ncx = std::max(1L, static_cast<long>(tlx)),
-               ncy = std::max(1L, static_cast<long>(tly));
-    auto cell = [&](double x, double y) {
-      long i = std::min(ncx - 1, static_cast<long>(x / tlx * ncx));
-      long j = std::min(ncy - 1, static_cast<long>(y / tly * ncy));
-      return std::make_pair(i, j);
-    };
-    for (size_t k = 0; k < tile.size(); ++k) {
-      auto [i, j] = cell(tile[k].x, tile[k].y);
-      cells[i * ncy + j].push_back(static_cast<int>(k));
-    }
-    const PeriodicPlane tp{0, 0, tlx, tly};
     const double tol = 1e-3 * dmax;
     for (Sphere s : file.grains) {
       s.x = PeriodicPlane::wrap(s.x - file.xlo, 0, tlx);
       s.y = PeriodicPlane::wrap(s.y - file.ylo, 0, tly);
-      auto [i, j] = cell(s.x, s.y);
       bool found = false;
-      for (long di = -1; di <= 1 && !found; ++di)
-        for (long dj = -1; dj <= 1 && !found; ++dj) {
-          auto it = cells.find(((i + di + ncx) % ncx) * ncy + (j + dj + ncy) % ncy);
-          if (it == cells.end()) continue;
-          for (int k : it->second) {
-            const Sphere &t = tile[k];
-            if (std::fabs(tp.dx(s.x, t.x)) < tol && std::fabs(tp.dy(s.y, t.y)) < tol &&
-                std::fabs(s.z - t.z) < tol) {
-              found = true;
-              break;
-            }
-          }
-        }
+      for_near(s.x, s.y, [&](int k) {
+        const Sphere &t = tile[k];
+        found = found || (std::fabs(tp.dx(s.x, t.x)) < tol && std::fabs(tp.dy(s.y, t.y)) < tol &&
+                          std::fabs(s.z - t.z) < tol);
+      });
       if (!found)
         throw PackingError(
             "the data file's base does not repeat with the tile's period: a grain "
@@ -210,9 +218,9 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
   }
 
   // Seams: the tile as its own periodic image holds every pair that the tiled base holds.
-  const PeriodicPlane tp{0, 0, tlx, tly};
   for (size_t i = 0; i < tile.size(); ++i)
-    for (size_t j = i + 1; j < tile.size(); ++j) {
+    for_near(tile[i].x, tile[i].y, [&](int j) {
+      if (j <= static_cast<int>(i)) return;
       double dx = tp.dx(tile[i].x, tile[j].x), dy = tp.dy(tile[i].y, tile[j].y);
       double dz = tile[i].z - tile[j].z;
       double depth =
@@ -221,7 +229,7 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
         throw PackingError("two base grains of the tile overlap by " + std::to_string(depth) +
                            " (more than " + std::to_string(spec.max_overlap) +
                            "): the tile's period does not match its grains");
-    }
+    });
 
   std::vector<Sphere> out;
   out.reserve(tile.size() * nx * ny);
