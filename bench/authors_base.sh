@@ -11,29 +11,25 @@
 #   bench/authors_base.sh run [STEPS] | table
 # The tile comes from bench/authors_tile.sh (LAMMPS_SOURCE_DIR or the cached source tree).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 what=${1:?run or table}
 steps=${2:-1500000}
-runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/authors_base
-res=$here/bench/results
-mkdir -p "$runs" "$res"
-cd "$runs"
+run_folder bench/authors_base
 common=(-var lx 20 -var ly 10 -var h 20 -var theta 25 -var seed 12345)
 measure() {  # state out
-  "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$1" "${common[@]}" \
+  "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$1" "${common[@]}" \
     -var run 100000 -var measure 1 -var h5mode overwrite -var thermo 10000 -var lags "200 600 2000 6000" -var block 50 \
     -var out "$2" -log "$2.log" -screen none
 }
 case $what in
   run)
-    cp "$here/inputs/chute.in" chute.in
-    cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
+    private_copies
     "$here/bench/authors_tile.sh" authors_base.data
     head -1 authors_base.data
     for v in "authors:-var start authors_base.data" "default:"; do
       name=${v%%:*} extra=${v#*:}
       # shellcheck disable=SC2086  # $extra is a list of words on purpose
-      ( "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" "${common[@]}" -var n 4544 \
+      ( "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" "${common[@]}" -var n 4544 \
           -var bagnold 9.2 -var run "$steps" -var thermo 10000 $extra -var out "eq_$name" \
           -log "eq_$name.log" -screen none &&
         measure "eq_$name.data" "$name" ) &

@@ -7,25 +7,21 @@
 #   smooth   bcover 0.75, centres in a 0.5 d slab: a flatter base
 #   bench/base_roughness.sh run [STEPS] | table
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 what=${1:?run or table}
 steps=${2:-1500000}
-runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/base
-res=$here/bench/results
-mkdir -p "$runs" "$res"
-cd "$runs"
+run_folder bench/base
 measure() {  # state out
-  "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$1" -var lx 10 \
+  "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$1" -var lx 10 \
     -var ly 10 -var h 20 -var theta 25 -var run 100000 -var measure 1 -var h5mode overwrite -var thermo 10000 \
     -var lags "200 600 2000 6000" -var block 50 -var out "$2" -log "$2.log" -screen none
 }
 case $what in
   run)
-    cp "$here/inputs/chute.in" chute.in
-    cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
+    private_copies
     for v in "default:" "rough:bthick 1.5" "smooth:bthick 0.5 bcover 0.75"; do
       name=${v%%:*} kw=${v#*:}
-      ( "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \
+      ( "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \
           -var h 20 -var theta 25 -var bagnold 9.2 -var run "$steps" -var thermo 10000 \
           -var base "$kw" -var out "eq_$name" -log "eq_$name.log" -screen none &&
         measure "eq_$name.data" "$name" ) &

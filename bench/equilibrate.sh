@@ -9,7 +9,7 @@
 # $CHUTECORR_RUNS/NAME if there is one (contact history included), else from the committed state
 # inputs/states/NAME.data.gz and its step count inputs/states/NAME.steps (another machine).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 name=$1 theta=$2 n=$3 bagnold=$4 total=${5:-10000000} np=${6:-1}
 chunk=${CHUNK:-500000}
 lx=${LX:-20} ly=${LY:-20}
@@ -17,9 +17,7 @@ h=$(awk -v n="$n" -v a="$lx" -v b="$ly" 'BEGIN { h = n / (a * b * 1.136); print 
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$name
 states=${STATES:-$here/inputs/states}
 mkdir -p "$runs" "$states"
-[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-lmp=("$here/build/lmp")
-[ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
+lammps_command "$np"
 cd "$runs"
 if [ ! -f last.restart ] && [ -f "$states/$name.data.gz" ] && [ -f "$states/$name.steps" ]; then
   cp "$states/$name.steps" steps
@@ -27,7 +25,7 @@ if [ ! -f last.restart ] && [ -f "$states/$name.data.gz" ] && [ -f "$states/$nam
 fi
 # private copies of the plugin and the input: rebuilding build/ or editing inputs/chute.in while
 # this runs must not break a chunk (LAMMPS reads its input file as it goes)
-cp --remove-destination "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+cp --remove-destination "$build/chuteplugin.so" "$runs/chuteplugin.so"
 cp "$here/inputs/chute.in" "$runs/chute.in"
 while :; do
   done_steps=$(cat steps 2>/dev/null || echo 0)

@@ -7,26 +7,22 @@
 # Prints <v_x> of the pile after 10, 25 and 50 tau0 and the final flow state (4 = stopped).
 #   bench/hstop.sh run "2 3 4 5 6" [STEPS] | table
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 what=${1:?run or table}
 heights=${2:-2 3 4 5 6}
 steps=${3:-500000}
 theta=${THETA:-25}
-runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/hstop
-res=$here/bench/results
-mkdir -p "$runs" "$res"
-cd "$runs"
+run_folder bench/hstop
 case $what in
   run)
-    cp "$here/inputs/chute.in" chute.in
-    cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
+    private_copies
     for h in $heights; do
       zhi=$(awk -v h="$h" 'BEGIN { print 2.1 * h + 4 }')
       v=$(awk -v h="$h" 'BEGIN { printf "%.3f", 9.2 * (h / 20) ^ 1.5 }')
       "$here/bench/authors_tile.sh" "authors_h$h.base.data" "$zhi"
       for base in authors default; do
         from=(); [ $base = authors ] && from=(-var start "authors_h$h.base.data")
-        "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 20 -var ly 10 \
+        "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 20 -var ly 10 \
           -var h "$h" -var theta "$theta" -var seed 12345 -var bagnold "$v" -var run "$steps" \
           -var thermo 10000 "${from[@]}" -var out "${base}_h$h" -log "${base}_h$h.log" -screen none
       done

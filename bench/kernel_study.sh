@@ -3,8 +3,8 @@
 # r spacing dr, component set and fft tolerance. Writes bench/results/kernel_study.tsv and the SVGs
 # of docs/benchmarks.md. Pause other runs first for clean timings (pkill -STOP -f "lmp -in").
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
-kb=$here/build/bench/kernel_bench
+source "$(dirname "$0")/lib.sh"
+kb=$build/bench/kernel_bench
 out=$here/bench/results
 mkdir -p "$out" "$here/docs/figures"
 tsv=$out/kernel_study.tsv
@@ -14,7 +14,7 @@ for L in 5 10 20 40 80 120 160; do "$kb" "$L" >> "$tsv"; done           # size: 
 for dr in 0.1 0.5; do DR=$dr "$kb" 20 40 >> "$tsv"; done             # r spacing
 COMPS=yy "$kb" 5 10 20 40 80 160 >> "$tsv"                           # one component
 for tol in 1e-6 1e-10 1e-13; do FFTOL=$tol "$kb" 20 >> "$tsv"; done # fft accuracy
-pt=$here/build/bench/plot_table
+pt=$build/bench/plot_table
 awk -F'\t' 'NR == 1 || ($3 == 0.25 && $4 == "all" && $5 == 1e-08)' "$tsv" > "$out/kernel_size.tsv"
 "$pt" "$out/kernel_size.tsv" "$here/docs/figures/kernel_time_vs_size.svg" --x L \
   --y direct_ms,fft_ms,fft5_ms,brute_ms --logx --logy --title "correlation kernels: time per frame (6 components, dr 0.25)" \

@@ -4,13 +4,12 @@
 # components, fewer lags or a longer sampling interval. 1 rank, h = 20 state, 10000 timed steps
 # after 20000 warm-up steps. Usage: bench/overhead_options.sh [steps]
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 steps=${1:-10000}
-work=$(mktemp -d)
-cd "$work"
+scratch_folder
 share() {
-  "$here/build/lmp" -in "$here/bench/measure.in" -var start "$here/inputs/states/t25h20.data.gz" \
-    -var run "$steps" -var warm 20000 -var plugin "$here/build/chuteplugin.so" "$@" -log log.o -screen none
+  "$build/lmp" -in "$here/bench/measure.in" -var start "$here/inputs/states/t25h20.data.gz" \
+    -var run "$steps" -var warm 20000 -var plugin "$build/chuteplugin.so" "$@" -log log.o -screen none
   awk '/^Loop time/{t=$4} /^Modify +\|/{m=$5} END{printf "%.2f %%", 100*m/t}' log.o
 }
 base=$(share -var mode none)

@@ -7,17 +7,13 @@
 # quiet machine.
 #   bench/overhead_ratio.sh [NP] [PAIRS] [STEPS]
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 np=${1:-1} pairs=${2:-5} steps=${3:-20000}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-lmp=("$here/build/lmp")
-[ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
+scratch_folder
+lammps_command "$np"
 wall() {  # the loop time of the timed run (warm-up excluded)
   "${lmp[@]}" -in "$here/bench/measure.in" -var start "$here/inputs/states/t25h20.data.gz" \
-    -var run "$steps" -var warm 2000 -var plugin "$here/build/chuteplugin.so" "$@" \
+    -var run "$steps" -var warm 2000 -var plugin "$build/chuteplugin.so" "$@" \
     -log log.o -screen none
   awk '/^Loop time/ { t = $4 } END { print t }' log.o
 }

@@ -4,13 +4,11 @@
 # paper's way (dumping the layer slab every 100 steps). Prints a markdown table.
 # Usage: bench/scene_speed.sh [steps] [repeats]
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 steps=${1:-20000}
 reps=${2:-3}
 state=$here/inputs/states/t25h20.data.gz
-work=$(mktemp -d)
-cd "$work"
-[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+scratch_folder
 modify_share() {  # fraction of the loop time spent in fixes and the computes they invoke (Modify)
   awk '/^Loop time/{t=$4} /^Modify +\|/{m=$5} END{print m/t}' log.bench
 }
@@ -18,8 +16,8 @@ rate() {  # np input extra-args... -> steps/s (best of the repeats: least distur
   local np=$1 in=$2; shift 2
   local best=0
   for r in $(seq "$reps"); do
-    mpirun --oversubscribe -np "$np" "$here/build/lmp" -in "$in" -var start "$state" -var run "$steps" -var warm "${WARM:-20000}" \
-      -var plugin "$here/build/chuteplugin.so" "$@" -log log.bench -screen none
+    mpirun --oversubscribe -np "$np" "$build/lmp" -in "$in" -var start "$state" -var run "$steps" -var warm "${WARM:-20000}" \
+      -var plugin "$build/chuteplugin.so" "$@" -log log.bench -screen none
     local s
     s=$(awk -v n="$steps" -v t="$(awk '/^Loop time/{print $4}' log.bench | tail -1)" 'BEGIN{print n/t}')
     best=$(awk -v a="$best" -v b="$s" 'BEGIN{print (b>a)?b:a}')

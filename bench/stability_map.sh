@@ -5,10 +5,9 @@
 # with the largest overlap delta/d seen at 20 thermo steps (the paper's grains: ~1e-3).
 # gamma_n scales as sqrt(k_n) from the paper's pairs (2e3: 5, 2e5: 50, 2e7: 500). Markdown table.
 set -uo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
-work=$(mktemp -d)
-cd "$work"
-"$here/build/lmp" -in "$here/inputs/chute.in" -var plugin "$here/build/chuteplugin.so" -var lx 8 -var ly 8 \
+source "$(dirname "$0")/lib.sh"
+scratch_folder
+"$build/lmp" -in "$here/inputs/chute.in" -var plugin "$build/chuteplugin.so" -var lx 8 -var ly 8 \
   -var h 6 -var run 100000 -var bagnold 1 -var thermo 100000000 -var out pile -log pile.log -screen none > /dev/null 2>&1 ||
   { echo "settling the pile failed" >&2; exit 1; }
 kns=(2e3 2e4 2e5 2e7)
@@ -21,7 +20,7 @@ for kn in "${kns[@]}"; do
   for dt in "${dts[@]}"; do
     steps=$(awk -v d="$dt" 'BEGIN{printf "%d", 1.0/d}')
     if [ "$steps" -gt 200000 ]; then printf " (skipped: %s steps) |" "$steps"; continue; fi
-    "$here/build/lmp" -in "$here/bench/map.in" -var plugin "$here/build/chuteplugin.so" -var start pile.data \
+    "$build/lmp" -in "$here/bench/map.in" -var plugin "$build/chuteplugin.so" -var start pile.data \
       -var kn "$kn" -var gamman "$gn" -var dt "$dt" -log map.log -screen none > /dev/null 2>&1
     if grep -q "ERROR" map.log; then
       why=$(grep -o "integration is unstable\|Lost atoms" map.log | head -1)

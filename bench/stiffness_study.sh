@@ -10,11 +10,10 @@
 #   bench/stiffness_study.sh timing       steps/s per k_n, 4000 steps each (pause other runs)
 #   bench/stiffness_study.sh table        bench/results/stiffness.tsv, docs/figures/stiffness_*.svg
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 what=${1:?accuracy, timing or table}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/stiffness
 ref=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/timestep/dt1e-4.h5
-res=$here/bench/results
 mkdir -p "$runs" "$res" "$here/docs/figures"
 # k_n  warm-up tau0  measured tau0
 cases="2e3 50 20
@@ -29,7 +28,7 @@ run_one() {  # kn warm_tau run_steps measure out
   every=$(steps 0.01 "$dt")
   # lags in tau0 as the nearest multiples of the sampling interval (compute chute/layer needs them)
   lags=$(for t in 0.02 0.06 0.2 0.6 2; do awk -v t="$t" -v dt="$dt" -v e="$every" 'BEGIN { n = int(t / dt / e + 0.5); printf "%d ", (n < 1 ? 1 : n) * e }'; done)
-  "$here/build/lmp" -in "$runs/chute.in" -var plugin "$runs/chuteplugin.so" \
+  "$build/lmp" -in "$runs/chute.in" -var plugin "$runs/chuteplugin.so" \
     -var start "$here/inputs/states/t25h20.data.gz" -var theta 25 -var h 20 -var kn "$kn" \
     -var gamman "$(gamma_of "$kn")" -var dt "$dt" -var warm "$(steps "$2" "$dt")" -var run "$3" \
     -var measure "$4" -var every "$every" -var lags "$lags" -var block 100 -var thermo 100000 \
@@ -38,7 +37,7 @@ run_one() {  # kn warm_tau run_steps measure out
 cd "$runs"
 if [ "$what" != table ]; then
   cp "$here/inputs/chute.in" "$runs/chute.in"
-  cp "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+  cp "$build/chuteplugin.so" "$runs/chuteplugin.so"
 fi
 case $what in
   accuracy)
@@ -67,7 +66,7 @@ case $what in
         'BEGIN { spt = 1 / dt; printf "%s\t%s\t%s\t%d\t%s\t%.1f\t%s\t%s\t%s\t%s\t%s\t%.4f\t%.4f\t%.4f\t%.4f\n", k, g, dt, spt, sps,
                  (sps == "nan" ? -1 : spt / sps), p, v, gd, l, le, (p - p0) / p0, (v - v0) / v0, (gd - g0) / g0, (l - l0) / l0 }' >> "$tsv"
     done
-    "$here/build/bench/plot_table" "$tsv" "$here/docs/figures/stiffness_error_vs_cost.svg" \
+    "$build/bench/plot_table" "$tsv" "$here/docs/figures/stiffness_error_vs_cost.svg" \
       --x steps_per_tau --y err_phi,err_vx,err_gdot,err_lambda --logx \
       --title "stiffness study (25 deg, h 20): relative error against k_n = 2e5 vs steps per tau0" \
       --xlabel "steps per tau0 (1/dt)" --ylabel "relative error"

@@ -9,20 +9,17 @@
 # BAGNOLD_LOG=FILE takes the Bagnold series from another log of the same scene (e.g. the default
 # base of bench/base_roughness.sh: same seed, base and start, so the same trajectory).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 what=${1:?run or table}
 nsteps=${2:-3000000}
-runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/steady
-res=$here/bench/results
-mkdir -p "$runs" "$res" "$here/docs/figures"
-cd "$runs"
+run_folder bench/steady
+mkdir -p "$here/docs/figures"
 case $what in
   run)
-    cp "$here/inputs/chute.in" chute.in
-    cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
+    private_copies
     for start in rest bagnold; do
       v=0; [ $start = bagnold ] && v=9.2
-      "$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \
+      "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 \
         -var h 20 -var theta 25 -var bagnold $v -var run "$nsteps" -var thermo 10000 \
         -var out $start -log $start.log -screen none
     done ;;
@@ -51,7 +48,7 @@ case $what in
       awk 'FNR == NR { r[$1] = $2; t[$1] = 1; next } { b[$1] = $2; t[$1] = 1 }
            END { for (k in t) print k, (k in r ? r[k] : "nan"), (k in b ? b[k] : "nan") }' \
         rest.ke bagnold.ke | sort -g; } > "$res/time_to_steady_series.tsv"
-    "$here/build/bench/plot_table" "$res/time_to_steady_series.tsv" "$here/docs/figures/time_to_steady.svg" \
+    "$build/bench/plot_table" "$res/time_to_steady_series.tsv" "$here/docs/figures/time_to_steady.svg" \
       --x t_tau --y ke_rest,ke_bagnold --title "kinetic energy per grain, 25 deg, h 20 (10 d x 10 d): from rest and from Bagnold" \
       --xlabel "t / tau0" --ylabel "KE per grain (m g d)"
     cat "$tsv" ;;

@@ -6,11 +6,10 @@
 #   bench/timestep_study.sh timing         steps/s per dt, 4000 steps each (pause other runs first)
 #   bench/timestep_study.sh table          bench/results/timestep.tsv and docs/figures/timestep_error.svg
 set -euo pipefail
-here=$(cd "$(dirname "$0")/.." && pwd)
+source "$(dirname "$0")/lib.sh"
 what=${1:?accuracy, timing or table}
 T=${2:-20}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/bench/timestep
-res=$here/bench/results
 mkdir -p "$runs" "$res" "$here/docs/figures"
 dts="0.5e-4 1e-4 2e-4 4e-4"
 steps() { awk -v t="$1" -v dt="$2" 'BEGIN { printf "%d", t / dt + 0.5 }'; }
@@ -19,7 +18,7 @@ run_one() {  # dt run measure out [extra vars]
   local every lags
   every=$(steps 0.01 "$dt")
   lags="$(steps 0.02 "$dt") $(steps 0.06 "$dt") $(steps 0.2 "$dt") $(steps 0.6 "$dt") $(steps 2 "$dt")"
-  "$here/build/lmp" -in "$runs/chute.in" -var plugin "$runs/chuteplugin.so" \
+  "$build/lmp" -in "$runs/chute.in" -var plugin "$runs/chuteplugin.so" \
     -var start "$here/inputs/states/t25h20.data.gz" -var theta 25 -var h 20 -var dt "$dt" \
     -var warm "$(steps 2 "$dt")" -var run "$nrun" -var measure "$measure" -var every "$every" \
     -var lags "$lags" -var block 100 -var thermo 100000 -var out "$out" -log "$out.log" -screen none
@@ -30,7 +29,7 @@ cd "$runs"
 # that ended two runs with SIGBUS/SIGSEGV)
 if [ "$what" != table ]; then
   cp "$here/inputs/chute.in" "$runs/chute.in"
-  cp --remove-destination "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+  cp --remove-destination "$build/chuteplugin.so" "$runs/chuteplugin.so"
 fi
 case $what in
   accuracy)
@@ -52,7 +51,7 @@ case $what in
         'BEGIN { spt = 1 / dt; printf "%s\t%d\t%s\t%.1f\t%s\t%s\t%s\t%s\t%s\t%s\t%.4f\t%.4f\t%.4f\t%.4f\n", dt, spt, sps,
                  (sps == "nan" ? -1 : spt / sps), p, v, g, l, le, u, (p - p0) / p0, (v - v0) / v0, (g - g0) / g0, (l - l0) / l0 }' >> "$tsv"
     done
-    "$here/build/bench/plot_table" "$tsv" "$here/docs/figures/timestep_error.svg" --x dt \
+    "$build/bench/plot_table" "$tsv" "$here/docs/figures/timestep_error.svg" --x dt \
       --y err_phi,err_vx,err_gdot,err_lambda --logx \
       --title "timestep study (25 deg, h 20, k_n 2e5): relative error against dt = 0.5e-4" \
       --xlabel "dt / tau0" --ylabel "relative error"

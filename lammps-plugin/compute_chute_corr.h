@@ -40,15 +40,14 @@ class ComputeChuteCorr : public Compute {
  private:
   chutecorr::Correlator &correlator(int lag, long n);
   int owner(int lag) const;
-  int column_of_numerator(int lag, int c) const { return 1 + lag * per_lag_ + c; }
-  int column_of_denominator(int lag, int a) const;
 
   std::string layer_id_;
   class ComputeChuteLayer *layer_ = nullptr;
   chutecorr::CorrelationSpec spec_;
+  // in the order of the keyword's values: auto, direct, fft
   enum class Method { automatic, direct, fft } method_ = Method::automatic;
   enum class Mean { as_layer, instant, none } mean_ = Mean::as_layer;
-  int per_lag_ = 0;
+  chutecorr::CorrelationColumns columns_{{}};
   std::vector<chutecorr::CorrelationSums> sums_;
   std::unique_ptr<chutecorr::Correlator> direct_, fft_;
   double **array_storage_ = nullptr;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -12,6 +13,7 @@
 #include "error.h"
 #include "fix_chute_history.h"
 #include "group.h"
+#include "keyword_args.h"
 #include "memory.h"
 #include "modify.h"
 #include "mpi_gather.h"
@@ -26,90 +28,53 @@ constexpr int kColumns = 8;
 // 3 + 3 sum_l (K_l + 1) doubles per grain (K_l <= snapshots).
 constexpr int kMaxLags = FixChuteHistory::kMaxLags;
 constexpr int kMaxSnapshots = FixChuteHistory::kMaxSnapshots;
-constexpr bigint kMaxSteps = 1000000000000LL;  // every and lags: 10^12 steps
+constexpr bigint kMaxSteps = 1000000000000LL;  // lags: 10^12 steps
 }  // namespace
 
 ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg) {
-  auto need = [&](int iarg, int n, const char *kw) {
-    if (iarg + n >= narg)
-      error->all(FLERR, "Compute chute/layer: keyword {} needs {} value(s)", kw, n);
-  };
-  for (int iarg = 3; iarg < narg;) {
-    const char *kw = arg[iarg];
-    if (strcmp(kw, "every") == 0) {
-      need(iarg, 1, kw);
-      every_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (every_ <= 0) error->all(FLERR, "Compute chute/layer: every must be positive");
-      if (every_ > kMaxSteps)
-        error->all(FLERR, "Compute chute/layer: every {} exceeds {} steps", every_, kMaxSteps);
-      iarg += 2;
-    } else if (strcmp(kw, "lags") == 0) {
-      need(iarg, 1, kw);
-      ++iarg;
-      while (iarg < narg && std::isdigit(static_cast<unsigned char>(arg[iarg][0]))) {
-        bigint lag = utils::bnumeric(FLERR, arg[iarg++], false, lmp);
-        if (lag <= 0 || lag > kMaxSteps)
-          error->all(FLERR, "Compute chute/layer: lags: each lag must be in 1..{} steps, got {}",
-                     kMaxSteps, lag);
-        if (static_cast<int>(lags_.size()) == kMaxLags)
-          error->all(FLERR, "Compute chute/layer: lags: at most {} lags", kMaxLags);
-        lags_.push_back(lag);
+  try {
+    chutecorr::KeywordArgs a(narg, arg, 3);
+    while (a.next()) {
+      if (layer_.parse_keyword(a)) continue;
+      if (a.is("every", 1)) {
+        const long long every = a.integer(1);
+        if (every <= 0) a.fail("every must be positive");
+        // every_ is an int (LAMMPS's compute frequency): the smaller bound is INT_MAX
+        if (every > std::numeric_limits<int>::max())
+          a.fail("every " + std::string(a.text(1)) + " is out of range (at most " +
+                 std::to_string(std::numeric_limits<int>::max()) + " steps)");
+        every_ = static_cast<int>(every);
+      } else if (a.is("lags", 1)) {
+        // the lags are the values that follow, up to the next keyword
+        int n = 0;
+        while (a.has(n + 1) && std::isdigit(static_cast<unsigned char>(a.text(n + 1)[0]))) {
+          const long long lag = a.integer(++n);
+          if (lag <= 0 || lag > kMaxSteps)
+            a.fail("lags: each lag must be in 1.." + std::to_string(kMaxSteps) + " steps, got " +
+                   a.text(n));
+          if (static_cast<int>(lags_.size()) == kMaxLags)
+            a.fail("lags: at most " + std::to_string(kMaxLags) + " lags");
+          lags_.push_back(lag);
+        }
+        if (n == 0) a.fail("keyword lags needs at least one lag");
+        a.take(n);
+      } else if (a.is("zbase", 1)) {
+        zbase_ = a.number(1);
+      } else if (a.is("snapshots", 1)) {
+        const long long n = a.integer(1);
+        if (n < 1 || n > kMaxSnapshots)
+          a.fail("snapshots must be in 1.." + std::to_string(kMaxSnapshots) + ", got " + a.text(1));
+        snapshots_ = static_cast<int>(n);
+      } else if (a.is("mean", 1)) {
+        subtract_mean_ = a.choice(1, {"instant", "none"}) == 0;
+      } else if (a.is("peratom", 1)) {
+        peratom_ = a.yes_no(1);
+      } else {
+        a.unknown();
       }
-      if (lags_.empty())
-        error->all(FLERR, "Compute chute/layer: keyword lags needs at least one lag");
-    } else if (strcmp(kw, "bulk") == 0) {
-      need(iarg, 2, kw);
-      layer_.kind = chutecorr::LayerSpec::Kind::bulk;
-      layer_.zcenter = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      layer_.half = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(layer_.half > 0) || !std::isfinite(layer_.half) || !std::isfinite(layer_.zcenter))
-        error->all(FLERR,
-                   "Compute chute/layer: bulk half-width must be positive and finite, and the "
-                   "centre finite; got {} {}",
-                   arg[iarg + 1], arg[iarg + 2]);
-      iarg += 3;
-    } else if (strcmp(kw, "surface") == 0) {
-      need(iarg, 1, kw);
-      layer_.kind = chutecorr::LayerSpec::Kind::surface;
-      layer_.surface_count = utils::bnumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (layer_.surface_count <= 0)
-        error->all(FLERR, "Compute chute/layer: surface count must be positive");
-      iarg += 2;
-    } else if (strcmp(kw, "zbase") == 0) {
-      need(iarg, 1, kw);
-      zbase_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!std::isfinite(zbase_))
-        error->all(FLERR, "Compute chute/layer: zbase must be finite, got {}", arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(kw, "snapshots") == 0) {
-      need(iarg, 1, kw);
-      snapshots_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (snapshots_ < 1 || snapshots_ > kMaxSnapshots)
-        error->all(FLERR, "Compute chute/layer: snapshots must be in 1..{}, got {}", kMaxSnapshots,
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(kw, "mean") == 0) {
-      need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "instant") == 0)
-        subtract_mean_ = true;
-      else if (strcmp(arg[iarg + 1], "none") == 0)
-        subtract_mean_ = false;
-      else
-        error->all(FLERR, "Compute chute/layer: mean must be instant or none, got {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(kw, "peratom") == 0) {
-      need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "yes") == 0)
-        peratom_ = true;
-      else if (strcmp(arg[iarg + 1], "no") == 0)
-        peratom_ = false;
-      else
-        error->all(FLERR, "Compute chute/layer: peratom must be yes or no, got {}", arg[iarg + 1]);
-      iarg += 2;
-    } else {
-      error->all(FLERR, "Compute chute/layer: unknown keyword {}", kw);
     }
+  } catch (const chutecorr::ArgumentError &e) {
+    error->all(FLERR, "Compute chute/layer: {}", e.what());
   }
   if (lags_.empty()) error->all(FLERR, "Compute chute/layer: keyword lags is required");
   for (bigint lag : lags_)

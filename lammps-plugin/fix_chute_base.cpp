@@ -47,7 +47,8 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
 
   base_groupbit_ = group->bitmask[group->find_or_create(base_group_.c_str())];
   freeze_id_ = std::string(id) + "_freeze";
-  monitor_ = std::make_unique<chutecorr::SteadyStateMonitor>(window_, tolerance_, stop_speed_);
+  monitor_ = std::make_unique<chutecorr::SteadyStateMonitor>(steady_.window, steady_.tolerance,
+                                                             stop_speed_);
 
   restart_global = 1;
   vector_flag = 1;

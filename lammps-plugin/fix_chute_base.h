@@ -17,15 +17,12 @@ FixStyle(chute/base,FixChuteBase);
 #include <string>
 #include <vector>
 
+#include "core/base_file.h"
 #include "core/breathing.h"
+#include "core/packing.h"
+#include "core/stationarity.h"
+#include "core/steady_state.h"
 #include "fix.h"
-
-namespace chutecorr {
-class SteadyStateMonitor;
-class StationarityMonitor;
-struct Sphere;
-struct PeriodicPlane;
-}  // namespace chutecorr
 
 namespace LAMMPS_NS {
 
@@ -87,7 +84,9 @@ class FixChuteBase : public Fix {
     bool finite = true;
   };
   void check_stability(double max_transverse) const;
-  void parse(int narg, char **arg);
+  void parse(int narg, char **arg);  // parse_keywords, errors as LAMMPS errors
+  void parse_keywords(int narg, char **arg);
+  void check_combinations();
   void create_scene();
   std::vector<chutecorr::Sphere> read_base_file(const chutecorr::PeriodicPlane &plane) const;
   bigint count_type(int t) const;
@@ -102,15 +101,10 @@ class FixChuteBase : public Fix {
   double gvec_[3];
   int flow_type_ = 1, base_type_ = 2;
   double diameter_ = 1.0, density_;
-  double base_diameter_ = -1, base_thickness_ = -1, base_coverage_ = -1, probe_ = -1;
+  chutecorr::GeneratedBaseOptions generated_;  // bdiameter bthick bcover probe
   double zbase_ = 0.0;
-  std::string base_file_;  // bfile: the base from a data file, tiled, in the file's z frame
-  int base_file_type_ = 0;
-  double base_tile_lx_ = -1, base_tile_ly_ = -1;
-  bigint fill_count_ = -1;
-  bool fill_counts_base_ = false;  // count all: fill N is the number of grains base included
-  double fill_height_ = -1, packing_ = 0.595;
-  double bagnold_speed_ = 0;
+  chutecorr::BaseFileOptions base_file_;  // bfile: the base of a data file, tiled, in its z frame
+  chutecorr::FillOptions fill_;           // fill/height, count, packing, bagnold
   int seed_ = -1;
   std::string base_group_ = "chute_base";
   int base_groupbit_ = 0;
@@ -120,20 +114,19 @@ class FixChuteBase : public Fix {
   bool leak_reported_ = false;
 
   // flow-state monitor
-  int window_ = 50;
+  chutecorr::SteadyStateOptions steady_;
   int steady_every_ = 1000;
   double local_vt2max_ = 0.0;
-  double tolerance_ = 0.02, stop_speed_ = -1, unstable_speed_ = -1, box_height_ = 0;
+  double stop_speed_ = -1, unstable_speed_ = -1, box_height_ = 0;
   std::unique_ptr<chutecorr::SteadyStateMonitor> monitor_;
   // stationarity verdict over a window of 200 tau0 (h/20)^2 (or keyword stationary)
   std::unique_ptr<chutecorr::StationarityMonitor> stationarity_;
-  double stationary_window_ = 0, stationary_limit_ = 0.01;
+  chutecorr::StationarityOptions stationary_;
   bigint diag_step_ = -1;
   Diagnostics diag_;
 
   // breathing-mode detector on the flow height
-  int breathing_window_ = 256;
-  double breathing_threshold_ = 20.0;
+  chutecorr::BreathingOptions breathing_options_;
   std::deque<double> heights_;
   int breathing_countdown_ = 0;
   bool breathing_reported_ = false;

@@ -58,10 +58,10 @@ void FixChuteBase::end_of_step() {
   monitor_->add({d.vx, d.ke});
   if (!stationarity_ && d.nflow > 0) {
     // the window is set by the first height seen (the pile's relaxation time grows as h^2)
-    const double w = stationary_window_ > 0
-                         ? stationary_window_
+    const double w = stationary_.window > 0
+                         ? stationary_.window
                          : chutecorr::stationarity_window_steps(d.height, update->dt);
-    stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_limit_);
+    stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
   }
   if (stationarity_)
     stationarity_->add(update->ntimestep, {d.height, d.vx, d.ke});  // MonitorQuantity order
@@ -71,16 +71,16 @@ void FixChuteBase::end_of_step() {
 // The breathing mode: a periodic dilation of the whole pile, seen in the flow height sampled with
 // the flow-state monitor. Checked every eighth of a window once the window is full.
 void FixChuteBase::watch_breathing(double height) {
-  if (breathing_window_ <= 0) return;
+  if (breathing_options_.window <= 0) return;
   heights_.push_back(height);
-  if (static_cast<int>(heights_.size()) > breathing_window_) heights_.pop_front();
-  if (static_cast<int>(heights_.size()) < breathing_window_ ||
-      ++breathing_countdown_ < std::max(1, breathing_window_ / 8))
+  if (static_cast<int>(heights_.size()) > breathing_options_.window) heights_.pop_front();
+  if (static_cast<int>(heights_.size()) < breathing_options_.window ||
+      ++breathing_countdown_ < std::max(1, breathing_options_.window / 8))
     return;
   breathing_countdown_ = 0;
   std::vector<double> series(heights_.begin(), heights_.end());
-  chutecorr::Oscillation o = chutecorr::find_oscillation(series, nevery * update->dt,
-                                                         breathing_threshold_, 3, 1e-3 * diameter_);
+  chutecorr::Oscillation o = chutecorr::find_oscillation(
+      series, nevery * update->dt, breathing_options_.threshold, 3, 1e-3 * diameter_);
   breathing_ = o;
   if (o.found && !breathing_reported_ && comm->me == 0)
     error->warning(FLERR,
@@ -123,7 +123,7 @@ void FixChuteBase::restart(char *raw) {
   const double *buf = reinterpret_cast<const double *>(raw);
   const size_t n = static_cast<size_t>(buf[0]);
   if (n < 1 || !(buf[1] > 0)) return;
-  const double w = stationary_window_ > 0 ? stationary_window_ : buf[1];
-  stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_limit_);
+  const double w = stationary_.window > 0 ? stationary_.window : buf[1];
+  stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
   stationarity_->unpack(std::vector<double>(buf + 2, buf + 1 + n));
 }

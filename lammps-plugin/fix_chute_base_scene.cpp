@@ -41,7 +41,7 @@ void FixChuteBase::create_scene() {
   chutecorr::PeriodicPlane plane{domain->boxlo[0], domain->boxlo[1], domain->xprd, domain->yprd};
   std::vector<chutecorr::Sphere> base;
   bool make_base = count_type(base_type_) == 0;
-  bool make_fill = fill_count_ > 0 && count_type(flow_type_) == 0;
+  bool make_fill = fill_.count > 0 && count_type(flow_type_) == 0;
   if ((make_base || make_fill) && seed_ < 0)
     error->all(FLERR, "Fix chute/base: keyword seed is required to create the {}",
                make_base ? "base" : "flowing grains");
@@ -50,12 +50,12 @@ void FixChuteBase::create_scene() {
       chutecorr::BaseSpec spec;
       spec.plane = plane;
       spec.ztop = zbase_;
-      spec.thickness = base_thickness_;
-      spec.diameter = base_diameter_;
-      spec.coverage = base_coverage_;
-      spec.probe = probe_;
+      spec.thickness = generated_.thickness;
+      spec.diameter = generated_.diameter;
+      spec.coverage = generated_.coverage;
+      spec.probe = generated_.probe;
       spec.seed = static_cast<std::uint64_t>(seed_);
-      base = base_file_.empty() ? chutecorr::make_rough_base(spec) : read_base_file(plane);
+      base = !base_file_.given() ? chutecorr::make_rough_base(spec) : read_base_file(plane);
       double lowest = zbase_;
       for (const auto &s : base) lowest = std::min(lowest, s.z - 0.5 * s.diameter);
       if (lowest < domain->boxlo[2])
@@ -68,26 +68,26 @@ void FixChuteBase::create_scene() {
                        "Fix chute/base: created {} base grains ({:.3f} per unit area){}, sealed "
                        "against a probe of diameter {}\n",
                        base.size(), base.size() / plane.area(),
-                       base_file_.empty() ? "" : " from " + base_file_, probe_);
+                       !base_file_.given() ? "" : " from " + base_file_.path, generated_.probe);
     } else {
       // From a data or restart file: the base grains are there; make them the base group.
       for (int i = 0; i < atom->nlocal; ++i)
         if (atom->type[i] == base_type_) atom->mask[i] |= base_groupbit_;
       if (make_fill) base = gather_type(base_type_);
     }
-    if (make_fill && fill_counts_base_) {
+    if (make_fill && fill_.counts_base) {
       // "9089 spheres in the system" may count the base too (docs/validation.md, (f))
-      bigint flowing = fill_count_ - static_cast<bigint>(base.size());
+      bigint flowing = fill_.count - static_cast<bigint>(base.size());
       if (flowing <= 0)
         error->all(FLERR,
                    "Fix chute/base: fill {} with count all leaves no flowing grains over "
                    "{} base grains",
-                   fill_count_, base.size());
+                   fill_.count, base.size());
       if (comm->me == 0)
         utils::logmesg(lmp,
                        "Fix chute/base: fill {} counts the {} base grains: {} flowing grains\n",
-                       fill_count_, base.size(), flowing);
-      fill_count_ = flowing;
+                       fill_.count, base.size(), flowing);
+      fill_.count = flowing;
     }
     if (make_fill) {
       chutecorr::FillSpec spec;
@@ -97,19 +97,19 @@ void FixChuteBase::create_scene() {
       for (const auto &g : base) base_top = std::max(base_top, g.z);
       spec.zlo = base_top + 0.5 * diameter_;
       spec.zhi = domain->boxhi[2] - 0.5 * diameter_;
-      spec.count = fill_count_;
+      spec.count = fill_.count;
       spec.diameter = diameter_;
       spec.seed = static_cast<std::uint64_t>(seed_) * 7919u + 17u;
       const double grain_volume = MathConst::MY_PI / 6.0 * diameter_ * diameter_ * diameter_;
-      double needed = zbase_ + 0.5 * diameter_ + fill_count_ * grain_volume / (0.3 * plane.area());
+      double needed = zbase_ + 0.5 * diameter_ + fill_.count * grain_volume / (0.3 * plane.area());
       if (spec.zhi <= spec.zlo ||
-          fill_count_ * grain_volume / (plane.area() * (spec.zhi - spec.zlo)) > 0.3)
+          fill_.count * grain_volume / (plane.area() * (spec.zhi - spec.zlo)) > 0.3)
         error->all(FLERR,
                    "Fix chute/base: {} grains need a box up to z = {:.4g} for a loose random "
                    "fill (volume fraction 0.3); box zhi is {}",
-                   fill_count_, needed + 0.5 * diameter_, domain->boxhi[2]);
+                   fill_.count, needed + 0.5 * diameter_, domain->boxhi[2]);
       auto grains = chutecorr::fill_grains(spec, base);
-      insert_local(grains, flow_type_, groupbit, density_, bagnold_speed_ > 0, spec.zlo, spec.zhi);
+      insert_local(grains, flow_type_, groupbit, density_, fill_.bagnold > 0, spec.zlo, spec.zhi);
       if (comm->me == 0)
         utils::logmesg(lmp,
                        "Fix chute/base: created {} flowing grains between z = {:.4g} and {:.4g}\n",
@@ -126,16 +126,17 @@ std::vector<chutecorr::Sphere> FixChuteBase::read_base_file(
     const chutecorr::PeriodicPlane &plane) const {
   constexpr long kMaxBaseGrains = 10000000;
   chutecorr::DataFileGrains file =
-      chutecorr::read_data_file_grains(base_file_, base_file_type_, kMaxBaseGrains);
+      chutecorr::read_data_file_grains(base_file_.path, base_file_.type, kMaxBaseGrains);
   chutecorr::BaseTileSpec spec;
   spec.plane = plane;
-  spec.tile_lx = base_tile_lx_;
-  spec.tile_ly = base_tile_ly_;
+  spec.tile_lx = base_file_.tile_lx;
+  spec.tile_ly = base_file_.tile_ly;
   spec.max_grains = kMaxBaseGrains;
   std::vector<chutecorr::Sphere> base = chutecorr::tile_base(file, spec);
-  if (chutecorr::base_has_hole(base, plane, probe_))
-    throw chutecorr::PackingError("the base of " + base_file_ + " lets a probe of diameter " +
-                                  std::to_string(probe_) + " (keyword probe) pass through it");
+  if (chutecorr::base_has_hole(base, plane, generated_.probe))
+    throw chutecorr::PackingError("the base of " + base_file_.path + " lets a probe of diameter " +
+                                  std::to_string(generated_.probe) +
+                                  " (keyword probe) pass through it");
   return base;
 }
 
@@ -164,7 +165,7 @@ void FixChuteBase::insert_local(const std::vector<chutecorr::Sphere> &grains, in
     if (bagnold) {
       // v_x(z) = V [1 - (1 - z/h)^(3/2)] on the loose fill, mapped onto [zlo, zhi].
       double zeta = std::clamp((x[2] - zlo) / (zhi - zlo), 0.0, 1.0);
-      atom->v[n][0] = bagnold_speed_ * (1.0 - std::pow(1.0 - zeta, 1.5));
+      atom->v[n][0] = fill_.bagnold * (1.0 - std::pow(1.0 - zeta, 1.5));
     }
     modify->create_attribute(n);
   }

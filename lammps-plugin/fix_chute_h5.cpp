@@ -1,5 +1,6 @@
 #include "fix_chute_h5.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -8,12 +9,13 @@
 #include "comm.h"
 #include "compute_chute_corr.h"
 #include "compute_chute_layer.h"
+#include "core/run_description.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_chute_base.h"
 #include "force.h"
+#include "keyword_args.h"
 #include "lammps.h"
-#include "core/run_description.h"
 #include "lammps_compat.h"
 #include "modify.h"
 #include "update.h"
@@ -23,7 +25,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int kMaxHistBins = 100000;
 constexpr double kMaxProfileBins = 1.0e6;
 }  // namespace
 
@@ -35,68 +36,31 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   path_ = arg[5];
   if (nevery <= 0) error->all(FLERR, "Fix chute/h5: N must be positive");
   if (per_block_ <= 0) error->all(FLERR, "Fix chute/h5: M (samples per block) must be positive");
-  auto need = [&](int iarg, int n, const char *kw) {
-    if (iarg + n >= narg) error->all(FLERR, "Fix chute/h5: keyword {} needs {} value(s)", kw, n);
-  };
-  for (int iarg = 6; iarg < narg;) {
-    const char *kw = arg[iarg];
-    if (strcmp(kw, "corr") == 0) {
-      need(iarg, 1, kw);
-      corr_id_ = arg[iarg + 1];
-      iarg += 2;
-    } else if (strcmp(kw, "hist") == 0) {
-      need(iarg, 2, kw);
-      hist_bins_ = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      hist_range_ = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (hist_bins_ < 0 || hist_bins_ > kMaxHistBins || !(hist_range_ > 0) ||
-          !std::isfinite(hist_range_))
-        error->all(FLERR,
-                   "Fix chute/h5: hist needs 0..{} bins and a positive finite range, got {} {}",
-                   kMaxHistBins, arg[iarg + 1], arg[iarg + 2]);
-      iarg += 3;
-    } else if (strcmp(kw, "profile") == 0) {
-      need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "none") == 0)
-        profile_bin_ = 0;
-      else {
-        profile_bin_ = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (!(profile_bin_ >= 1e-3) || !std::isfinite(profile_bin_))
-          error->all(FLERR, "Fix chute/h5: profile bin must be at least 0.001 (or none), got {}",
-                     arg[iarg + 1]);
+  try {
+    chutecorr::KeywordArgs a(narg, arg, 6);
+    chutecorr::ProfileGrid profile;  // its bin, or 0 for none
+    profile.bin = profile_bin_;
+    while (a.next()) {
+      if (hist_.parse_keyword(a) || profile.parse_keyword(a)) continue;
+      if (a.is("corr", 1)) {
+        corr_id_ = a.text(1);
+      } else if (a.is("mode", 1)) {
+        using Mode = chutecorr::RunFileWriter::Mode;
+        mode_ =
+            std::array<Mode, 3>{Mode::create, Mode::append,
+                                Mode::overwrite}[a.choice(1, {"create", "append", "overwrite"})];
+      } else if (a.is("frames", 1)) {
+        frames_ = a.yes_no(1);
+      } else if (a.is("attr", 2)) {
+        user_attrs_.numbers[a.text(1)] =
+            a.number_or(2, std::string("attr ") + a.text(1) + " must be finite, got " + a.text(2));
+      } else {
+        a.unknown();
       }
-      iarg += 2;
-    } else if (strcmp(kw, "mode") == 0) {
-      need(iarg, 1, kw);
-      std::string m = arg[iarg + 1];
-      if (m == "create")
-        mode_ = chutecorr::RunFileWriter::Mode::create;
-      else if (m == "append")
-        mode_ = chutecorr::RunFileWriter::Mode::append;
-      else if (m == "overwrite")
-        mode_ = chutecorr::RunFileWriter::Mode::overwrite;
-      else
-        error->all(FLERR, "Fix chute/h5: mode must be create, append or overwrite, got {}", m);
-      iarg += 2;
-    } else if (strcmp(kw, "frames") == 0) {
-      need(iarg, 1, kw);
-      if (strcmp(arg[iarg + 1], "yes") == 0)
-        frames_ = true;
-      else if (strcmp(arg[iarg + 1], "no") == 0)
-        frames_ = false;
-      else
-        error->all(FLERR, "Fix chute/h5: frames must be yes or no, got {}", arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(kw, "attr") == 0) {
-      need(iarg, 2, kw);
-      const double v = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!std::isfinite(v))
-        error->all(FLERR, "Fix chute/h5: attr {} must be finite, got {}", arg[iarg + 1],
-                   arg[iarg + 2]);
-      user_attrs_.numbers[arg[iarg + 1]] = v;
-      iarg += 3;
-    } else {
-      error->all(FLERR, "Fix chute/h5: unknown keyword {}", kw);
     }
+    profile_bin_ = profile.bin;
+  } catch (const chutecorr::ArgumentError &e) {
+    error->all(FLERR, "Fix chute/h5: {}", e.what());
   }
   if (corr_id_.empty())
     error->all(FLERR, "Fix chute/h5: keyword corr (a compute chute/corr ID) is required");
@@ -115,8 +79,10 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
     // bounded as a double before the cast (a tiny bin would overflow the int)
     const double bins = std::ceil((domain->boxhi[2] - layer_->zbase()) / profile_bin_);
     if (!(bins <= kMaxProfileBins))
-      error->all(FLERR, "Fix chute/h5: profile bin {} gives {:.3g} bins up to the box top, more "
-                 "than {:.0f}", profile_bin_, bins, kMaxProfileBins);
+      error->all(FLERR,
+                 "Fix chute/h5: profile bin {} gives {:.3g} bins up to the box top, more "
+                 "than {:.0f}",
+                 profile_bin_, bins, kMaxProfileBins);
     grid_.nbins = std::max(1, static_cast<int>(bins));
   }
   {
@@ -133,7 +99,7 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   shape_.nlags = layer_->nlags();
   shape_.ncomp = static_cast<int>(corr_->spec().components.size());
   shape_.nr = corr_->spec().nr;
-  shape_.nhist = hist_bins_;
+  shape_.nhist = hist_.bins;
   shape_.nz = grid_.nbins;
   block_.resize(shape_);
   dt_at_open_ = update->dt;
@@ -186,7 +152,7 @@ chutecorr::RunMetadata FixChuteH5::scene_metadata() const {
   d.layer_surface_count = static_cast<double>(layer_->layer().surface_count);
   d.layer_is_surface = layer_->layer().kind == chutecorr::LayerSpec::Kind::surface;
   d.snapshots = layer_->snapshots();
-  d.hist_range = hist_range_;
+  d.hist_range = hist_.range;
   d.frames = frames_ ? 1 : 0;
   d.profile_bin = grid_.bin;
   d.profile_zlo = grid_.zlo;
@@ -253,38 +219,20 @@ void FixChuteH5::sample() {
   if (now == last_sample_) return;
   last_sample_ = now;
   corr_->ensure_current();
-  if (block_.samples == 0) block_.step_first = now;
-  block_.step_last = now;
-  block_.samples += 1;
-  const int nr = shape_.nr, nc = shape_.ncomp;
-  const auto &inst = layer_->instantaneous();  // needs no lag: every sample counts
-  if (inst.count > 0) {
-    for (int a = 0; a < 3; ++a) block_.layer_u2_inst[a] += inst.mean_square[a];
-    block_.layer_u2_inst[3] += 1;
-  }
+  block_.begin_sample(now);
+  block_.add_instant(layer_->instantaneous());  // needs no lag: every sample counts
   for (int l = 0; l < shape_.nlags; ++l) {
     if (!layer_->valid(l)) continue;
     const auto &s = corr_->sums(l);
-    bool finite = true;
-    for (double v : s.numerator) finite = finite && std::isfinite(v);
-    for (double v : s.denominator) finite = finite && std::isfinite(v);
-    if (!finite) {
+    if (!s.finite()) {
       block_.samples = 0;  // nothing of this block reaches the file
       error->all(FLERR,
                  "Fix chute/h5: non-finite correlation sums at step {}: the integration is "
                  "unstable; the unfinished block is discarded",
                  now);
     }
-    for (int i = 0; i < nc * nr; ++i) block_.corr_numerator[l * nc * nr + i] += s.numerator[i];
-    for (int i = 0; i < 2 * nr; ++i) block_.corr_denominator[l * 2 * nr + i] += s.denominator[i];
-    block_.corr_frames[l] += 1;
     const auto &v = layer_->velocities(l);
-    block_.layer_samples[l] += 1;
-    block_.layer_count[l] += static_cast<double>(v.count);
-    for (int a = 0; a < 3; ++a) {
-      block_.layer_vbar[3 * l + a] += v.mean[a];
-      block_.layer_u2[3 * l + a] += v.mean_square[a];
-    }
+    block_.add_frame(l, s, v);
     if (frames_ && comm->me == 0) {
       // every rank holds the whole layer; rank 0 writes it
       const auto &f = layer_->frame(l);
@@ -308,20 +256,9 @@ void FixChuteH5::sample() {
                        e.what());
       }
     }
-    if (shape_.nhist > 0 && comm->me == 0) {
-      // every rank holds the whole layer; rank 0 bins it
-      const auto &f = layer_->frame(l);
-      for (int a = 0; a < 3; ++a) {
-        double sigma = std::sqrt(v.mean_square[a]);
-        if (!(sigma > 0)) continue;
-        for (const auto &u : f.u) {
-          double s = u[a] / sigma;
-          int b =
-              static_cast<int>(std::floor((s + hist_range_) / (2 * hist_range_) * shape_.nhist));
-          if (b >= 0 && b < shape_.nhist) block_.hist[(l * 3 + a) * shape_.nhist + b] += 1;
-        }
-      }
-    }
+    // every rank holds the whole layer; rank 0 bins it
+    if (shape_.nhist > 0 && comm->me == 0)
+      block_.add_velocity_histogram(l, layer_->frame(l).u, v.mean_square, hist_.range);
   }
   if (shape_.nz > 0) {
     chutecorr::ProfileSample p(grid_);
@@ -333,7 +270,7 @@ void FixChuteH5::sample() {
                world);
     if (comm->me == 0) {
       p.raw() = total;
-      p.finish(block_.profile_volume, block_.profile_count, block_.profile_vx, block_.profile_v2);
+      block_.add_profile(p);
     }
   }
   if (block_.samples >= per_block_) write_block();
@@ -346,8 +283,7 @@ void FixChuteH5::write_block() {
     try {
       // a leaking base is noted in the file, so that fitcorr can warn of it
       int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
-      if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr)
-      {
+      if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr) {
         // the pile's state as of this block: the description's per-block attributes
         chutecorr::RunDescription now;
         now.grains_below_base_max = base->below_base_max();

@@ -42,8 +42,7 @@ class FixChuteH5 : public Fix {
   class ComputeChuteCorr *corr_ = nullptr;
   class ComputeChuteLayer *layer_ = nullptr;
   chutecorr::RunFileWriter::Mode mode_ = chutecorr::RunFileWriter::Mode::create;
-  int hist_bins_ = 60;
-  double hist_range_ = 6.0;  // histogram of u / sqrt(<u^2>) over [-range, range]
+  chutecorr::HistogramSpec hist_;  // histogram of u / sqrt(<u^2>) over [-range, range)
   double profile_bin_ = 0.9;
   bool frames_ = false;
   chutecorr::ProfileGrid grid_;

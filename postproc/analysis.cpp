@@ -1,13 +1,12 @@
 #include "analysis.h"
 
-#include "run_description.h"
-
 #include <cmath>
 #include <numeric>
 
 #include "blocking.h"
 #include "fit.h"
 #include "random.h"
+#include "run_description.h"
 
 namespace chutecorr {
 
@@ -56,7 +55,7 @@ ProfileResult profiles(const Context &ctx, const Block &b) {
     double n = b.profile_count[i];
     p.vx.push_back(n > 0 ? b.profile_vx[i] / n : NAN);
     double t = 0;
-    for (int a = 0; a < 3; ++a) t += b.profile_v2[3 * i + a];
+    for (int a = 0; a < 3; ++a) t += b.profile_temperature(i, a);
     p.temperature.push_back(n > 0 ? t / (3 * n) : NAN);
   }
   return p;
@@ -105,8 +104,8 @@ Point evaluate(const Context &ctx, const Block &b) {
     pt.inertial_bulk = pt.inertial * std::sqrt(pt.phi_bulk);
   }
   if (b.layer_samples[0] > 0) {
-    pt.vx = b.layer_vbar[0] / b.layer_samples[0];
-    for (int a = 0; a < 3; ++a) pt.u2[a] = b.layer_u2[a] / b.layer_samples[0];
+    pt.vx = b.vbar(0, 0) / b.layer_samples[0];
+    for (int a = 0; a < 3; ++a) pt.u2[a] = b.u2(0, a) / b.layer_samples[0];
   }
   if (b.layer_u2_inst.size() == 4 && b.layer_u2_inst[3] > 0)
     for (int a = 0; a < 3; ++a) pt.u2_inst[a] = b.layer_u2_inst[a] / b.layer_u2_inst[3];
@@ -117,10 +116,7 @@ Point evaluate(const Context &ctx, const Block &b) {
     for (int c = 0; c < s.ncomp; ++c) {
       int alpha = ctx.names[c][0] - 'x';
       std::vector<double> curve(s.nr);
-      for (int k = 0; k < s.nr; ++k) {
-        double den = b.corr_denominator[(l * 2 + alpha) * s.nr + k];
-        curve[k] = den > 0 ? b.corr_numerator[(l * s.ncomp + c) * s.nr + k] / den : NAN;
-      }
+      for (int k = 0; k < s.nr; ++k) curve[k] = b.correlation(l, c, alpha, k);
       ExponentialFit f = fit_curve(ctx.r, curve, ctx.opt);
       pt.lambda[l][c] = f.ok ? f.lambda : NAN;
       pt.length[l][c] = decay_length(ctx.r, curve, ctx.opt.decay_fraction);
@@ -344,20 +340,15 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
     lr.samples = total.layer_samples[l];
     lr.n_layer = lr.samples > 0 ? total.layer_count[l] / lr.samples : 0;
     for (int a = 0; a < 3; ++a) {
-      lr.vbar[a] = lr.samples > 0 ? total.layer_vbar[3 * l + a] / lr.samples : NAN;
-      lr.u2[a] = lr.samples > 0 ? total.layer_u2[3 * l + a] / lr.samples : NAN;
+      lr.vbar[a] = lr.samples > 0 ? total.vbar(l, a) / lr.samples : NAN;
+      lr.u2[a] = lr.samples > 0 ? total.u2(l, a) / lr.samples : NAN;
       lr.sigma2[a] = lr.u2[a] / std::pow(est.gammadot * opt.diameter, 2);
     }
     for (int c = 0; c < run.shape.ncomp; ++c) {
       ComponentCurve cc;
       cc.name = ctx.names[c];
       int alpha = cc.name[0] - 'x';
-      for (int k = 0; k < run.shape.nr; ++k) {
-        double den = total.corr_denominator[(l * 2 + alpha) * run.shape.nr + k];
-        cc.c.push_back(
-            den > 0 ? total.corr_numerator[(l * run.shape.ncomp + c) * run.shape.nr + k] / den
-                    : NAN);
-      }
+      for (int k = 0; k < run.shape.nr; ++k) cc.c.push_back(total.correlation(l, c, alpha, k));
       ExponentialFit f = fit_curve(ctx.r, cc.c, opt);
       cc.lambda = est.lambda[l][c];
       cc.length_L = est.length[l][c];
@@ -375,11 +366,9 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
         lr.hist_centres.push_back(-range + (i + 0.5) * width);
       for (int a = 0; a < 3; ++a) {
         double n = 0;
+        for (int i = 0; i < run.shape.nhist; ++i) n += total.hist_count(l, a, i);
         for (int i = 0; i < run.shape.nhist; ++i)
-          n += total.hist[(l * 3 + a) * run.shape.nhist + i];
-        for (int i = 0; i < run.shape.nhist; ++i)
-          lr.hist[a].push_back(n > 0 ? total.hist[(l * 3 + a) * run.shape.nhist + i] / (n * width)
-                                     : 0);
+          lr.hist[a].push_back(n > 0 ? total.hist_count(l, a, i) / (n * width) : 0);
       }
     }
     out.lags.push_back(lr);

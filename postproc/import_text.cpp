@@ -1,12 +1,11 @@
 #include "import_text.h"
 
-#include "run_description.h"
-
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "correlation.h"
+#include "run_description.h"
 
 namespace fitcorr {
 
@@ -42,10 +41,8 @@ chutecorr::RunFile import_text(const TextImport &in) {
   } catch (const std::invalid_argument &e) {
     throw chutecorr::RunFileError(e.what());
   }
-  bool used[2] = {false, false};
-  for (const auto &c : comps) used[c.alpha] = true;
+  const chutecorr::CorrelationColumns columns(comps);
   const int nc = static_cast<int>(comps.size()), nl = static_cast<int>(in.lags_steps.size());
-  const int per_lag = nc + used[0] + used[1];
   if (nl == 0) throw chutecorr::RunFileError("give the lags of the compute chute/layer (--lags)");
   std::ifstream f(in.corr_file);
   if (!f) throw chutecorr::RunFileError("cannot open " + in.corr_file + ": no such file");
@@ -77,18 +74,19 @@ chutecorr::RunFile import_text(const TextImport &in) {
     b.step_first = b.step_last = step;
     b.samples = 1;
     for (int k = 0; k < nrows; ++k) {
-      const auto &row = rows[k];  // Row, r, then per lag: numerators, denominators
-      if (static_cast<int>(row.size()) != 2 + nl * per_lag)
+      // fix ave/time's row index, then the compute's array columns
+      const auto &row = rows[k];
+      if (static_cast<int>(row.size()) != 1 + columns.count(nl))
         throw chutecorr::RunFileError(in.corr_file + ": a row has " + std::to_string(row.size()) +
                                       " columns; " + std::to_string(nl) + " lags of " +
                                       std::to_string(nc) + " components need " +
-                                      std::to_string(2 + nl * per_lag));
+                                      std::to_string(1 + columns.count(nl)));
+      const double *columns_of_row = &row[1];
       for (int l = 0; l < nl; ++l) {
-        const double *v = &row[2 + l * per_lag];
-        for (int c = 0; c < nc; ++c) b.corr_numerator[(l * nc + c) * nrows + k] = v[c];
-        int col = nc;
+        for (int c = 0; c < nc; ++c) b.numerator(l, c, k) = columns_of_row[columns.numerator(l, c)];
         for (int a = 0; a < 2; ++a)
-          if (used[a]) b.corr_denominator[(l * 2 + a) * nrows + k] = v[col++];
+          if (columns.denominator(l, a) >= 0)
+            b.denominator(l, a, k) = columns_of_row[columns.denominator(l, a)];
       }
     }
     for (int l = 0; l < nl; ++l) b.corr_frames[l] = 1;

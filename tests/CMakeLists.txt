@@ -8,6 +8,8 @@ add_executable(core_tests
   unit/test_stationarity.cpp
   unit/test_layer.cpp
   unit/test_correlation.cpp
+  unit/test_block.cpp
+  unit/test_keyword_args.cpp
   unit/test_runfile.cpp
   unit/test_analysis.cpp
   unit/test_breathing.cpp
@@ -49,6 +51,14 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE AND EXISTS "${LAMMPS_SOURCE_DIR}
             ${CMAKE_BINARY_DIR}/lmp ${CMAKE_BINARY_DIR}/chuteplugin.so ${CMAKE_BINARY_DIR}/fitcorr
             ${LAMMPS_SOURCE_DIR})
   set_tests_properties(QuickStartSnippetRuns PROPERTIES TIMEOUT 600)
+endif()
+
+# The bench scripts' shared preamble (bench/lib.sh): every script parses, and one that uses all
+# of it (scratch folder, LAMMPS on 1 and on 2 ranks) runs to its summary line.
+if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
+  add_test(NAME BenchScriptsRunOnTheSharedPreamble
+    COMMAND bash -c "set -e; for f in '${PROJECT_SOURCE_DIR}'/bench/*.sh '${PROJECT_SOURCE_DIR}'/bench/validation/*.sh; do bash -n \"$f\"; done; for np in 1 2; do CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/overhead_ratio.sh' $np 1 200 | grep -q \"NP $np: median ratio\"; done")
+  set_tests_properties(BenchScriptsRunOnTheSharedPreamble PROPERTIES TIMEOUT 300)
 endif()
 
 # bench/validation/results.json is generated: it must be what collect.sh makes of the committed

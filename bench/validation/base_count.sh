@@ -15,7 +15,7 @@
 #                                                      and the row ROWnb (base_count_row.sh)
 #   bench/validation/base_count.sh all ROW THETA [STEPS]   make + equil + measure at 10.0 ... 11.5
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+source "$(dirname "$0")/../lib.sh"
 val=$here/bench/validation
 what=${1:?make, equil, measure or all}
 row=${2:?ROW}
@@ -54,9 +54,8 @@ measure() {  # theta h zscan [prod]
   local prod=$runs/base_count/production/$name k
   mkdir -p "$prod" "$val/logs"
   cd "$prod"
-  cp "$here/inputs/chute.in" chute.in
-  cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
-  "$here/build/lmp" -in chute.in -var plugin "$prod/chuteplugin.so" -var start "$states/$name.data.gz" \
+  private_copies
+  "$build/lmp" -in chute.in -var plugin "$prod/chuteplugin.so" -var start "$states/$name.data.gz" \
     -var theta "$1" -var h "$2" -var run "${4:-200000}" -var thermo 10000 \
     -var extra "$here/bench/zscan.inc" -var zscan "$3" -var out prod -log prod.log -screen none
   cp prod.log "$val/logs/base_count_$name.prod.log"
@@ -65,7 +64,7 @@ measure() {  # theta h zscan [prod]
   done
   k=1
   for z in $3; do
-    "$here/build/fitcorr" fit --format json --bootstrap 200 --seed 1 "prod.z$k.h5" \
+    "$build/fitcorr" fit --format json --bootstrap 200 --seed 1 "prod.z$k.h5" \
       > "$val/base_count_${name}_z$k.fit.json"
     k=$((k + 1))
   done

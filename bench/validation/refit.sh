@@ -5,10 +5,10 @@
 # surface), writes OUT/ROW.fit.json and OUT/ROW.surface.fit.json (OUT default bench/validation/).
 # run.sh ends with it, so every fit in the table is made by this one command.
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+source "$(dirname "$0")/../lib.sh"
 val=$here/bench/validation
 out=${OUT:-$val}
-fit=("$here/build/fitcorr" fit --format json --bootstrap 200 --seed 1)
+fit=("$build/fitcorr" fit --format json --bootstrap 200 --seed 1)
 for row in "$@"; do
   dir=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/production/$row
   [ -f "$dir/prod.h5" ] || { echo "refit.sh: no $dir/prod.h5" >&2; exit 2; }

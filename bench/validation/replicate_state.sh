@@ -6,14 +6,13 @@
 # of the tiled state repeats with the small base's period (a difference to a new 40 x 40 base).
 #   bench/validation/replicate_state.sh SRC DST THETA [N] [RELAX]
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+source "$(dirname "$0")/../lib.sh"
 src=$1 dst=$2 theta=$3 n=${4:-2} relax=${5:-100000}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$dst
 mkdir -p "$runs"
 cd "$runs"
-cp "$here/inputs/chute.in" chute.in
-cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
-"$here/build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$here/inputs/states/$src.data.gz" \
+private_copies
+"$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$here/inputs/states/$src.data.gz" \
   -var replicate "$n" -var theta "$theta" -var run "$relax" -var thermo 10000 -var out relax \
   -log log.relax -screen none
 gzip -c relax.data > "$here/inputs/states/$dst.data.gz"

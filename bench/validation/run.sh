@@ -9,7 +9,7 @@
 # run files go (default ~/chutecorr-runs, outside git); OUT where the small results land (default
 # bench/validation/): ROW.fit.json (fitcorr fit), ROW.surface.fit.json, logs/ROW.*.log.
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+source "$(dirname "$0")/../lib.sh"
 val=$here/bench/validation
 out=${OUT:-$val}
 row=${1:?usage: run.sh ROW [--state]}
@@ -19,7 +19,6 @@ line=$(awk -v r="$row" '$1 == r' "$val/rows.txt")
 read -r name theta h lx ly n bagnold zlayer surface equil prod seed <<<"$line"
 equil=${EQUIL:-$equil} prod=${PROD:-$prod} np=${NP:-1}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}
-[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$out/logs"
 
 if [ "$mode" = --state ]; then
@@ -37,10 +36,8 @@ equil_done=$(cat "$states/$name.steps")
 prod_dir=${CHUTECORR_RUNS:-$runs}/production/$name
 mkdir -p "$prod_dir"
 cd "$prod_dir"
-cp "$here/inputs/chute.in" chute.in
-cp --remove-destination "$here/build/chuteplugin.so" chuteplugin.so
-lmp=("$here/build/lmp")
-[ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$here/build/lmp")
+private_copies
+lammps_command "$np"
 # lags: 0.02 .. 2 tau0, with 1 tau0 for Appendix B and for eps = 0.1 at 21 deg (gdot ~ 0.1)
 "${lmp[@]}" -in chute.in -var plugin "$prod_dir/chuteplugin.so" -var start "$state" -var theta "$theta" \
   -var h "$h" -var lx "$lx" -var ly "$ly" -var seed "$seed" -var run "$prod" -var measure 1 -var h5mode overwrite \

@@ -7,9 +7,11 @@ add_library(chutecorr_core STATIC
   base_file.cpp
   steady_state.cpp
   stationarity.cpp
+  keyword_args.cpp
   layer.cpp
   correlation.cpp
   correlation_kernels.cpp
+  block.cpp
   runfile.cpp
   run_description.cpp
   profile.cpp

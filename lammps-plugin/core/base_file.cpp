@@ -6,6 +6,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "keyword_args.h"
+
 namespace chutecorr {
 
 namespace {
@@ -239,6 +241,26 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
         out.push_back(
             {spec.plane.xlo + s.x + a * tlx, spec.plane.ylo + s.y + b * tly, s.z, s.diameter});
   return out;
+}
+
+bool BaseFileOptions::parse_keyword(KeywordArgs &a) {
+  if (a.is("bfile", 2)) {
+    path = std::string(a.text(1)) == "NULL" ? "" : a.text(1);
+    const long long t = a.integer(2);
+    if (t < 1 || t > 1000000)
+      a.fail(std::string("bfile type must be a positive atom type, got ") + a.text(2));
+    type = static_cast<int>(t);
+    return true;
+  }
+  if (a.is("btile", 2)) {
+    const std::string message = std::string("btile needs two positive lengths (or 0 0), got ") +
+                                a.text(1) + " " + a.text(2);
+    tile_lx = a.number_or(1, message);
+    tile_ly = a.number_or(2, message);
+    if (!(tile_lx >= 0) || !(tile_ly >= 0) || (tile_lx > 0) != (tile_ly > 0)) a.fail(message);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace chutecorr

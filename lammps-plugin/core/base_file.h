@@ -39,4 +39,15 @@ struct BaseTileSpec {
 // the result would exceed max_grains.
 std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &spec);
 
+// fix chute/base's "bfile FILE TYPE" (FILE NULL: no file, the generated base) and "btile Lx Ly"
+// (0 0: the file's box is the tile).
+struct BaseFileOptions {
+  std::string path;  // empty: no file
+  int type = 0;
+  double tile_lx = -1, tile_ly = -1;  // -1: btile not given
+  bool given() const { return !path.empty(); }
+  // true if the current keyword was bfile or btile (then read and checked)
+  bool parse_keyword(class KeywordArgs &a);
+};
+
 }  // namespace chutecorr

@@ -6,6 +6,8 @@
 #include <complex>
 #include <memory>
 
+#include "keyword_args.h"
+
 namespace chutecorr {
 
 namespace {
@@ -74,6 +76,21 @@ Oscillation find_oscillation(const std::vector<double> &samples, double interval
   out.amplitude = 2 * std::sqrt(power[k]) / wsum;
   out.found = out.significance > threshold && out.amplitude >= min_amplitude;
   return out;
+}
+
+bool BreathingOptions::parse_keyword(KeywordArgs &a) {
+  if (!a.is("breathing", 2)) return false;
+  const std::string message =
+      std::string(
+          "breathing needs Nwindow = 0 (off) or >= 32 samples (at most 65536) and a "
+          "finite threshold > 1, got ") +
+      a.text(1) + " " + a.text(2);
+  const long long w = a.integer_or(1, message);
+  const double t = a.number_or(2, message);
+  if (w != 0 && (w < 32 || w > 65536 || !(t > 1.0))) a.fail(message);
+  window = static_cast<int>(w);
+  threshold = t;
+  return true;
 }
 
 }  // namespace chutecorr

@@ -24,4 +24,11 @@ Oscillation find_oscillation(const std::vector<double> &samples, double interval
                              double threshold = 20.0, int min_cycles = 3,
                              double min_amplitude = 0.0);
 
+// fix chute/base's "breathing Nwindow threshold" (Nwindow 0: off).
+struct BreathingOptions {
+  int window = 256;
+  double threshold = 20.0;
+  bool parse_keyword(class KeywordArgs &a);
+};
+
 }  // namespace chutecorr

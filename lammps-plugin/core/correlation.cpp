@@ -1,8 +1,11 @@
 #include "correlation.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
+
+#include "keyword_args.h"
 
 namespace chutecorr {
 
@@ -41,6 +44,78 @@ std::array<bool, 2> CorrelationSpec::alphas_used() const {
   return used;
 }
 
+bool CorrelationRequest::parse_keyword(KeywordArgs &a) {
+  if (a.is("components", 1)) {
+    components = a.text(1);
+  } else if (a.is("dr", 1)) {
+    spec.dr = a.number(1);
+    if (!(spec.dr > 0)) a.fail(std::string("dr must be positive, got ") + a.text(1));
+  } else if (a.is("nr", 1)) {
+    nr = a.integer(1);
+    if (nr < 1) a.fail("nr must be at least 1");
+    if (nr > kMaxCorrelationPoints)
+      a.fail("the r grid has " + std::string(a.text(1)) + " points, more than " +
+             std::to_string(static_cast<long>(kMaxCorrelationPoints)));
+  } else if (a.is("rmax", 1)) {
+    rmax = a.number(1);
+    if (!(rmax >= 0)) a.fail(std::string("rmax must not be negative, got ") + a.text(1));
+  } else if (a.is("width", 1)) {
+    spec.width = a.number(1);
+    if (!(spec.width > 0)) a.fail(std::string("width must be positive, got ") + a.text(1));
+  } else if (a.is("tol", 1)) {
+    spec.tolerance = a.number(1);
+    if (!(spec.tolerance > 0 && spec.tolerance < 1e-3)) a.fail("tol must be in (0, 1e-3)");
+  } else if (a.is("fftol", 1)) {
+    spec.fft_tolerance = a.number(1);
+    if (!(spec.fft_tolerance > 0 && spec.fft_tolerance < 1e-3))
+      a.fail("fftol must be in (0, 1e-3)");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+CorrelationSpec CorrelationRequest::finish(const PeriodicPlane &plane) const {
+  CorrelationSpec s = spec;
+  s.plane = plane;
+  try {
+    s.components = parse_components(components);
+  } catch (const std::invalid_argument &e) {
+    KeywordArgs::fail(std::string("components: ") + e.what());
+  }
+  const double half = 0.5 * std::min(plane.lx, plane.ly);
+  if (rmax >= 0 && nr > 0) KeywordArgs::fail("use either nr or rmax, not both");
+  if (rmax > half * (1 + 1e-12))
+    KeywordArgs::fail("rmax " + KeywordArgs::show(rmax) + " exceeds half the box (" +
+                      KeywordArgs::show(half) + ")");
+  if (nr > 0) {
+    s.nr = static_cast<int>(nr);
+  } else {
+    const double upto = rmax >= 0 ? rmax : half;
+    // bounded as a double before the cast: a tiny dr would overflow the int
+    const double points = std::floor(upto / s.dr + 1e-9) + 1;
+    if (!(points <= kMaxCorrelationPoints)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "dr %g gives %.3g r points up to rmax %g, more than %.0f",
+                    s.dr, points, upto, kMaxCorrelationPoints);
+      KeywordArgs::fail(buf);
+    }
+    s.nr = static_cast<int>(points);
+  }
+  try {
+    s.validate();
+  } catch (const std::invalid_argument &e) {
+    KeywordArgs::fail(e.what());
+  }
+  return s;
+}
+
+CorrelationColumns::CorrelationColumns(const std::vector<Component> &components)
+    : ncomp_(static_cast<int>(components.size())) {
+  for (const Component &c : components) used_[c.alpha] = true;
+  per_lag_ = ncomp_ + used_[0] + used_[1];
+}
+
 void CorrelationSpec::validate() const {
   if (!(dr > 0) || !std::isfinite(dr)) throw std::invalid_argument("dr must be positive");
   if (nr < 1) throw std::invalid_argument("the r grid needs at least one point");
@@ -75,6 +150,14 @@ void CorrelationSums::add(const CorrelationSums &o) {
   for (size_t i = 0; i < numerator.size(); ++i) numerator[i] += o.numerator[i];
   for (size_t i = 0; i < denominator.size(); ++i) denominator[i] += o.denominator[i];
   frames += o.frames;
+}
+
+bool CorrelationSums::finite() const {
+  for (double v : numerator)
+    if (!std::isfinite(v)) return false;
+  for (double v : denominator)
+    if (!std::isfinite(v)) return false;
+  return true;
 }
 
 double CorrelationSums::correlation(const CorrelationSpec &spec, int c, int k) const {

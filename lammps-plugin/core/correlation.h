@@ -45,12 +45,47 @@ struct CorrelationSpec {
   void validate() const;  // throws std::invalid_argument naming the bad parameter
 };
 
+// What compute chute/corr's keywords ask of the correlation: components, dr, nr or rmax, width,
+// tol, fftol. The r grid is settled once the box is known (finish).
+struct CorrelationRequest {
+  CorrelationSpec spec;
+  std::string components = "all";
+  double rmax = -1;   // -1: not given (default: half the box)
+  long long nr = -1;  // -1: not given
+  // true if the current keyword was one of the above (then read and checked)
+  bool parse_keyword(class KeywordArgs &a);
+  // Components parsed, nr from rmax and dr (bounded before any allocation), the spec validated
+  // for `plane`. Throws ArgumentError naming the keyword.
+  CorrelationSpec finish(const PeriodicPlane &plane) const;
+};
+
+// The column layout of compute chute/corr's global array, which fix ave/time prints and
+// `fitcorr import` reads back: column 0 is r; then, for each lag, the numerators of the
+// components in their order, then the denominators of the separation directions the components
+// use (x before y). The one place that knows it.
+class CorrelationColumns {
+ public:
+  explicit CorrelationColumns(const std::vector<Component> &components);
+  int per_lag() const { return per_lag_; }
+  int count(int nlags) const { return 1 + nlags * per_lag_; }
+  int numerator(int lag, int comp) const { return 1 + lag * per_lag_ + comp; }
+  // -1 if no component separates along alpha
+  int denominator(int lag, int alpha) const {
+    return used_[alpha] ? 1 + lag * per_lag_ + ncomp_ + (alpha == 1 && used_[0]) : -1;
+  }
+
+ private:
+  int ncomp_ = 0, per_lag_ = 0;
+  std::array<bool, 2> used_{false, false};
+};
+
 // Sums for one frame or many. numerator[c * nr + k] for component c; denominator[a * nr + k].
 struct CorrelationSums {
   std::vector<double> numerator, denominator;
   long frames = 0;
   void reset(const CorrelationSpec &spec);
   void add(const CorrelationSums &other);
+  bool finite() const;  // every sum finite (an unstable integration makes them inf or NaN)
   // C_c(r_k) = numerator / denominator (NaN where the denominator is 0).
   double correlation(const CorrelationSpec &spec, int c, int k) const;
 };

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "keyword_args.h"
+
 namespace chutecorr {
 
 std::string LayerSpec::describe() const {
@@ -15,6 +17,26 @@ std::string LayerSpec::describe() const {
   else
     s << "surface " << surface_count;
   return s.str();
+}
+
+bool LayerSpec::parse_keyword(KeywordArgs &a) {
+  if (a.is("bulk", 2)) {
+    kind = Kind::bulk;
+    zcenter = a.number(1);
+    half = a.number(2);
+    if (!(half > 0))
+      a.fail(std::string("bulk half-width must be positive and finite, and the centre finite; "
+                         "got ") +
+             a.text(1) + " " + a.text(2));
+    return true;
+  }
+  if (a.is("surface", 1)) {
+    kind = Kind::surface;
+    surface_count = static_cast<long>(a.integer(1));
+    if (surface_count <= 0) a.fail("surface count must be positive");
+    return true;
+  }
+  return false;
 }
 
 std::vector<int> select_layer(const std::vector<double> &z, const LayerSpec &spec) {

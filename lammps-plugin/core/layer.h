@@ -16,6 +16,9 @@ struct LayerSpec {
   double half = 0.5;         // bulk: grains whose centres lie within +-half of zcenter
   long surface_count = 400;  // surface: the grains with the largest z
   std::string describe() const;
+  // compute chute/layer's keywords for the layer, "bulk zc half" and "surface N": true if the
+  // current keyword was one of them (then read and checked; else ArgumentError).
+  bool parse_keyword(class KeywordArgs &a);
 };
 
 // Indices (into z) of the grains in the layer. Surface ties are broken by index, so the choice is

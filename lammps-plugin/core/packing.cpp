@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <string>
 
+#include "keyword_args.h"
 #include "overlap_grid.h"
 #include "random.h"
 
@@ -242,6 +244,73 @@ long count_overlaps_brute_force(const std::vector<Sphere> &s, const PeriodicPlan
       if (dx * dx + dy * dy + dz * dz < c * c) ++n;
     }
   return n;
+}
+
+namespace {
+double positive_value(const KeywordArgs &a) {
+  const double v = a.number(1);
+  if (!(v > 0))
+    KeywordArgs::fail(std::string(a.keyword()) + " must be positive and finite, got " + a.text(1));
+  return v;
+}
+}  // namespace
+
+void GeneratedBaseOptions::resolve(double d) {
+  if (diameter < 0) diameter = d;
+  if (thickness < 0) thickness = d;
+  if (coverage < 0) coverage = 1.0 / (d * d);
+  if (probe < 0) probe = 0.9 * d;
+}
+
+bool GeneratedBaseOptions::parse_keyword(KeywordArgs &a) {
+  if (a.is("bdiameter", 1)) {
+    diameter = positive_value(a);
+  } else if (a.is("bthick", 1)) {
+    thickness = a.number(1);
+    if (thickness < 0) a.fail("bthick must not be negative");
+  } else if (a.is("bcover", 1)) {
+    coverage = positive_value(a);
+  } else if (a.is("probe", 1)) {
+    probe = positive_value(a);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool FillOptions::parse_keyword(KeywordArgs &a) {
+  if (a.is("fill", 1)) {
+    count = a.integer(1);
+    if (count < 0 || count > kMaxGrains)
+      a.fail("fill must be in 0.." + std::to_string(kMaxGrains) + ", got " + a.text(1));
+  } else if (a.is("count", 1)) {
+    counts_base = a.choice(1, {"flowing", "all"}) == 1;
+  } else if (a.is("height", 1)) {
+    height = positive_value(a);
+  } else if (a.is("packing", 1)) {
+    const std::string message = std::string("packing must be in (0, 0.75), got ") + a.text(1);
+    packing = a.number_or(1, message);
+    if (!(packing > 0.0 && packing < 0.75)) a.fail(message);
+  } else if (a.is("bagnold", 1)) {
+    bagnold = a.number(1);
+    if (bagnold < 0.0) a.fail("bagnold must not be negative");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void FillOptions::resolve(double area, double grain_volume) {
+  if (height <= 0) return;
+  if (count >= 0) KeywordArgs::fail("use either fill or height, not both");
+  const double n = height * area * packing / grain_volume;
+  if (!(n <= kMaxGrains)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "height %g means %.3g grains, more than %lld", height, n,
+                  kMaxGrains);
+    KeywordArgs::fail(buf);
+  }
+  count = std::llround(n);
 }
 
 }  // namespace chutecorr

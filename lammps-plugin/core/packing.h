@@ -52,4 +52,26 @@ std::vector<Sphere> fill_grains(const FillSpec &spec, const std::vector<Sphere> 
 long count_overlaps_brute_force(const std::vector<Sphere> &spheres, const PeriodicPlane &plane,
                                 double tolerance = 1e-12);
 
+// fix chute/base's keywords for the generated base: bdiameter, bthick, bcover, probe (-1: not
+// given; resolve() puts in the defaults of a grain diameter d).
+struct GeneratedBaseOptions {
+  double diameter = -1, thickness = -1, coverage = -1, probe = -1;
+  bool any_given() const { return thickness >= 0 || coverage > 0 || diameter > 0; }
+  void resolve(double d);  // bdiameter d, bthick d, bcover 1/d^2, probe 0.9 d
+  bool parse_keyword(class KeywordArgs &a);
+};
+
+// fix chute/base's keywords for the flowing grains: fill N or height H (with packing), count
+// flowing|all, bagnold v.
+struct FillOptions {
+  static constexpr long long kMaxGrains = 100000000;  // fill: 10^8 grains
+  long long count = -1;                               // -1: not given
+  bool counts_base = false;                           // count all: N includes the base grains
+  double height = -1, packing = 0.595;
+  double bagnold = 0;  // surface speed of the Bagnold start (0: at rest)
+  bool parse_keyword(class KeywordArgs &a);
+  // height H: the count that fills H over `area` at the packing (bounded by kMaxGrains)
+  void resolve(double area, double grain_volume);
+};
+
 }  // namespace chutecorr

@@ -2,8 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "keyword_args.h"
 
 namespace chutecorr {
+
+bool ProfileGrid::parse_keyword(KeywordArgs &a) {
+  if (!a.is("profile", 1)) return false;
+  if (std::string(a.text(1)) == "none") {
+    bin = 0;
+    return true;
+  }
+  const std::string message =
+      std::string("profile bin must be at least 0.001 (or none), got ") + a.text(1);
+  bin = a.number_or(1, message);
+  if (!(bin >= 1e-3)) a.fail(message);
+  return true;
+}
 
 double sphere_slab_volume(double r, double zc, double a, double b) {
   double lo = std::max(a - zc, -r), hi = std::min(b - zc, r);

@@ -14,6 +14,8 @@ struct ProfileGrid {
   double bin = 0.9;  // bin width
   int nbins = 0;
   double centre(int i) const { return zlo + (i + 0.5) * bin; }
+  // fix chute/h5's "profile bin|none" (none: bin 0): true if the current keyword was it
+  bool parse_keyword(class KeywordArgs &a);
 };
 
 // One sample's sums: add each grain, then fold the velocity moments into temperature sums.

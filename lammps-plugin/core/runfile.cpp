@@ -1,13 +1,12 @@
 #include "runfile.h"
 
-#include "run_description.h"
-
-#include <cmath>
-
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+
+#include "run_description.h"
 
 namespace chutecorr {
 
@@ -32,40 +31,9 @@ hid_t checked(hid_t id, const std::string &what) {
   return id;
 }
 
-// Every block dataset: name, and the shape of one block's entry.
-struct Field {
-  const char *name;
-  std::vector<hsize_t> dims;
-  std::vector<double> Block::*member;
-  bool optional = false;  // older files may lack it: read as zeros
-};
-
-std::vector<Field> fields(const BlockShape &s) {
-  auto n = [](int v) { return static_cast<hsize_t>(v); };
-  std::vector<Field> f = {
-      {"corr/numerator", {n(s.nlags), n(s.ncomp), n(s.nr)}, &Block::corr_numerator},
-      {"corr/denominator", {n(s.nlags), 2, n(s.nr)}, &Block::corr_denominator},
-      {"corr/frames", {n(s.nlags)}, &Block::corr_frames},
-      {"layer/samples", {n(s.nlags)}, &Block::layer_samples},
-      {"layer/count", {n(s.nlags)}, &Block::layer_count},
-      {"layer/vbar", {n(s.nlags), 3}, &Block::layer_vbar},
-      {"layer/u2", {n(s.nlags), 3}, &Block::layer_u2},
-      {"layer/u2_inst", {4}, &Block::layer_u2_inst, true},
-  };
-  if (s.nhist > 0) f.push_back({"hist/u", {n(s.nlags), 3, n(s.nhist)}, &Block::hist});
-  if (s.nz > 0) {
-    f.push_back({"profile/volume", {n(s.nz)}, &Block::profile_volume});
-    f.push_back({"profile/count", {n(s.nz)}, &Block::profile_count});
-    f.push_back({"profile/vx", {n(s.nz)}, &Block::profile_vx});
-    f.push_back({"profile/v2", {n(s.nz), 3}, &Block::profile_v2});
-  }
-  return f;
-}
-
-size_t product(const std::vector<hsize_t> &d) {
-  size_t p = 1;
-  for (hsize_t v : d) p *= v;
-  return p;
+// A block array's dataset: one entry per block, of the array's dimensions (block.h owns them).
+std::vector<hsize_t> entry_dims(const BlockArray &f) {
+  return std::vector<hsize_t>(f.dims.begin(), f.dims.end());
 }
 
 void write_attr_number(hid_t obj, const std::string &name, double v) {
@@ -226,27 +194,6 @@ const std::string &RunMetadata::string(const std::string &key) const {
   return it->second;
 }
 
-void Block::resize(const BlockShape &s) {
-  for (const Field &f : fields(s)) (this->*f.member).assign(product(f.dims), 0.0);
-}
-
-void Block::add(const Block &o) {
-  auto add_vec = [](std::vector<double> &a, const std::vector<double> &b) {
-    if (a.size() != b.size()) throw RunFileError("blocks of different shapes");
-    for (size_t i = 0; i < a.size(); ++i) a[i] += b[i];
-  };
-  if (samples == 0) {
-    step_first = o.step_first;
-  }
-  step_last = std::max(step_last, o.step_last);
-  samples += o.samples;
-  for (auto m : {&Block::corr_numerator, &Block::corr_denominator, &Block::corr_frames,
-                 &Block::layer_samples, &Block::layer_count, &Block::layer_vbar, &Block::layer_u2,
-                 &Block::layer_u2_inst, &Block::hist, &Block::profile_volume, &Block::profile_count,
-                 &Block::profile_vx, &Block::profile_v2})
-    add_vec(this->*m, o.*m);
-}
-
 // The file is open only while a block (and the frames before it) is written, and closed
 // between: a run killed at any other moment leaves a closed, consistent HDF5 file that every
 // tool opens as it is (no SWMR, whose consistency flag a killed writer leaves set, and the
@@ -271,7 +218,8 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
           std::fabs(a->second - b->second) > 1e-12 * std::max(1.0, std::fabs(a->second)))
         throw RunFileError("run file " + path + " was written with " + k + " = " +
                            std::to_string(a->second) + ", this run has " +
-                           std::to_string(b->second) + "; cannot append (a new file, or the "
+                           std::to_string(b->second) +
+                           "; cannot append (a new file, or the "
                            "same settings)");
       const auto &os = old.meta.strings;
       auto sa = os.find(k), sb = meta.strings.find(k);
@@ -324,10 +272,10 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
     if (k != "shape") write_attr_array(file, k, v);
   for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
   write_attr_array(file, "shape",
-                   {double(shape.nlags), double(shape.ncomp), double(shape.nr),
-                    double(shape.nhist), double(shape.nz)});
+                   {double(shape.nlags), double(shape.ncomp), double(shape.nr), double(shape.nhist),
+                    double(shape.nz)});
   create_steps(file);
-  for (const Field &f : fields(shape_)) create_extendible(file, f.name, f.dims);
+  for (const BlockArray &f : Block::arrays(shape_)) create_extendible(file, f.name, entry_dims(f));
   auto frames = meta.numbers.find("frames");
   if (frames != meta.numbers.end() && frames->second != 0) {
     create_table(file, "frames/index", 4, 64);
@@ -342,8 +290,8 @@ RunFileWriter::~RunFileWriter() = default;
 
 void RunFileWriter::append(const Block &b) {
   QuietHdf5 quiet;
-  for (const Field &f : fields(shape_))
-    if ((b.*f.member).size() != product(f.dims))
+  for (const BlockArray &f : Block::arrays(shape_))
+    if ((b.*f.member).size() != f.size())
       throw RunFileError(std::string("block field ") + f.name + " has the wrong size");
   hid_t file = H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file < 0) throw RunFileError("cannot open " + path_ + " to write a block");
@@ -352,8 +300,8 @@ void RunFileWriter::append(const Block &b) {
   for (const LayerFrameRecord &f : pending_frames_) write_frame(file, f);
   pending_frames_.clear();
   double first = static_cast<double>(b.step_first), last = static_cast<double>(b.step_last);
-  for (const Field &f : fields(shape_))
-    append_row(file, f.name, f.dims, nblocks_, (b.*f.member).data());
+  for (const BlockArray &f : Block::arrays(shape_))
+    append_row(file, f.name, entry_dims(f), nblocks_, (b.*f.member).data());
   append_row(file, "blocks/samples", {}, nblocks_, &b.samples);
   append_row(file, "blocks/step_first", {}, nblocks_, &first);
   append_row(file, "blocks/step_last", {}, nblocks_, &last);
@@ -496,13 +444,13 @@ RunFile read_run_file(const std::string &path) {
       rf.blocks[b].step_last = static_cast<std::int64_t>(last[b]);
       rf.blocks[b].samples = samples[b];
     }
-    for (const Field &f : fields(rf.shape)) {
+    for (const BlockArray &f : Block::arrays(rf.shape)) {
       if (f.optional && H5Lexists(file, f.name, H5P_DEFAULT) <= 0) {
         rf.has_u2_inst = false;  // the only optional field so far
         continue;
       }
       std::vector<double> all;
-      size_t per = product(f.dims);
+      size_t per = f.size();
       long rows = read_all(f.name, per, all);
       if (rows < nb)
         throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");

@@ -1,9 +1,8 @@
 // The chutecorr run file (HDF5), schema version 1. Documented in docs/run-file.md.
 //
-// A run file is a sequence of blocks; each block holds sums over the samples taken in it, so
-// that blocks can be combined (and resampled for error bars) without the raw frames. Every
-// finished block is flushed; the file is opened in SWMR mode, so a run that is killed leaves a
-// readable file with all finished blocks.
+// A run file is a sequence of blocks (block.h: what a block holds and the layout of its
+// arrays). The writer opens the file only to add a finished block and closes it again, so a run
+// that is killed leaves a readable file with all finished blocks.
 #pragma once
 #include <cstdint>
 #include <map>
@@ -11,24 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "block.h"
+
 namespace chutecorr {
 
 constexpr int kRunFileSchema = 1;
 
 struct RunFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-
-// Sizes of everything a block holds.
-struct BlockShape {
-  int nlags = 1;  // lags
-  int ncomp = 1;  // correlation components
-  int nr = 1;     // r grid points
-  int nhist = 0;  // velocity-histogram bins (0: none)
-  int nz = 0;     // depth-profile bins (0: none)
-  bool operator==(const BlockShape &o) const {
-    return nlags == o.nlags && ncomp == o.ncomp && nr == o.nr && nhist == o.nhist && nz == o.nz;
-  }
 };
 
 // Attributes of the run: numbers, arrays of numbers and strings, stored on the root group.
@@ -39,32 +28,6 @@ struct RunMetadata {
   double number(const std::string &key) const;
   const std::vector<double> &array(const std::string &key) const;
   const std::string &string(const std::string &key) const;
-};
-
-struct Block {
-  std::int64_t step_first = 0, step_last = 0;
-  double samples = 0;  // samples taken in the block
-  // correlation sums over the block's frames
-  std::vector<double> corr_numerator;    // [nlags][ncomp][nr]
-  std::vector<double> corr_denominator;  // [nlags][2][nr]  (alpha = x, y)
-  std::vector<double> corr_frames;       // [nlags] frames with a valid layer
-  // layer statistics, summed over the valid samples
-  std::vector<double> layer_samples;  // [nlags] valid samples
-  std::vector<double> layer_count;    // [nlags] sum of N_layer
-  std::vector<double> layer_vbar;     // [nlags][3] sum of vbar
-  std::vector<double> layer_u2;       // [nlags][3] sum of <u^2>
-  std::vector<double> hist;           // [nlags][3][nhist] counts of u in bins
-  // instantaneous velocity fluctuations of the layer (grain velocities, not displacements):
-  // sums of <u_x^2>, <u_y^2>, <u_z^2> and the number of samples with a non-empty layer. Files
-  // written before it existed read as zeros (RunFile::has_u2_inst false).
-  std::vector<double> layer_u2_inst;  // [4]
-  // depth profiles, summed over samples
-  std::vector<double> profile_volume;  // [nz] grain volume inside each bin
-  std::vector<double> profile_count;   // [nz] grain centres in each bin
-  std::vector<double> profile_vx;      // [nz] sum of v_x of those grains
-  std::vector<double> profile_v2;      // [nz][3] sum of (v_a - <v_a>_bin,sample)^2 (temperature)
-  void resize(const BlockShape &s);    // zero-filled
-  void add(const Block &o);            // sums; steps span both
 };
 
 // One raw layer frame (optional in the file): atom IDs, positions in the plane and u.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "keyword_args.h"
+
 namespace chutecorr {
 
 Drift window_drift(const std::vector<double> &steps, const std::vector<double> &values,
@@ -107,6 +109,19 @@ void StationarityMonitor::unpack(const std::vector<double> &flat) {
 double stationarity_window_steps(double height, double dt) {
   const double h = std::max(height, 1.0);
   return 200.0 * (h / 20.0) * (h / 20.0) / dt;
+}
+
+bool StationarityOptions::parse_keyword(KeywordArgs &a) {
+  if (!a.is("stationary", 2)) return false;
+  const std::string message =
+      std::string(
+          "stationary needs a window of 0 (from h) .. 1e12 steps and a limit in (0, 1), "
+          "got ") +
+      a.text(1) + " " + a.text(2);
+  window = a.number_or(1, message);
+  limit = a.number_or(2, message);
+  if (!(window >= 0) || window > 1e12 || !(limit > 0 && limit < 1)) a.fail(message);
+  return true;
 }
 
 }  // namespace chutecorr

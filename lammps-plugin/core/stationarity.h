@@ -48,4 +48,11 @@ class StationarityMonitor {
 // (the relaxation time of a chute pile grows as h^2), in steps of dt.
 double stationarity_window_steps(double height, double dt);
 
+// fix chute/base's "stationary W limit": the verdict's window in steps (0: from h) and the
+// relative drift per window below which it says stationary.
+struct StationarityOptions {
+  double window = 0, limit = 0.01;
+  bool parse_keyword(class KeywordArgs &a);
+};
+
 }  // namespace chutecorr

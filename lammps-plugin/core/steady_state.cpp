@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "keyword_args.h"
+
 namespace chutecorr {
 
 SteadyStateMonitor::SteadyStateMonitor(int window, double tolerance, double stop_speed)
@@ -42,6 +44,18 @@ FlowState SteadyStateMonitor::state() const {
   if (d > tolerance_) return FlowState::accelerating;
   if (d < -tolerance_) return FlowState::decelerating;
   return FlowState::steady;
+}
+
+bool SteadyStateOptions::parse_keyword(KeywordArgs &a) {
+  if (!a.is("steady", 3)) return false;
+  const std::string message = "steady needs Nevery > 0, 2 <= Nwindow <= 10^6, finite tol > 0";
+  const long long n = a.integer_or(1, message), w = a.integer_or(2, message);
+  const double tol = a.number_or(3, message);
+  if (n <= 0 || n > 1000000000 || w < 2 || w > 1000000 || !(tol > 0.0)) a.fail(message);
+  every = static_cast<int>(n);
+  window = static_cast<int>(w);
+  tolerance = tol;
+  return true;
 }
 
 }  // namespace chutecorr

@@ -39,4 +39,11 @@ class SteadyStateMonitor {
   std::deque<FlowSample> samples_;
 };
 
+// fix chute/base's "steady Nevery Nwindow tol": the flow-state monitor's sampling and window.
+struct SteadyStateOptions {
+  int every = 1000, window = 50;
+  double tolerance = 0.02;
+  bool parse_keyword(class KeywordArgs &a);
+};
+
 }  // namespace chutecorr

@@ -194,10 +194,7 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
     for (int c = 0; c < nc; ++c) {
       int alpha = c / 3;  // all: xx xy xz yx yy yz
       for (int k = 0; k < nr; ++k) {
-        double ca = ta.corr_numerator[(l * nc + c) * nr + k] /
-                    ta.corr_denominator[(l * 2 + alpha) * nr + k];
-        double cb = tb.corr_numerator[(l * nc + c) * nr + k] /
-                    tb.corr_denominator[(l * 2 + alpha) * nr + k];
+        double ca = ta.correlation(l, c, alpha, k), cb = tb.correlation(l, c, alpha, k);
         // fix ave/time writes 6 significant digits and averages frames in which a lag is not yet
         // valid (zeros) into its outputs: the ratios still agree
         EXPECT_NEAR(ca, cb, 1e-5 * (std::fabs(ca) + 1e-3))
@@ -369,7 +366,9 @@ std::string tiny_chute_vars(const std::string &out, const std::string &extra = "
                             const std::string &run = "1000") {
   return std::string("-var plugin ") + CHUTECORR_PLUGIN +
          " -var lx 6 -var ly 6 -var h 4 -var n 150 -var count all -var theta 25"
-         " -var bagnold 1.0 -var run " + run + " -var measure 1 -var zlayer 2.0"
+         " -var bagnold 1.0 -var run " +
+         run +
+         " -var measure 1 -var zlayer 2.0"
          " -var lags \"50 100\" -var every 10 -var block 20 -var thermo 500 -var out " +
          out + " " + extra;
 }
@@ -449,8 +448,8 @@ TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
   EXPECT_NE(r.output.find("below the lowest base grain"), std::string::npos) << r.output;
   auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
   EXPECT_GE(rf.meta.number("grains_below_base_max"), 1);
-  std::string cmd = std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 > " + r.dir +
-                    "/fit.txt 2>&1";
+  std::string cmd =
+      std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 > " + r.dir + "/fit.txt 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream f(r.dir + "/fit.txt");
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
@@ -463,13 +462,14 @@ TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
 TEST(Migration, TwoRanksWithManyLagsSurfaceAndBulkLayers) {
   // the issue's command on a tiny scene: chute.in with a surface layer and bench/zscan.inc's four
   // bulk layers, lags up to 1000 steps with 40 snapshots each (hundreds of values per grain)
-  LmpRun r = run_lmp(
-      "include SOURCE/inputs/chute.in\nprint \"RESULT natoms $(atoms)\"\n", 2,
-      tiny_chute_vars("t", std::string("-var surface 1 -var surfacelags \"10 100 1000\" ") +
-                               "-var nsurface 40 -var extra " CHUTECORR_SOURCE_DIR
-                               "/bench/zscan.inc -var zscan \"1.5 2.0 2.5 3.0\" "
-                               "-var zlags \"10 20 50 100 200 500 1000\" -var bagnold 6",
-                      "20000"));
+  LmpRun r =
+      run_lmp("include SOURCE/inputs/chute.in\nprint \"RESULT natoms $(atoms)\"\n", 2,
+              tiny_chute_vars("t",
+                              std::string("-var surface 1 -var surfacelags \"10 100 1000\" ") +
+                                  "-var nsurface 40 -var extra " CHUTECORR_SOURCE_DIR
+                                  "/bench/zscan.inc -var zscan \"1.5 2.0 2.5 3.0\" "
+                                  "-var zlags \"10 20 50 100 200 500 1000\" -var bagnold 6",
+                              "20000"));
   ASSERT_FALSE(r.crashed()) << r.output;
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.result("natoms"), 150);

@@ -75,8 +75,8 @@ struct SyntheticRun {
         blk.corr_frames[l] = samples_per_block;
         blk.layer_samples[l] = samples_per_block;
         blk.layer_count[l] = 420 * samples_per_block;
-        blk.layer_vbar[3 * l] = 7.0 * (1 + x) * samples_per_block;
-        for (int a = 0; a < 3; ++a) blk.layer_u2[3 * l + a] = (0.1 + 0.01 * a) * samples_per_block;
+        blk.vbar(l, 0) = 7.0 * (1 + x) * samples_per_block;
+        for (int a = 0; a < 3; ++a) blk.u2(l, a) = (0.1 + 0.01 * a) * samples_per_block;
         for (int a = 0; a < 3; ++a) blk.layer_u2_inst[a] = (0.2 + 0.01 * a) * samples_per_block;
         blk.layer_u2_inst[3] = samples_per_block;
         for (size_t c = 0; c < comps.size(); ++c) {
@@ -85,8 +85,8 @@ struct SyntheticRun {
             double den = 30.0 * samples_per_block;
             double cr = c0 * std::exp(-k * dr / lambda(static_cast<int>(c), static_cast<int>(l)));
             if (noise > 0) cr *= 1 + noise * gauss();
-            blk.corr_numerator[(l * comps.size() + c) * nr + k] = cr * den;
-            blk.corr_denominator[(l * 2 + alpha) * nr + k] = den;
+            blk.numerator(l, c, k) = cr * den;
+            blk.denominator(l, alpha, k) = den;
           }
         }
       }

@@ -34,7 +34,8 @@ TEST(RunFile, RoundTripKeepsEveryNumber) {
   EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
   EXPECT_EQ(rf.meta.number("dr"), 0.25);
   EXPECT_EQ(rf.meta.array("lags_tau")[2], 1.0);
-  // numerator / denominator of block 1, lag 2, component yy, r index 3: C = c0 exp(-r / lambda)
+  // numerator / denominator of block 1, lag 2, component yy, r index 3: C = c0 exp(-r / lambda);
+  // indexed by hand, as docs/run-file.md lays the arrays out ([lag][comp][r], [lag][alpha][r])
   const Block &b = rf.blocks[1];
   int c = 4, l = 2, k = 3;
   double ratio =

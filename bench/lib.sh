@@ -1,0 +1,37 @@
+# The preamble the bench scripts share; each sources it after its own `set` line:
+#   source "$(dirname "$0")/lib.sh"        (bench/validation: "$(dirname "$0")/../lib.sh")
+# It defines `here` (the tree), `build` (its build folder), `res` (bench/results, the archived tables) and, on request, a run
+# folder outside git, a scratch folder, the LAMMPS command for NP ranks and private copies of
+# the input and the plugin (a running job must not read files that the tree may change).
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${CHUTECORR_BUILD:-$here/build}  # lmp, chuteplugin.so, fitcorr (another build: set it)
+res=$here/bench/results
+runs_root=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}
+# Open MPI refuses root unless told; CI runs as root
+[ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+# run_folder NAME: $runs = $CHUTECORR_RUNS/NAME (made), the current folder; bench/results made
+run_folder() {
+  runs=$runs_root/$1
+  mkdir -p "$runs" "$res"
+  cd "$runs"
+}
+
+# scratch_folder: $work, a fresh temporary folder removed on exit, the current folder
+scratch_folder() {
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  cd "$work"
+}
+
+# lammps_command NP: the array lmp, LAMMPS on NP ranks (mpirun only for NP > 1)
+lammps_command() {
+  lmp=("$build/lmp")
+  if [ "${1:-1}" -gt 1 ]; then lmp=(mpirun -np "$1" "$build/lmp"); fi
+}
+
+# private_copies: chute.in and chuteplugin.so of the tree, copied into the current folder
+private_copies() {
+  cp "$here/inputs/chute.in" chute.in
+  cp --remove-destination "$build/chuteplugin.so" chuteplugin.so
+}

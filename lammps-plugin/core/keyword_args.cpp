@@ -1,0 +1,86 @@
+#include "keyword_args.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+namespace chutecorr {
+
+bool KeywordArgs::next() {
+  if (next_ >= narg_) return false;
+  at_ = next_++;
+  return true;
+}
+
+bool KeywordArgs::is(const char *name, int nvalues) {
+  if (std::strcmp(keyword(), name) != 0) return false;
+  if (at_ + nvalues >= narg_)
+    fail(std::string("keyword ") + name + " needs " + std::to_string(nvalues) + " value(s)");
+  next_ = at_ + 1 + nvalues;
+  return true;
+}
+
+double KeywordArgs::number(int i) const {
+  return number_of(text(i), keyword());
+}
+
+double KeywordArgs::number_of(const char *s, const std::string &name) {
+  char *end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (end == s || *end != '\0' || !std::isfinite(v))
+    fail(name + ": Expected floating point parameter instead of '" + s + "'");
+  return v;
+}
+
+long long KeywordArgs::integer(int i) const {
+  const char *s = text(i);
+  char *end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s, &end, 10);
+  if (end == s || *end != '\0')
+    fail(std::string(keyword()) + ": Expected integer parameter instead of '" + s + "'");
+  if (errno == ERANGE) fail(std::string(keyword()) + ": " + s + " is out of range");
+  return v;
+}
+
+double KeywordArgs::number_or(int i, const std::string &message) const {
+  try {
+    return number(i);
+  } catch (const ArgumentError &) {
+    fail(message);
+  }
+}
+
+long long KeywordArgs::integer_or(int i, const std::string &message) const {
+  try {
+    return integer(i);
+  } catch (const ArgumentError &) {
+    fail(message);
+  }
+}
+
+int KeywordArgs::choice(int i, std::initializer_list<const char *> options) const {
+  int k = 0;
+  std::string list;
+  for (const char *o : options) {
+    if (std::strcmp(text(i), o) == 0) return k;
+    list += (k == 0 ? "" : k + 1 == static_cast<int>(options.size()) ? " or " : ", ");
+    list += o;
+    ++k;
+  }
+  fail(std::string(keyword()) + " must be " + list + ", got " + text(i));
+}
+
+std::string KeywordArgs::show(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+void KeywordArgs::unknown() const {
+  fail(std::string("unknown keyword ") + keyword());
+}
+
+}  // namespace chutecorr
