@@ -1,5 +1,7 @@
 #include "compute_chute_corr.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -33,11 +35,15 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
       if (a.is("method", 1)) {
         method_ = static_cast<Method>(a.choice(1, {"auto", "direct", "fft"}));
       } else if (a.is("mean", 1)) {
-        mean_ = a.choice(1, {"instant", "none"}) == 0 ? Mean::instant : Mean::none;
+        mean_ = std::array<Mean, 3>{Mean::instant, Mean::none,
+                                    Mean::time}[a.choice(1, {"instant", "none", "time"})];
       } else {
         a.unknown();
       }
     }
+    // mean time: u as for instant, plus the mixed sums that let fitcorr subtract the
+    // time-averaged mean instead, exactly (Block::time_mean_correlation)
+    request.spec.mixed_sums = mean_ == Mean::time;
     spec_ = request.finish({domain->boxlo[0], domain->boxlo[1], domain->xprd, domain->yprd});
     if (method_ == Method::fft) chutecorr::check_fft_grid(spec_);
   } catch (const std::invalid_argument &e) {  // ArgumentError, and the fft grid's bound
@@ -72,6 +78,19 @@ void ComputeChuteCorr::init() {
       std::fabs(domain->yprd - spec_.plane.ly) > 1e-12 * spec_.plane.ly)
     error->all(FLERR,
                "Compute chute/corr: the box changed in x or y since the compute was defined");
+}
+
+std::string ComputeChuteCorr::mean_name() const {
+  switch (mean_) {
+    case Mean::instant:
+      return "instant";
+    case Mean::none:
+      return "none";
+    case Mean::time:
+      return "time";
+    default:
+      return layer_->subtracts_instant_mean() ? "instant" : "none";
+  }
 }
 
 std::string ComputeChuteCorr::method_name() const {
@@ -123,9 +142,10 @@ void ComputeChuteCorr::compute_array() {
     u[l] = layer_->frame(l).u;
     const auto &mean = layer_->velocities(l).mean;
     bool layer_subtracted = layer_->subtracts_instant_mean();
-    double sign = (mean_ == Mean::none && layer_subtracted)       ? 1.0
-                  : (mean_ == Mean::instant && !layer_subtracted) ? -1.0
-                                                                  : 0.0;
+    const bool instant = mean_ == Mean::instant || mean_ == Mean::time;
+    double sign = (mean_ == Mean::none && layer_subtracted) ? 1.0
+                  : (instant && !layer_subtracted)          ? -1.0
+                                                            : 0.0;
     if (sign != 0.0)
       for (auto &v : u[l])
         for (int a = 0; a < 3; ++a) v[a] += sign * mean[a];
@@ -159,6 +179,19 @@ void ComputeChuteCorr::compute_array() {
   }
   MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM,
                 world);
+  if (spec_.mixed_sums) {
+    // the mixed sums of every lag, from their owners ([lag][comp][r], as CorrelationSums::mixed)
+    const size_t per = static_cast<size_t>(nc) * spec_.nr;
+    std::vector<double> mine_mixed(per * nlags, 0.0), all_mixed(per * nlags);
+    for (int l = 0; l < nlags; ++l)
+      if (layer_->valid(l) && owner(l) == comm->me)
+        std::copy(sums_[l].mixed.begin(), sums_[l].mixed.end(), mine_mixed.begin() + l * per);
+    MPI_Allreduce(mine_mixed.data(), all_mixed.data(), static_cast<int>(all_mixed.size()),
+                  MPI_DOUBLE, MPI_SUM, world);
+    for (int l = 0; l < nlags; ++l)
+      std::copy(all_mixed.begin() + l * per, all_mixed.begin() + (l + 1) * per,
+                sums_[l].mixed.begin());
+  }
   for (int l = 0; l < nlags; ++l) {
     sums_[l].frames = layer_->valid(l) ? 1 : 0;
     for (int k = 0; k < spec_.nr; ++k) {

@@ -35,6 +35,9 @@ class ComputeChuteCorr : public Compute {
     return layer_;
   }
   std::string method_name() const;
+  // the mean subtracted from the velocities: instant, none or time (instant, with the sums for
+  // the time-averaged mean); as the layer compute's when the keyword is not given
+  std::string mean_name() const;
   void ensure_current();
 
  private:
@@ -46,7 +49,7 @@ class ComputeChuteCorr : public Compute {
   chutecorr::CorrelationSpec spec_;
   // in the order of the keyword's values: auto, direct, fft
   enum class Method { automatic, direct, fft } method_ = Method::automatic;
-  enum class Mean { as_layer, instant, none } mean_ = Mean::as_layer;
+  enum class Mean { as_layer, instant, none, time } mean_ = Mean::as_layer;
   chutecorr::CorrelationColumns columns_{{}};
   std::vector<chutecorr::CorrelationSums> sums_;
   std::unique_ptr<chutecorr::Correlator> direct_, fft_;

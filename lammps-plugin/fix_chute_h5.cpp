@@ -101,6 +101,7 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   shape_.nr = corr_->spec().nr;
   shape_.nhist = hist_.bins;
   shape_.nz = grid_.nbins;
+  shape_.time_mean = corr_->spec().mixed_sums;
   block_.resize(shape_);
   dt_at_open_ = update->dt;
   open_file();
@@ -136,7 +137,7 @@ chutecorr::RunMetadata FixChuteH5::scene_metadata() const {
     d.components += (c ? "," : "") + spec.components[c].name();
   d.layer = layer_->layer().describe();
   d.method = corr_->method_name();
-  d.mean = layer_->subtracts_instant_mean() ? "instant" : "none";
+  d.mean = corr_->mean_name();  // what the correlations subtracted (the compute may override)
   d.pair_style = force->pair_style ? force->pair_style : "none";
   d.dt = update->dt;
   d.every = nevery;
@@ -233,6 +234,7 @@ void FixChuteH5::sample() {
     }
     const auto &v = layer_->velocities(l);
     block_.add_frame(l, s, v);
+    block_.add_time_mean_terms(l, s, v, corr_->spec().components);
     if (frames_ && comm->me == 0) {
       // every rank holds the whole layer; rank 0 writes it
       const auto &f = layer_->frame(l);

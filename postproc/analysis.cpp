@@ -44,6 +44,13 @@ struct Context {
   int yy = -1;  // index of the yy component, -1 if absent
 };
 
+// C(r_k) of component c at lag l, with the instantaneous or the time-averaged mean subtracted
+double curve_point(const Context &ctx, const Block &b, int l, int c, int k) {
+  const int alpha = ctx.names[c][0] - 'x', beta = ctx.names[c][1] - 'x';
+  return ctx.opt.time_mean ? b.time_mean_correlation(l, c, alpha, beta, k)
+                           : b.correlation(l, c, alpha, k);
+}
+
 ProfileResult profiles(const Context &ctx, const Block &b) {
   ProfileResult p;
   const int nz = ctx.run.shape.nz;
@@ -114,9 +121,8 @@ Point evaluate(const Context &ctx, const Block &b) {
   std::vector<double> eps, lyy;
   for (int l = 0; l < s.nlags; ++l) {
     for (int c = 0; c < s.ncomp; ++c) {
-      int alpha = ctx.names[c][0] - 'x';
       std::vector<double> curve(s.nr);
-      for (int k = 0; k < s.nr; ++k) curve[k] = b.correlation(l, c, alpha, k);
+      for (int k = 0; k < s.nr; ++k) curve[k] = curve_point(ctx, b, l, c, k);
       ExponentialFit f = fit_curve(ctx.r, curve, ctx.opt);
       pt.lambda[l][c] = f.ok ? f.lambda : NAN;
       pt.length[l][c] = decay_length(ctx.r, curve, ctx.opt.decay_fraction);
@@ -210,6 +216,10 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   for (size_t p = 0; p < comps.size(); p += 3) ctx.names.push_back(comps.substr(p, 2));
   if (static_cast<int>(ctx.names.size()) != run.shape.ncomp)
     throw RunFileError("the run file's components attribute does not match its shape");
+  if (opt.time_mean && !run.shape.time_mean)
+    throw RunFileError(
+        "--mean time needs a run file written with compute chute/corr mean time "
+        "(it holds the sums that subtract the time-averaged mean)");
   for (int c = 0; c < run.shape.ncomp; ++c)
     if (ctx.names[c] == "yy") ctx.yy = c;
   ctx.area = d.area;
@@ -228,6 +238,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   }
 
   RunAnalysis out;
+  out.time_mean = opt.time_mean;
   out.theta = ctx.theta;
   out.z_layer = ctx.z_layer;
   out.h_nominal = d.user_number("h");
@@ -347,8 +358,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
     for (int c = 0; c < run.shape.ncomp; ++c) {
       ComponentCurve cc;
       cc.name = ctx.names[c];
-      int alpha = cc.name[0] - 'x';
-      for (int k = 0; k < run.shape.nr; ++k) cc.c.push_back(total.correlation(l, c, alpha, k));
+      for (int k = 0; k < run.shape.nr; ++k) cc.c.push_back(curve_point(ctx, total, l, c, k));
       ExponentialFit f = fit_curve(ctx.r, cc.c, opt);
       cc.lambda = est.lambda[l][c];
       cc.length_L = est.length[l][c];

@@ -29,6 +29,9 @@ struct AnalysisOptions {
   double diameter = 1.0;
   long first_blocks =
       0;  // analyse only the first N blocks of the file (0: all); fitcorr applies it
+  // u relative to the time-averaged layer mean instead of the instantaneous one (the paper's
+  // Fig. surfgl): needs a run file written with compute chute/corr mean time
+  bool time_mean = false;
 };
 
 struct ComponentCurve {
@@ -56,6 +59,7 @@ struct ProfileResult {
 };
 
 struct RunAnalysis {
+  bool time_mean = false;  // C(r) with the time-averaged layer mean subtracted (--mean time)
   double theta = 0, z_layer = 0, h_nominal = 0, h_effective = 0;
   double phi_bulk = 0, phi_bulk_err = 0;
   double vx = 0, vx_err = 0;  // <v_x> of the layer (smallest lag)

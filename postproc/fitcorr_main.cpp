@@ -14,8 +14,8 @@
 #include "chutecorr_version.h"
 #include "import_text.h"
 #include "replicas.h"
-#include "run_description.h"
 #include "report.h"
+#include "run_description.h"
 #include "runfile.h"
 
 namespace {
@@ -72,6 +72,11 @@ void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
       ->check(kPositive);
   cmd->add_option("--fraction", opt.decay_fraction, "C(L)/C(0) for the decay length L")
       ->check(finite_number(1e-6, 0.999, false, "in [1e-6, 0.999]"));
+  cmd->add_option_function<std::string>(
+         "--mean", [&opt](const std::string &m) { opt.time_mean = m == "time"; },
+         "subtract the layer's instantaneous mean (instant, default) or its time average (time: "
+         "needs a run file written with compute chute/corr mean time)")
+      ->check(CLI::IsMember({"instant", "time"}));
   cmd->add_option("--first-blocks", opt.first_blocks,
                   "use only the first N blocks (what a shorter run would have given; 0: all)")
       ->check(CLI::NonNegativeNumber);
@@ -196,8 +201,9 @@ int main(int argc, char **argv) {
         } catch (const std::exception &) {
         }
         if (used != item.size() || !std::isfinite(v) || v < 1 || v > 1e12 || v != std::floor(v))
-          throw Failure{kUsage, "--lags: '" + item + "' is not a lag in steps (a whole number "
-                                "from 1 to 1e12)"};
+          throw Failure{kUsage, "--lags: '" + item +
+                                    "' is not a lag in steps (a whole number "
+                                    "from 1 to 1e12)"};
         text.lags_steps.push_back(v);
       }
       chutecorr::RunFile rf;

@@ -1,7 +1,5 @@
 #include "report.h"
 
-#include "paper_table.h"
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +9,7 @@
 #include <stdexcept>
 
 #include "fit.h"
+#include "paper_table.h"
 #include "svg.h"
 
 using nlohmann::json;
@@ -60,6 +59,7 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
   j["h_effective"] = number(a.h_effective);
   j["z_layer"] = number(a.z_layer);
   j["blocks"] = a.blocks;
+  j["mean"] = a.time_mean ? "time" : "instant";
   j["bootstrap_block"] = a.bootstrap_block;
   j["bootstrap_block_resolved"] = a.bootstrap_block_resolved;
   j["samples"] = a.samples;
@@ -126,6 +126,7 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
 std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
   std::ostringstream o;
   o << "run file " << file << ": " << a.blocks << " blocks, " << a.samples << " samples";
+  if (a.time_mean) o << "; u relative to the layer's time-averaged mean (--mean time)";
   if (a.bootstrap_block > 0)
     o << "; error bars: bootstrap of runs of " << a.bootstrap_block << " block"
       << (a.bootstrap_block > 1 ? "s" : "");
@@ -351,10 +352,16 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   }
   // Figs. 8 (lyy_surf) and 10 (lyy_epsilon)
   Plot pt{"lambda_yy against dt, " + run, "dt / tau0", "lambda_yy / d", false, {}};
-  Plot pe{"lambda_yy against strain, " + run, "strain eps = gdot dt (dimensionless)",
-          "lambda_yy / d", false, {}};
-  Plot ps{"sigma^2_a = <u_a^2>/(gdot d)^2, " + run, "strain eps (dimensionless)",
-          "sigma^2 (dimensionless)", true, {}};
+  Plot pe{"lambda_yy against strain, " + run,
+          "strain eps = gdot dt (dimensionless)",
+          "lambda_yy / d",
+          false,
+          {}};
+  Plot ps{"sigma^2_a = <u_a^2>/(gdot d)^2, " + run,
+          "strain eps (dimensionless)",
+          "sigma^2 (dimensionless)",
+          true,
+          {}};
   if (paper) mark(pe, 0.1, paper->lambda_yy);
   auto [st, se] = lambda_yy_series(a, "lambda_yy");
   Series sig[3] = {{"sigma^2_x", {}, {}}, {"sigma^2_y", {}, {}}, {"sigma^2_z", {}, {}}};
@@ -407,7 +414,8 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     if (paper) {
       mark(phi, paper->z_layer, paper->phi_bulk);
       mark(vx, paper->z_layer, paper->vx);
-      // Table I's I is I_bulk (P / (phi rho_g)): drawn on this P / rho_g curve as I_bulk / sqrt(phi)
+      // Table I's I is I_bulk (P / (phi rho_g)): drawn on this P / rho_g curve as I_bulk /
+      // sqrt(phi)
       mark(inertial, paper->z_layer, paper->inertial / std::sqrt(paper->phi_bulk));
     }
     save(phi, "profile_phi.svg");
@@ -422,8 +430,12 @@ std::vector<std::string> plot_compare(const std::vector<std::string> &files,
                                       const std::string &dir) {
   // Figs. 8 (lyy_surf) and 10 (lyy_epsilon): lambda_yy of several runs on one set of axes
   Plot pt{"lambda_yy against dt", "dt / tau0", "lambda_yy / d", false, {}, true};
-  Plot pe{"lambda_yy against strain", "strain eps = gdot dt (dimensionless)", "lambda_yy / d",
-          false, {}, true};
+  Plot pe{"lambda_yy against strain",
+          "strain eps = gdot dt (dimensionless)",
+          "lambda_yy / d",
+          false,
+          {},
+          true};
   for (size_t k = 0; k < runs.size(); ++k) {
     const auto &a = runs[k];
     auto [st, se] = lambda_yy_series(a, "theta " + fmt(a.theta, 1) + ", z " + fmt(a.z_layer, 1));

@@ -47,6 +47,12 @@ std::vector<BlockArray> Block::arrays(const BlockShape &s) {
       {"layer/u2", {n(s.nlags), 3}, &Block::layer_u2},
       {"layer/u2_inst", {4}, &Block::layer_u2_inst, true},
   };
+  if (s.time_mean)
+    for (auto [name, member] : {std::pair{"corr/mixed", &Block::corr_mixed},
+                                {"corr/mixed_vbar", &Block::corr_mixed_vbar},
+                                {"corr/den_vbar", &Block::corr_den_vbar},
+                                {"corr/den_vbar2", &Block::corr_den_vbar2}})
+      f.push_back({name, {n(s.nlags), n(s.ncomp), n(s.nr)}, member});
   if (s.nhist > 0) f.push_back({"hist/u", {n(s.nlags), 3, n(s.nhist)}, &Block::hist});
   if (s.nz > 0) {
     f.push_back({"profile/volume", {n(s.nz)}, &Block::profile_volume});
@@ -79,6 +85,18 @@ double Block::correlation(int lag, int comp, int alpha, int k) const {
   return den > 0 ? numerator(lag, comp, k) / den : NAN;
 }
 
+double Block::time_mean_correlation(int lag, int comp, int alpha, int beta, int k) const {
+  if (!shape_.time_mean)
+    throw std::logic_error("the time-averaged mean needs a run file written with mean time");
+  const double den = denominator(lag, alpha, k), frames = layer_samples[lag];
+  if (!(den > 0) || !(frames > 0)) return NAN;
+  const double v = vbar(lag, beta) / frames;  // Vbar over the frames of these blocks
+  const std::size_t i = at(lag, shape_.ncomp, comp, k);
+  const double num = corr_numerator[i] + corr_mixed_vbar[i] - v * corr_mixed[i] +
+                     corr_den_vbar2[i] - 2 * v * corr_den_vbar[i] + v * v * den;
+  return num / den;
+}
+
 void Block::begin_sample(std::int64_t step) {
   if (samples == 0) step_first = step;
   step_last = step;
@@ -104,6 +122,27 @@ void Block::add_frame(int lag, const CorrelationSums &sums, const LayerVelocitie
   for (int a = 0; a < 3; ++a) {
     vbar(lag, a) += v.mean[a];
     u2(lag, a) += v.mean_square[a];
+  }
+}
+
+void Block::add_time_mean_terms(int lag, const CorrelationSums &sums, const LayerVelocities &v,
+                                const std::vector<Component> &components) {
+  if (!shape_.time_mean) return;
+  const std::size_t nn = static_cast<std::size_t>(shape_.ncomp) * shape_.nr;
+  if (sums.mixed.size() != nn || components.size() != static_cast<std::size_t>(shape_.ncomp))
+    throw std::invalid_argument("mixed sums of another shape than the block's (mean time)");
+  for (int c = 0; c < shape_.ncomp; ++c) {
+    const double vb = v.mean[components[c].beta];
+    for (int k = 0; k < shape_.nr; ++k) {
+      const std::size_t i = at(lag, shape_.ncomp, c, k);
+      const double m = sums.mixed[static_cast<std::size_t>(c) * shape_.nr + k];
+      const double d =
+          sums.denominator[static_cast<std::size_t>(components[c].alpha) * shape_.nr + k];
+      corr_mixed[i] += m;
+      corr_mixed_vbar[i] += vb * m;
+      corr_den_vbar[i] += vb * d;
+      corr_den_vbar2[i] += vb * vb * d;
+    }
   }
 }
 

@@ -21,8 +21,12 @@ struct BlockShape {
   int nr = 1;     // r grid points
   int nhist = 0;  // velocity-histogram bins (0: none)
   int nz = 0;     // depth-profile bins (0: none)
+  // the sums for the time-averaged mean (compute chute/corr mean time): corr/mixed and the three
+  // below it
+  bool time_mean = false;
   bool operator==(const BlockShape &o) const {
-    return nlags == o.nlags && ncomp == o.ncomp && nr == o.nr && nhist == o.nhist && nz == o.nz;
+    return nlags == o.nlags && ncomp == o.ncomp && nr == o.nr && nhist == o.nhist && nz == o.nz &&
+           time_mean == o.time_mean;
   }
 };
 
@@ -57,6 +61,11 @@ struct Block {
   std::vector<double> corr_numerator;    // numerator(lag, comp, k)
   std::vector<double> corr_denominator;  // denominator(lag, alpha, k), alpha = x, y
   std::vector<double> corr_frames;       // [lag] frames with a valid layer
+  // For the time-averaged mean (shape.time_mean), per lag, component c = (alpha, beta) and r,
+  // summed over frames t: M_t = CorrelationSums::mixed, vbar_t = the layer's mean velocity
+  // (beta component) and D_t = the denominator (alpha): sum M_t, sum vbar_t M_t,
+  // sum vbar_t D_t, sum vbar_t^2 D_t (time_mean_correlation).
+  std::vector<double> corr_mixed, corr_mixed_vbar, corr_den_vbar, corr_den_vbar2;
   // layer statistics, summed over the valid samples
   std::vector<double> layer_samples;  // [lag] valid samples
   std::vector<double> layer_count;    // [lag] sum of N_layer
@@ -92,6 +101,14 @@ struct Block {
   // C(r_k) of component `comp` (separation direction `alpha`): numerator / denominator, NaN where
   // no pair weight reached r_k.
   double correlation(int lag, int comp, int alpha, int k) const;
+  // The same with u relative to the time-averaged mean Vbar of the block's frames instead of
+  // the instantaneous mean (the variant of the paper's Fig. surfgl, Sec. III.A): each frame's u
+  // is shifted by delta_t = vbar_t - Vbar, so the numerator becomes
+  //   sum N_t + sum vbar_t M_t - Vbar sum M_t + sum vbar_t^2 D_t - 2 Vbar sum vbar_t D_t
+  //   + Vbar^2 sum D_t,
+  // exact for any set of blocks added together (Vbar is taken over that set). Needs
+  // shape.time_mean; throws std::logic_error otherwise.
+  double time_mean_correlation(int lag, int comp, int alpha, int beta, int k) const;
   double &vbar(int lag, int a) { return layer_vbar[3 * static_cast<std::size_t>(lag) + a]; }
   double vbar(int lag, int a) const { return layer_vbar[3 * static_cast<std::size_t>(lag) + a]; }
   double &u2(int lag, int a) { return layer_u2[3 * static_cast<std::size_t>(lag) + a]; }
@@ -112,6 +129,10 @@ struct Block {
   // One valid frame of lag `lag`: its correlation sums (throws std::invalid_argument if their
   // shape is not this block's) and the layer's statistics.
   void add_frame(int lag, const CorrelationSums &sums, const LayerVelocities &v);
+  // With shape.time_mean: the frame's terms of time_mean_correlation (sums.mixed needed;
+  // `components` as the sums were made for).
+  void add_time_mean_terms(int lag, const CorrelationSums &sums, const LayerVelocities &v,
+                           const std::vector<Component> &components);
   // Histogram of u_a / sigma_a over [-range, range), sigma_a = sqrt(mean_square[a]) the frame's
   // rms (a component whose rms is 0 adds nothing; values outside the range are not counted).
   void add_velocity_histogram(int lag, const std::vector<Vec3> &u, const Vec3 &mean_square,

@@ -141,13 +141,16 @@ void CorrelationSpec::validate() const {
 void CorrelationSums::reset(const CorrelationSpec &spec) {
   numerator.assign(spec.components.size() * spec.nr, 0.0);
   denominator.assign(2 * spec.nr, 0.0);
+  mixed.assign(spec.mixed_sums ? numerator.size() : 0, 0.0);
   frames = 0;
 }
 
 void CorrelationSums::add(const CorrelationSums &o) {
-  if (o.numerator.size() != numerator.size() || o.denominator.size() != denominator.size())
+  if (o.numerator.size() != numerator.size() || o.denominator.size() != denominator.size() ||
+      o.mixed.size() != mixed.size())
     throw std::invalid_argument("correlation sums of different shapes");
   for (size_t i = 0; i < numerator.size(); ++i) numerator[i] += o.numerator[i];
+  for (size_t i = 0; i < mixed.size(); ++i) mixed[i] += o.mixed[i];
   for (size_t i = 0; i < denominator.size(); ++i) denominator[i] += o.denominator[i];
   frames += o.frames;
 }
@@ -156,6 +159,8 @@ bool CorrelationSums::finite() const {
   for (double v : numerator)
     if (!std::isfinite(v)) return false;
   for (double v : denominator)
+    if (!std::isfinite(v)) return false;
+  for (double v : mixed)
     if (!std::isfinite(v)) return false;
   return true;
 }

@@ -39,6 +39,9 @@ struct CorrelationSpec {
   // fft_tolerance (far below the statistical error of any run; 1e-13 costs 2.8x the time).
   double tolerance = 1e-13;
   double fft_tolerance = 1e-8;
+  // Also the mixed sums (CorrelationSums::mixed): what subtracting the time-averaged layer mean
+  // instead of the instantaneous one needs afterwards (compute chute/corr mean time).
+  bool mixed_sums = false;
   double rmax() const { return dr * (nr - 1); }
   // Separation directions used by the components (denominators are needed only for those).
   std::array<bool, 2> alphas_used() const;
@@ -80,8 +83,11 @@ class CorrelationColumns {
 };
 
 // Sums for one frame or many. numerator[c * nr + k] for component c; denominator[a * nr + k].
+// With spec.mixed_sums, mixed[c * nr + k] = sum_t sum_ij (u_b^i + u_b^j) D D (the numerator's
+// weights with one velocity replaced by 1, symmetrised): the frame's numerator for u + delta,
+// delta a velocity common to the layer, is numerator + delta mixed + delta^2 denominator.
 struct CorrelationSums {
-  std::vector<double> numerator, denominator;
+  std::vector<double> numerator, denominator, mixed;
   long frames = 0;
   void reset(const CorrelationSpec &spec);
   void add(const CorrelationSums &other);

@@ -44,6 +44,7 @@ class BruteForce : public Correlator {
               if (spec_.components[c].alpha == a) {
                 int b = spec_.components[c].beta;
                 sums.numerator[c * spec_.nr + k] += g * f.u[i][b] * f.u[j][b];
+                if (spec_.mixed_sums) sums.mixed[c * spec_.nr + k] += g * (f.u[i][b] + f.u[j][b]);
               }
           }
       }
@@ -124,12 +125,17 @@ class Direct : public Correlator {
               double g = gt * std::exp(-s0 * s0 * inv2w2);
               double ratio = std::exp(-(2 * s0 * spec_.dr + spec_.dr * spec_.dr) * inv2w2);
               const double step = std::exp(-2 * spec_.dr * spec_.dr * inv2w2);
-              for (int c = 0; c < static_cast<int>(comps_.size()); ++c)
+              for (int c = 0; c < static_cast<int>(comps_.size()); ++c) {
                 prod_[c] = f.u[i][comps_[c].second] * f.u[j][comps_[c].second];
+                pair_sum_[c] = f.u[i][comps_[c].second] + f.u[j][comps_[c].second];
+              }
               for (int k = k0; k <= k1; ++k) {
                 den[k] += g;
                 for (int c = 0; c < static_cast<int>(comps_.size()); ++c)
                   sums.numerator[comps_[c].first * nr + k] += g * prod_[c];
+                if (spec_.mixed_sums)
+                  for (int c = 0; c < static_cast<int>(comps_.size()); ++c)
+                    sums.mixed[comps_[c].first * nr + k] += g * pair_sum_[c];
                 g *= ratio;
                 ratio *= step;
               }
@@ -151,7 +157,7 @@ class Direct : public Correlator {
   CorrelationSpec spec_;
   double cut_;
   std::vector<std::pair<int, int>> comps_;
-  double prod_[3];
+  double prod_[3], pair_sum_[3];
   std::vector<std::vector<int>> strips_;
   std::vector<int> all_;
 };
@@ -237,18 +243,31 @@ class Fft : public Correlator {
       for (int f = 0; f < nfields_; ++f)
         p[f] = weight_[m] * (c[f][0] * c[f][0] + c[f][1] * c[f][1]);
     }
+    if (spec_.mixed_sums) {
+      // sum_ij (u_i + u_j) W_ij: the cross spectrum of each velocity field with the density
+      // field (field 0), 2 Re(F_u conj(F_1)), which is even in q like the power
+      cross_.assign(power_.size(), 0.0);
+      for (size_t m = 0; m < modes; ++m) {
+        const fftw_complex *c = &spectrum_[m * nfields_];
+        double *p = &cross_[m * nfields_];
+        for (int f = 1; f < nfields_; ++f)
+          p[f] = 2 * weight_[m] * (c[f][0] * c[0][0] + c[f][1] * c[0][1]);
+      }
+    }
     const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
     const int nr = spec_.nr;
     for (int a = 0; a < 2; ++a) {
       if (!spec_.alphas_used()[a]) continue;
       std::vector<double> den(nr, 0.0);
-      add_along(0, a, scale, den.data());
+      add_along(power_, 0, a, scale, den.data());
       for (int s = 0; s < nsets; ++s) {
         for (int k = 0; k < nr; ++k) sums[s]->denominator[a * nr + k] += den[k];
         for (size_t c = 0; c < spec_.components.size(); ++c)
-          if (spec_.components[c].alpha == a)
-            add_along(1 + s * nbeta_ + slot_of_beta_[spec_.components[c].beta], a, scale,
-                      &sums[s]->numerator[c * nr]);
+          if (spec_.components[c].alpha == a) {
+            const int field = 1 + s * nbeta_ + slot_of_beta_[spec_.components[c].beta];
+            add_along(power_, field, a, scale, &sums[s]->numerator[c * nr]);
+            if (spec_.mixed_sums) add_along(cross_, field, a, scale, &sums[s]->mixed[c * nr]);
+          }
       }
     }
     for (auto *s : sums) ++s->frames;
@@ -320,13 +339,14 @@ class Fft : public Correlator {
     }
   }
 
-  // sum over modes of power(field) * cos(q_a r_k), for r along direction a
-  void add_along(int field, int a, double scale, double *out) {
+  // sum over modes of spectrum(field) * cos(q_a r_k), for r along direction a (spectrum: the
+  // power of each field, or its cross spectrum with the density)
+  void add_along(const std::vector<double> &spectrum, int field, int a, double scale, double *out) {
     const int count = a == 0 ? mx_ : myc_;
     marginal_.assign(count, 0.0);
     for (int i = 0; i < mx_; ++i)
       for (int j = 0; j < myc_; ++j) {
-        double v = power_[(static_cast<size_t>(i) * myc_ + j) * nfields_ + field];
+        double v = spectrum[(static_cast<size_t>(i) * myc_ + j) * nfields_ + field];
         marginal_[a == 0 ? i : j] += v;  // only j <= my/2 stored; the weight holds the mirror
       }
     const double *table = cos_[a].data();
@@ -359,7 +379,7 @@ class Fft : public Correlator {
   double *real_ = nullptr;
   fftw_complex *spectrum_ = nullptr;
   fftw_plan plan_ = nullptr;
-  std::vector<double> power_, weight_, marginal_, wx_, wy_, values_, cos_[2];
+  std::vector<double> power_, cross_, weight_, marginal_, wx_, wy_, values_, cos_[2];
   std::vector<int> iy_;
 };
 
@@ -377,11 +397,11 @@ double fft_grid_cells(const CorrelationSpec &spec) {
 void check_fft_grid(const CorrelationSpec &spec) {
   const double cells = fft_grid_cells(spec);
   if (!(cells <= kMaxFftCells))
-    throw std::invalid_argument(
-        "width " + std::to_string(spec.width) + " needs an fft grid of " +
-        std::to_string(static_cast<long long>(std::min(cells, 1e18))) + " cells, more than " +
-        std::to_string(static_cast<long>(kMaxFftCells)) +
-        " (raise width or fftol, or use method direct)");
+    throw std::invalid_argument("width " + std::to_string(spec.width) + " needs an fft grid of " +
+                                std::to_string(static_cast<long long>(std::min(cells, 1e18))) +
+                                " cells, more than " +
+                                std::to_string(static_cast<long>(kMaxFftCells)) +
+                                " (raise width or fftol, or use method direct)");
 }
 
 std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel) {

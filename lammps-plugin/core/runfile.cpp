@@ -271,9 +271,11 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
   for (const auto &[k, v] : meta.arrays)
     if (k != "shape") write_attr_array(file, k, v);
   for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
-  write_attr_array(file, "shape",
-                   {double(shape.nlags), double(shape.ncomp), double(shape.nr), double(shape.nhist),
-                    double(shape.nz)});
+  // a sixth entry only for files with the time-mean sums, so that other files read as before
+  std::vector<double> dims = {double(shape.nlags), double(shape.ncomp), double(shape.nr),
+                              double(shape.nhist), double(shape.nz)};
+  if (shape.time_mean) dims.push_back(1);
+  write_attr_array(file, "shape", dims);
   create_steps(file);
   for (const BlockArray &f : Block::arrays(shape_)) create_extendible(file, f.name, entry_dims(f));
   auto frames = meta.numbers.find("frames");
@@ -411,8 +413,10 @@ RunFile read_run_file(const std::string &path) {
       throw RunFileError(path + " has run-file schema version " + std::to_string(rf.schema) +
                          "; this fitcorr reads version " + std::to_string(kRunFileSchema));
     const auto &sh = rf.meta.array("shape");
-    if (sh.size() != 5) throw RunFileError(path + ": attribute shape must have 5 entries");
-    rf.shape = {int(sh[0]), int(sh[1]), int(sh[2]), int(sh[3]), int(sh[4])};
+    if (sh.size() != 5 && sh.size() != 6)
+      throw RunFileError(path + ": attribute shape must have 5 or 6 entries");
+    rf.shape = {int(sh[0]), int(sh[1]), int(sh[2]),
+                int(sh[3]), int(sh[4]), sh.size() == 6 && sh[5] != 0};
     auto read_all = [&](const std::string &name, size_t per_row, std::vector<double> &out) -> long {
       hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
       if (d < 0) throw RunFileError(path + ": dataset " + name + " is missing");

@@ -238,6 +238,11 @@ TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   EXPECT_NE(n.code, 0);
   EXPECT_NE(n.err.find("non-positive"), std::string::npos) << n.err;
 
+  // --mean time on a file without the time-mean sums: says what is missing
+  Result tm = run("fit " + file + " --mean time");
+  EXPECT_NE(tm.code, 0);
+  EXPECT_NE(tm.err.find("compute chute/corr mean time"), std::string::npos) << tm.err;
+
   // nothing half-written: a failed table leaves no output file
   Result t = run("table " + dir + "/neg.h5 -o " + dir + "/table.md");
   EXPECT_NE(t.code, 0);
@@ -334,6 +339,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "--bootstrap-block"},
         BadOption{"FirstBlocksNegative", "fit FILE --first-blocks -3", "--first-blocks"},
         BadOption{"SeedText", "fit FILE --seed abc", "--seed"},
+        BadOption{"MeanUnknown", "fit FILE --mean global", "--mean"},
         BadOption{"UnknownOption", "fit FILE --lambda=3", "--lambda"},
         BadOption{"UnknownOptionSpaced", "fit FILE --lambda 3", "Run with --help"},
         BadOption{"TableFormat", "table FILE --format xml", "--format"},

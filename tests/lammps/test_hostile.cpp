@@ -208,7 +208,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"TolTooLarge", corr("tol 0.5"), "tol must be in (0, 1e-3)"},
         BadInput{"FftolZero", corr("fftol 0"), "fftol must be in (0, 1e-3)"},
         BadInput{"ComponentsEmpty", corr("components ,"), "components:"},
-        BadInput{"MeanUnknown", corr("mean global"), "mean must be instant or none"},
+        BadInput{"MeanUnknown", corr("mean global"), "mean must be instant, none or time"},
         BadInput{"UnknownKeyword", corr("kernel gauss"), "unknown keyword kernel"},
         BadInput{"LayerRemoved",
                  streaming(kLayer + "compute C all chute/corr L\nthermo_style custom step "

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <tuple>
 
+#include "correlation.h"
 #include "lmp_runner.h"
 #include "runfile.h"
 
@@ -122,31 +124,39 @@ TEST(RunFileFromLammps, RestartGivesTheSameSumsAsAStraightRun) {
                    1e-12);
 }
 
-TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
-  // a granular trajectory, dumped at full precision, then replayed with rerun
-  std::string make =
+namespace {
+// A granular trajectory, dumped at full precision (replayed with rerun by replay_input).
+LmpRun granular_trajectory() {
+  return run_lmp(
       chute_preamble(8, 8, 12) +
       "group flow type 1\nfix scene flow chute/base 25 btype 2 seed 5 fill 250 bagnold 2\n"
       "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
       "neigh_modify exclude type 2 2\ntimestep 1.0e-4\nfix nve flow nve/sphere\nrun 3000\n"
       "write_data start.data nocoeff\n"
       "dump d all custom 100 traj.dump id type x y z ix iy iz vx vy vz\n"
-      "dump_modify d format float %20.15g\nrun 3000\n";
-  LmpRun traj = run_lmp(make);
+      "dump_modify d format float %20.15g\nrun 3000\n");
+}
+
+// The trajectory replayed with `measure` (computes L and C, fix H) in between.
+std::string replay_input(const LmpRun &traj, const std::string &measure) {
+  return "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p fm\nnewton off\n"
+         "comm_modify vel yes\nprocessors * * 1\nread_data " +
+         traj.dir +
+         "/start.data\n"
+         "group flow type 1\n"
+         "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+         "timestep 1.0e-4\n" +
+         measure + "rerun " + traj.dir + "/traj.dump dump x y z ix iy iz vx vy vz\n";
+}
+}  // namespace
+
+TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
+  LmpRun traj = granular_trajectory();
   ASSERT_EQ(traj.exit_code, 0) << traj.output;
-  std::string replay =
-      "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p fm\nnewton off\n"
-      "comm_modify vel yes\nprocessors * * 1\nread_data " +
-      traj.dir +
-      "/start.data\n"
-      "group flow type 1\n"
-      "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
-      "timestep 1.0e-4\n"
-      "compute L flow chute/layer every 100 lags 100 500 bulk 3 0.5\n"
-      "compute C flow chute/corr L dr 0.25 METHOD\n"
-      "fix H flow chute/h5 100 4 run.h5 corr C\n"
-      "rerun " +
-      traj.dir + "/traj.dump dump x y z ix iy iz vx vy vz\n";
+  std::string replay = replay_input(traj,
+                                    "compute L flow chute/layer every 100 lags 100 500 bulk 3 0.5\n"
+                                    "compute C flow chute/corr L dr 0.25 METHOD\n"
+                                    "fix H flow chute/h5 100 4 run.h5 corr C\n");
   for (const char *method : {"method direct", "method fft"}) {
     std::string in = replay;
     in.replace(in.find("METHOD"), 6, method);
@@ -157,6 +167,74 @@ TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
     expect_same_sums(b, a, 1e-12);
     for (size_t i = 0; i < a.profile_volume.size(); ++i)
       EXPECT_NEAR(a.profile_volume[i], b.profile_volume[i], 1e-9 * (1 + a.profile_volume[i]));
+  }
+}
+
+// mean time: the run file's sums give C(r) with the time-averaged layer mean subtracted, exactly
+// as a brute-force sum over the raw frames does (the layer keeps raw velocities: mean none), on
+// 1 rank (direct kernel) and 2 ranks (fft), on a granular flow whose layer mean fluctuates.
+TEST(RunFileFromLammps, TimeAveragedMeanMatchesABruteForceSumOverTheRawFrames) {
+  LmpRun traj = granular_trajectory();
+  ASSERT_EQ(traj.exit_code, 0) << traj.output;
+  for (auto [method, ranks, tol] : {std::tuple{"direct", 1, 1e-9}, {"fft", 2, 1e-6}}) {
+    LmpRun r = run_lmp(
+        replay_input(traj, std::string("compute L flow chute/layer every 100 lags 100 500 bulk 3 "
+                                       "0.5 mean none\ncompute C flow chute/corr L dr 0.25 "
+                                       "mean time method ") +
+                               method + "\nfix H flow chute/h5 100 4 run.h5 corr C frames yes\n"),
+        ranks);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const chutecorr::RunFile rf = chutecorr::read_run_file(r.dir + "/run.h5");
+    ASSERT_TRUE(rf.shape.time_mean);
+    EXPECT_EQ(rf.meta.string("mean"), "time");
+    const chutecorr::Block total = rf.total();
+    const auto frames = chutecorr::read_layer_frames(r.dir + "/run.h5");
+    chutecorr::CorrelationSpec spec;
+    spec.plane = {0, 0, 8, 8};
+    spec.dr = 0.25;
+    spec.nr = rf.shape.nr;
+    spec.components = chutecorr::parse_components("all");
+    auto brute = chutecorr::make_correlator(spec, chutecorr::Kernel::brute_force);
+    double largest_change = 0;
+    for (int l = 0; l < rf.shape.nlags; ++l) {
+      // the time average of the layer's mean velocity over this lag's frames
+      chutecorr::Vec3 vbar{0, 0, 0};
+      int n = 0;
+      for (const auto &f : frames)
+        if (f.lag == l && !f.ux.empty()) {
+          const double g = static_cast<double>(f.ux.size());
+          for (size_t i = 0; i < f.ux.size(); ++i) {
+            vbar[0] += f.ux[i] / g;
+            vbar[1] += f.uy[i] / g;
+            vbar[2] += f.uz[i] / g;
+          }
+          ++n;
+        }
+      ASSERT_GT(n, 3);
+      ASSERT_EQ(n, total.layer_samples[l]);
+      for (auto &v : vbar) v /= n;
+      chutecorr::CorrelationSums reference;
+      reference.reset(spec);
+      for (const auto &f : frames) {
+        if (f.lag != l) continue;
+        chutecorr::LayerFrame lf{f.x, f.y, {}};
+        for (size_t i = 0; i < f.ux.size(); ++i)
+          lf.u.push_back({f.ux[i] - vbar[0], f.uy[i] - vbar[1], f.uz[i] - vbar[2]});
+        brute->accumulate(lf, reference);
+      }
+      for (int c = 0; c < 6; ++c)
+        for (int k = 0; k < spec.nr; ++k) {
+          const int alpha = spec.components[c].alpha, beta = spec.components[c].beta;
+          const double expected = reference.correlation(spec, c, k);
+          const double instant = total.correlation(l, c, alpha, k);
+          EXPECT_NEAR(total.time_mean_correlation(l, c, alpha, beta, k), expected,
+                      tol * (std::fabs(expected) + std::fabs(instant) + 1e-3))
+              << method << " lag " << l << " " << spec.components[c].name() << " k " << k;
+          largest_change =
+              std::max(largest_change, std::fabs(expected - instant) / (std::fabs(instant) + 1e-3));
+        }
+    }
+    EXPECT_GT(largest_change, 1e-3) << "the layer mean should fluctuate in this flow";
   }
 }
 

@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "block.h"
+#include "random.h"
 #include "runfile.h"
 
 using namespace chutecorr;
@@ -184,4 +186,84 @@ TEST(CorrelationColumns, LayoutOfTheComputeArray) {
   CorrelationColumns xz(parse_components("xz"));
   EXPECT_EQ(xz.denominator(0, 0), 2);
   EXPECT_EQ(xz.denominator(0, 1), -1);
+}
+
+namespace {
+// A layer frame with positions and raw velocities whose layer mean fluctuates from frame to
+// frame (the situation of the paper's Fig. frame_surf).
+LayerFrame drifting_frame(const PeriodicPlane &p, int n, int t, std::uint64_t seed) {
+  Random rng(seed);
+  LayerFrame f;
+  const Vec3 mean{1.0 + 0.4 * std::sin(1.3 * t), 0.2 * std::cos(0.7 * t), -0.1 * t};
+  for (int i = 0; i < n; ++i) {
+    f.x.push_back(rng.uniform(p.xlo, p.xlo + p.lx));
+    f.y.push_back(rng.uniform(p.ylo, p.ylo + p.ly));
+    f.u.push_back({mean[0] + std::sin(f.x.back()) + rng.uniform(-0.3, 0.3),
+                   mean[1] + std::cos(f.y.back()) + rng.uniform(-0.3, 0.3),
+                   mean[2] + rng.uniform(-1, 1)});
+  }
+  return f;
+}
+}  // namespace
+
+TEST(Block, TimeAveragedMeanIsExactAgainstBruteForceOnTheShiftedVelocities) {
+  const PeriodicPlane plane{0, 0, 9, 8};
+  CorrelationSpec spec;
+  spec.plane = plane;
+  spec.dr = 0.5;
+  spec.nr = 9;
+  spec.components = parse_components("all");
+  spec.mixed_sums = true;
+  auto kernel = make_correlator(spec, Kernel::direct);
+  const int frames = 6;
+  std::vector<LayerFrame> raw;
+  for (int t = 0; t < frames; ++t) raw.push_back(drifting_frame(plane, 40, t, 100 + t));
+  // the blocks as fix chute/h5 fills them: u = v - vbar(t), plus the time-mean terms; two blocks
+  BlockShape shape{1, 6, spec.nr, 0, 0, true};
+  Block first, second;
+  first.resize(shape);
+  second.resize(shape);
+  Vec3 time_mean{0, 0, 0};
+  for (int t = 0; t < frames; ++t) {
+    LayerVelocities v = layer_fluctuations(raw[t].u, true);
+    for (int a = 0; a < 3; ++a) time_mean[a] += v.mean[a] / frames;
+    LayerFrame f{raw[t].x, raw[t].y, v.u};
+    CorrelationSums s;
+    s.reset(spec);
+    kernel->accumulate(f, s);
+    Block &b = t < 4 ? first : second;
+    b.begin_sample(t);
+    b.add_frame(0, s, v);
+    b.add_time_mean_terms(0, s, v, spec.components);
+  }
+  Block all = first;
+  all.add(second);
+  // the reference: brute force on u = v - Vbar, Vbar the mean over all frames
+  CorrelationSpec plain = spec;
+  plain.mixed_sums = false;
+  auto brute = make_correlator(plain, Kernel::brute_force);
+  CorrelationSums reference;
+  reference.reset(plain);
+  for (int t = 0; t < frames; ++t) {
+    LayerFrame f = raw[t];
+    for (auto &u : f.u)
+      for (int a = 0; a < 3; ++a) u[a] -= time_mean[a];
+    brute->accumulate(f, reference);
+  }
+  double largest_change = 0;
+  for (int c = 0; c < 6; ++c) {
+    const int alpha = spec.components[c].alpha, beta = spec.components[c].beta;
+    for (int k = 0; k < spec.nr; ++k) {
+      const double expected = reference.correlation(plain, c, k);
+      EXPECT_NEAR(all.time_mean_correlation(0, c, alpha, beta, k), expected,
+                  1e-10 * (1 + std::fabs(expected)))
+          << spec.components[c].name() << " k " << k;
+      largest_change =
+          std::max(largest_change, std::fabs(expected - all.correlation(0, c, alpha, k)));
+    }
+  }
+  EXPECT_GT(largest_change, 0.01);  // the two means differ measurably on these frames
+  Block plain_block;
+  plain_block.resize({1, 6, spec.nr, 0, 0});
+  EXPECT_THROW(plain_block.time_mean_correlation(0, 0, 0, 0, 0), std::logic_error);
 }

@@ -183,3 +183,44 @@ TEST(Kernels, AutoPicksFftForPaperSizedLayersAndDirectForTinyOnes) {
     EXPECT_EQ(choose_kernel(s, 5), Kernel::direct) << comps;
   }
 }
+
+namespace {
+double mixed_difference(const CorrelationSums &a, const CorrelationSums &b) {
+  double diff = 0, scale = 0;
+  for (size_t i = 0; i < b.mixed.size(); ++i) {
+    diff = std::max(diff, std::fabs(a.mixed[i] - b.mixed[i]));
+    scale = std::max(scale, std::fabs(b.mixed[i]));
+  }
+  return diff / scale;
+}
+}  // namespace
+
+TEST(Kernels, MixedSumsMatchBruteForceAndGiveTheShiftedNumerator) {
+  PeriodicPlane p{-1.0, 0.5, 11.0, 9.0};
+  auto s = spec_for(p, 0.25, 19, "all");
+  s.mixed_sums = true;
+  std::vector<LayerFrame> frames{random_layer(p, 110, 7)};
+  auto brute = run(s, Kernel::brute_force, frames);
+  ASSERT_EQ(brute.mixed.size(), brute.numerator.size());
+  EXPECT_LT(mixed_difference(run(s, Kernel::direct, frames), brute), 1e-12);
+  EXPECT_LT(mixed_difference(run(s, Kernel::fft, frames), brute), 1e-7);
+  // the identity the time-averaged mean rests on: u + delta gives N + delta M + delta^2 D,
+  // checked against a brute-force run on the shifted velocities
+  const Vec3 delta{0.3, -0.7, 0.2};
+  LayerFrame shifted = frames[0];
+  for (auto &u : shifted.u)
+    for (int b = 0; b < 3; ++b) u[b] += delta[b];
+  auto direct = run(s, Kernel::brute_force, {shifted});
+  for (size_t c = 0; c < s.components.size(); ++c)
+    for (int k = 0; k < s.nr; ++k) {
+      const int a = s.components[c].alpha, b = s.components[c].beta;
+      const size_t i = c * s.nr + k;
+      const double predicted = brute.numerator[i] + delta[b] * brute.mixed[i] +
+                               delta[b] * delta[b] * brute.denominator[a * s.nr + k];
+      EXPECT_NEAR(direct.numerator[i], predicted,
+                  1e-10 * std::fabs(direct.denominator[a * s.nr + k]));
+    }
+  // without the request the kernels keep no mixed sums (and do not compute them)
+  s.mixed_sums = false;
+  EXPECT_TRUE(run(s, Kernel::fft, frames).mixed.empty());
+}
