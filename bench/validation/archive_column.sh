@@ -2,13 +2,15 @@
 # Keeps a column's progress in the repository, so that another machine can go on with it: the end
 # state of its last finished chunk as inputs/states/NAME.data.gz (+ NAME.steps), its thermo logs,
 # progress and verdict in bench/validation/logs/columns/NAME/ (absolute paths replaced by
-# $CHUTECORR_RUNS, $CHUTECORR_CACHE, $HOME). Run files and restart files stay outside git.
+# $CHUTECORR_RUNS, $CHUTECORR_CACHE, $HOME). Run files and restart files stay outside git. A
+# finished column also gets its result: replicas.md and replicas.json, `fitcorr table` of its last
+# three replica run files with --replicas (the registration's numbers and bars, docs/validation.md).
 # Commit a state only when it changed meaningfully (at most once per column per session).
 #   bench/validation/archive_column.sh NAME
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+source "$(dirname "$0")/../lib.sh"
 name=$1
-runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
+runs=$runs_root/columns/$name
 [ -f "$runs/state.data.gz" ] || { echo "archive_column.sh: $name has no finished chunk yet" >&2; exit 1; }
 done_chunks=$(ls "$runs"/chunk*.done 2>/dev/null | wc -l)
 chunk=${CHUNK:-1000000}
@@ -21,4 +23,10 @@ scrub() { sed -e "s|${CHUTECORR_RUNS:-$HOME/chutecorr-runs}|\$CHUTECORR_RUNS|g" 
 for f in "$runs"/log.* "$runs"/progress.log "$runs"/verdict.json; do
   [ -f "$f" ] && scrub "$f" > "$out/$(basename "$f")"
 done
+if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
+  last=$(( done_chunks - 1 ))
+  reps=("$runs/rep$(( last - 2 )).h5" "$runs/rep$(( last - 1 )).h5" "$runs/rep$last.h5")
+  (cd "$runs" && "$build/fitcorr" table "${reps[@]##*/}" --replicas) > "$out/replicas.md"
+  (cd "$runs" && "$build/fitcorr" table "${reps[@]##*/}" --replicas --format json) > "$out/replicas.json"
+fi
 echo "archive_column.sh: $name: $done_chunks chunks ($(cat "$here/inputs/states/$name.steps") steps)"
