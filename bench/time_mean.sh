@@ -29,7 +29,7 @@ case $what in
       for m in instant time; do
         "$build/fitcorr" fit --format json --bootstrap 0 --mean "$m" "t${a}h20.h5" |
           jq -r --arg s "t${a}h20" --arg m "$m" '.r as $r | .lags[] | .lag_tau as $t |
-            .components[] | .c as $c | [$s, $m, $t, .name, .lambda, .L_over_lambda,
+            .components[] | .c as $c | [$s, $m, $t, .name, .lambda.value, .L_over_lambda,
             ([range(0; $r | length) | select($r[.] >= 5 and $r[.] <= 8) | $c[.] / $c[0]]
              | add / length)] | @tsv' >> "$tsv"
       done
@@ -37,6 +37,9 @@ case $what in
       "$build/fitcorr" plot "t${a}h20.h5" --mean time -o "fig_t${a}_time" > /dev/null
     done
     mkdir -p "$here/docs/figures"
-    ls fig_t21_instant
+    for a in 21 23; do for m in instant time; do
+      cp "fig_t${a}_$m/corr_lag2.svg" "$here/docs/figures/time_mean_t${a}h20_$m.svg"
+      cp "fig_t${a}_$m/corr_lag2.csv" "$here/docs/figures/time_mean_t${a}h20_$m.csv"
+    done; done
     ;;
 esac

@@ -318,7 +318,8 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
   auto mark = [&](Plot &p, double x, double y) {
     if (paper) p.references.push_back({"paper (Table I)", x, y});
   };
-  std::string run = "theta " + fmt(a.theta, 1) + ", z_layer " + fmt(a.z_layer, 1);
+  std::string run = "theta " + fmt(a.theta, 1) + ", z_layer " + fmt(a.z_layer, 1) +
+                    (a.time_mean ? ", time-averaged mean" : "");
   // Fig. 5 (surf): normalised C_ab(r), log scale, with the fitted exponentials
   for (size_t l = 0; l < a.lags.size(); ++l) {
     const auto &lag = a.lags[l];
