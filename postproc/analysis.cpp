@@ -376,9 +376,11 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
         lr.hist_centres.push_back(-range + (i + 0.5) * width);
       for (int a = 0; a < 3; ++a) {
         double n = 0;
-        for (int i = 0; i < run.shape.nhist; ++i) n += total.hist_count(l, a, i);
+        std::vector<double> counts(run.shape.nhist);
+        for (int i = 0; i < run.shape.nhist; ++i) n += counts[i] = total.hist_count(l, a, i);
         for (int i = 0; i < run.shape.nhist; ++i)
-          lr.hist[a].push_back(n > 0 ? total.hist_count(l, a, i) / (n * width) : 0);
+          lr.hist[a].push_back(n > 0 ? counts[i] / (n * width) : 0);
+        lr.pdf[a] = pdf_shape(lr.hist_centres, counts, width);
       }
     }
     out.lags.push_back(lr);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pdf_shape.h"
 #include "runfile.h"
 
 namespace chutecorr {
@@ -52,6 +53,7 @@ struct LagResult {
   std::vector<ComponentCurve> comps;
   std::vector<double> hist_centres;
   std::vector<double> hist[3];  // probability density of u / sqrt(<u^2>)
+  PdfShape pdf[3];              // its kurtosis and tail (Appendix A), NaN without histograms
 };
 
 struct ProfileResult {

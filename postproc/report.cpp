@@ -85,6 +85,11 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
     lj["vbar"] = triple(l.vbar);
     lj["u2"] = triple(l.u2);
     lj["sigma2"] = triple(l.sigma2);
+    // Appendix A: the velocity PDFs' shape (Gaussian: kurtosis 3, 0.0027 beyond 3 sigma)
+    const double kurt[3] = {l.pdf[0].kurtosis, l.pdf[1].kurtosis, l.pdf[2].kurtosis};
+    const double far[3] = {l.pdf[0].beyond_3, l.pdf[1].beyond_3, l.pdf[2].beyond_3};
+    lj["pdf_kurtosis"] = triple(kurt);
+    lj["pdf_beyond_3sigma"] = triple(far);
     lj["components"] = json::array();
     for (const auto &c : l.comps) {
       json cj;
@@ -140,7 +145,15 @@ std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
     << "  <u^2> (smallest lag) " << fmt(a.u2[0]) << " " << fmt(a.u2[1]) << " " << fmt(a.u2[2])
     << "\n";
   o << "lambda_yy at eps = " << a.epsilon << ": " << fmt_err(a.lambda_yy_eps, a.lambda_yy_eps_err)
-    << (a.lambda_yy_extrapolated ? " (extrapolated)" : "") << "\n\n";
+    << (a.lambda_yy_extrapolated ? " (extrapolated)" : "") << "\n";
+  if (!a.lags.empty() && std::isfinite(a.lags[0].pdf[1].kurtosis)) {
+    const auto &p = a.lags[0].pdf;
+    o << "velocity PDFs (smallest lag): kurtosis " << fmt(p[0].kurtosis, 2) << " "
+      << fmt(p[1].kurtosis, 2) << " " << fmt(p[2].kurtosis, 2) << " (Gaussian 3), beyond 3 sigma "
+      << fmt(p[0].beyond_3, 4) << " " << fmt(p[1].beyond_3, 4) << " " << fmt(p[2].beyond_3, 4)
+      << " (Gaussian 0.0027)\n";
+  }
+  o << "\n";
   o << "| lag (tau) | strain |";
   if (!a.lags.empty())
     for (const auto &c : a.lags[0].comps) o << " lambda_" << c.name << " |";
