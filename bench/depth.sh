@@ -35,6 +35,13 @@ case $what in
               .lambda_yy_extrapolated] | @tsv' >> "$tsv"
       done
     done
-    sort -t$'\t' -k1,1 -k3,3n "$tsv" -o "$tsv"
+    { head -1 "$tsv"; tail -n +2 "$tsv" | sort -t$'\t' -k1,1 -k3,3n; } > "$tsv.sorted"
+    mv "$tsv.sorted" "$tsv"
+    mkdir -p "$here/docs/figures"
+    "$build/bench/plot_table" "$tsv" "$here/docs/figures/lambda_yy_vs_depth.svg" --x z_layer \
+      --y lambda_yy --err lambda_yy_err --group state \
+      --title "lambda_yy (strain 0.1) against the layer's height, h = 20" \
+      --xlabel "z_layer / d (the last point: the surface layer)" --ylabel "lambda_yy / d"
+    cat "$tsv"
     ;;
 esac

@@ -56,12 +56,17 @@ void FixChuteBase::end_of_step() {
                    d.below_base, update->ntimestep);
   leak_reported_ = leak_reported_ || d.below_base > 0;
   monitor_->add({d.vx, d.ke});
-  if (!stationarity_ && d.nflow > 0) {
-    // the window is set by the first height seen (the pile's relaxation time grows as h^2)
+  if (d.nflow > 0) {
+    // the window follows the pile's height (its relaxation time grows as h^2): a new fill
+    // starts loose, up to ~3x its settled height, and a window fixed at the first height seen
+    // would be ~10x too long
     const double w = stationary_.window > 0
                          ? stationary_.window
                          : chutecorr::stationarity_window_steps(d.height, update->dt);
-    stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
+    if (!stationarity_)
+      stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
+    else if (std::fabs(w - stationarity_->window_steps()) > 0.1 * stationarity_->window_steps())
+      stationarity_->set_window(w);
   }
   if (stationarity_)
     stationarity_->add(update->ntimestep, {d.height, d.vx, d.ke});  // MonitorQuantity order

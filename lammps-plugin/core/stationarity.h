@@ -33,6 +33,9 @@ class StationarityMonitor {
   Drift drift(int q) const;
   Stationarity verdict() const;
   double window_steps() const { return window_; }
+  // A new window length: the samples are kept (those older than a shorter window dropped at the
+  // next add), so a window that follows a settling pile's height needs no restart.
+  void set_window(double window_steps) { window_ = window_steps; }
   // For restart files: the samples as one flat array (step, values...) and back.
   std::vector<double> pack() const;
   void unpack(const std::vector<double> &flat);

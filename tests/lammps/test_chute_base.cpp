@@ -318,3 +318,17 @@ TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
   ASSERT_EQ(next.exit_code, 0) << next.output;
   EXPECT_NE(next.result("verdict"), 0);
 }
+
+// A new fill starts loose (its height about three times the settled one): the verdict's window
+// follows the settling pile's h instead of keeping the first height's, ~10x too long.
+TEST(ChuteBase, AFreshFillGetsAVerdictWithinTheSettledPilesWindow) {
+  // 200 grains on 8 d x 8 d settle to h ~ 3 d: window 200 tau0 (3/20)^2 = 4.5 tau0; the loose
+  // fill's h ~ 15 d would give 110 tau0
+  LmpRun r = run_lmp(small_scene(25) + "thermo_style custom step f_scene[1] f_scene[13]\n"
+                                       "thermo 10000\nrun 150000\n"
+                                       "print \"RESULT h $(f_scene[1])\"\n"
+                                       "print \"RESULT verdict $(f_scene[13])\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_LT(r.result("h"), 6);
+  EXPECT_NE(r.result("verdict"), 0) << "no verdict after 15 tau0: the window kept the loose fill's h";
+}

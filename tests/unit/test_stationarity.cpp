@@ -94,3 +94,16 @@ TEST(Stationarity, WindowScalesAsHeightSquared) {
   EXPECT_DOUBLE_EQ(stationarity_window_steps(20, 1e-4), 2e6);
   EXPECT_DOUBLE_EQ(stationarity_window_steps(40, 1e-4), 8e6);
 }
+
+TEST(Stationarity, AShorterWindowKeepsTheSamplesAndIsFullAtOnce) {
+  // a loose fill's height gave a long window; once the pile settles the window shrinks
+  StationarityMonitor m(1e6, 1, 0.01);
+  for (int k = 0; k <= 300; ++k) m.add(1000 * k, {1.0});
+  EXPECT_FALSE(m.full());  // 3e5 steps of a 1e6-step window
+  m.set_window(2e5);
+  EXPECT_TRUE(m.full());  // the samples already span the new window
+  EXPECT_EQ(m.verdict(), Stationarity::stationary);
+  m.add(301000, {1.0});  // the next sample drops those older than the window
+  EXPECT_LE(m.pack().size() / 2, 202u);
+  EXPECT_TRUE(m.full());
+}

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# h_stop(theta), the thickness below which a pile stops (issue #16, item 6; Table I's first row,
+# from Silbert et al. 2003). Protocol: piles of thickness H (keyword height) on a LX x LY base
+# (default 20 d x 10 d, one tile of the authors' base) at
+# THETA, each started flowing (Bagnold profile, surface speed 9.2 (H/20)^1.5 as the h = 20 start
+# scaled by Bagnold's h^(3/2)), are run until fix chute/base says either "stopped" (flow state 4:
+# <v_x> below vstop) or "stationary" (verdict 1, its window 200 tau0 (H/20)^2, after at least
+# MIN_TAU), or until LIMIT_TAU; each pile on two bases, the authors' (bfile bench/data.chute,
+# tile 20 x 10) and fix chute/base's generated one. h_stop lies between the thickest pile that
+# stopped and the thinnest that flows steadily; a pile still decelerating at the limit is
+# undecided (the time to stop, not the base, may be what differs).
+#   bench/hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]   (defaults 200 and 20 tau0)
+# Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends).
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+theta=${1:?usage: hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]}
+heights=${2:?heights}
+limit_tau=${3:-200} min_tau=${4:-20}
+lx=${LX:-20} ly=${LY:-10}  # the authors' tile is 20 d x 10 d
+run_folder bench/hstop_driver
+private_copies
+cp "$build/data.chute" data.chute
+tsv=t$theta.tsv
+[ -f "$tsv" ] || printf 'base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\toutcome\n' > "$tsv"
+steps=$(awk -v t="$limit_tau" 'BEGIN { printf "%d", t / 1e-4 }')
+min_steps=$(awk -v t="$min_tau" 'BEGIN { printf "%d", t / 1e-4 }')
+cat > halt.inc <<HALT
+# stop the run once the pile has stopped, or flows steadily (after the minimum time)
+variable hstop_done equal "(f_scene[8] == 4) || (f_scene[13] == 1 && step > ${min_steps})"
+fix hstop_halt all halt 10000 v_hstop_done > 0.5 error continue
+HALT
+for h in $heights; do
+  v=$(awk -v h="$h" 'BEGIN { printf "%.3f", 9.2 * (h / 20) ^ 1.5 }')
+  for base in authors generated; do
+    name=${base}_h$h
+    grep -q "^$base	$h	" "$tsv" && continue  # done before (resumable)
+    file=(); [ $base = authors ] && file=(-var bfile data.chute -var btilex 20 -var btiley 10)
+    "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx "$lx" -var ly "$ly" \
+      -var h "$h" -var theta "$theta" -var seed 12345 -var bagnold "$v" -var run "$steps" \
+      -var thermo 10000 -var extra halt.inc "${file[@]}" -var out "$name" -log "$name.log" \
+      -screen none
+    awk -v base="$base" -v h="$h" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
+      on && NF > 14 && $1 ~ /^[0-9]+$/ { step = $1; n = $4; vx = $5; st = $10; ver = $16 }
+      END { out = st == 4 ? "stopped" : (ver == 1 ? "flows" : "undecided")
+            printf "%s\t%s\t%s\t%s\t%.0f\t%s\t%s\t%s\t%s\n", base, h, n, step, step * 1e-4, vx, st, ver, out }' \
+      "$name.log" >> "$tsv"
+  done
+done
+cat "$tsv"
