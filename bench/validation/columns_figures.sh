@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The paper's own plots of Table I's columns (issue #11, item 5): lambda_yy(eps = 0.1) against I
+# and against h_stop, for Table I (paper.json) and for every finished pre-registered column
+# (logs/columns/NAME/replicas.json: the replica mean and its standard error s/sqrt(3)), with I
+# under the registered convention (I_bulk). docs/figures/columns_lambda_yy_vs_{I,hstop}.svg and
+# bench/results/columns_lambda_yy.tsv.
+#   bench/validation/columns_figures.sh
+set -euo pipefail
+source "$(dirname "$0")/../lib.sh"
+val=$here/bench/validation
+tsv=$res/columns_lambda_yy.tsv
+{
+  printf 'source\ttheta\th\tI\th_stop\tlambda_yy\tlambda_yy_err\n'
+  jq -r '.rows[] | select(.I != null) | ["Table_I", .theta, .h, .I, .h_stop, .lambda_yy, 0] | @tsv' \
+    "$val/paper.json"
+  for f in "$val"/logs/columns/*/replicas.json; do
+    [ -f "$f" ] || continue
+    jq -r --slurpfile p "$val/paper.json" '.quantities as $q |
+      ($p[0].rows[] | select(.theta == $q.theta.mean and .h == $q.h.mean) | .h_stop) as $hs |
+      ["columns_h\($q.h.mean)", $q.theta.mean, $q.h.mean, $q.I_bulk.mean, $hs,
+       $q.lambda_yy.mean, $q.lambda_yy.se_replicas] | @tsv' "$f"
+  done
+} > "$tsv"
+for x in I h_stop; do
+  "$build/bench/plot_table" "$tsv" "$here/docs/figures/columns_lambda_yy_vs_$x.svg" --x "$x" \
+    --y lambda_yy --err lambda_yy_err --group source \
+    --title "lambda_yy (strain 0.1) against $x: Table I and the pre-registered columns" \
+    --xlabel "$x" --ylabel "lambda_yy / d"
+done
+cat "$tsv"
