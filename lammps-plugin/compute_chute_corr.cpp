@@ -18,6 +18,10 @@
 
 using namespace LAMMPS_NS;
 
+namespace {
+constexpr double kMaxMapValues = 1.0e7;  // the 2-D map: 80 MB per block at the most
+}  // namespace
+
 ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(lmp, narg, arg) {
   if (narg < 4) error->all(FLERR, "Compute chute/corr: expected the ID of a compute chute/layer");
   layer_id_ = arg[3];
@@ -45,6 +49,20 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
     // time-averaged mean instead, exactly (Block::time_mean_correlation)
     request.spec.mixed_sums = mean_ == Mean::time;
     spec_ = request.finish({domain->boxlo[0], domain->boxlo[1], domain->xprd, domain->yprd});
+    if (spec_.map_half > 0) {
+      // the map comes from the fft kernel's spectrum
+      if (method_ == Method::direct)
+        chutecorr::KeywordArgs::fail("map needs method fft or auto (the map is the fft kernel's)");
+      method_ = Method::fft;
+      // bounded before anything is allocated: four arrays of the window per lag in every block
+      const double doubles = 4.0 * chutecorr::map_grid(spec_).cells() * layer_->nlags();
+      if (doubles > kMaxMapValues)
+        chutecorr::KeywordArgs::fail(
+            "map " + chutecorr::KeywordArgs::show(spec_.map_half) + " needs " +
+            chutecorr::KeywordArgs::show(doubles) + " values per sample for " +
+            std::to_string(layer_->nlags()) + " lags, more than " +
+            chutecorr::KeywordArgs::show(kMaxMapValues) + ": a smaller map or fewer lags");
+    }
     if (method_ == Method::fft) chutecorr::check_fft_grid(spec_);
   } catch (const std::invalid_argument &e) {  // ArgumentError, and the fft grid's bound
     error->all(FLERR, "Compute chute/corr: {}", e.what());
@@ -179,6 +197,25 @@ void ComputeChuteCorr::compute_array() {
   }
   MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM,
                 world);
+  if (spec_.map_half > 0) {
+    // the maps of every lag, from their owners
+    const size_t per = sums_[0].map_numerator.size() + sums_[0].map_denominator.size();
+    std::vector<double> mine_map(per * nlags, 0.0), all_map(per * nlags);
+    for (int l = 0; l < nlags; ++l)
+      if (layer_->valid(l) && owner(l) == comm->me) {
+        auto out = mine_map.begin() + l * per;
+        out = std::copy(sums_[l].map_numerator.begin(), sums_[l].map_numerator.end(), out);
+        std::copy(sums_[l].map_denominator.begin(), sums_[l].map_denominator.end(), out);
+      }
+    MPI_Allreduce(mine_map.data(), all_map.data(), static_cast<int>(all_map.size()), MPI_DOUBLE,
+                  MPI_SUM, world);
+    for (int l = 0; l < nlags; ++l) {
+      auto in = all_map.begin() + l * per;
+      const auto nn = static_cast<std::ptrdiff_t>(sums_[l].map_numerator.size());
+      std::copy(in, in + nn, sums_[l].map_numerator.begin());
+      std::copy(in + nn, in + static_cast<std::ptrdiff_t>(per), sums_[l].map_denominator.begin());
+    }
+  }
   if (spec_.mixed_sums) {
     // the mixed sums of every lag, from their owners ([lag][comp][r], as CorrelationSums::mixed)
     const size_t per = static_cast<size_t>(nc) * spec_.nr;

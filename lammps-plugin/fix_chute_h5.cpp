@@ -102,6 +102,11 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   shape_.nhist = hist_.bins;
   shape_.nz = grid_.nbins;
   shape_.time_mean = corr_->spec().mixed_sums;
+  if (corr_->spec().map_half > 0) {
+    const chutecorr::MapGrid g = chutecorr::map_grid(corr_->spec());
+    shape_.map_nx = g.nx();
+    shape_.map_ny = g.ny();
+  }
   block_.resize(shape_);
   dt_at_open_ = update->dt;
   open_file();
@@ -147,6 +152,11 @@ chutecorr::RunMetadata FixChuteH5::scene_metadata() const {
   d.width = spec.width;
   d.tolerance = spec.tolerance;
   d.fft_tolerance = spec.fft_tolerance;
+  if (spec.map_half > 0) {
+    const chutecorr::MapGrid g = chutecorr::map_grid(spec);
+    d.map_dx = g.hx;
+    d.map_dy = g.hy;
+  }
   d.zbase = layer_->zbase();
   d.layer_half = layer_->layer().half;
   d.layer_zcenter = layer_->layer().zcenter;

@@ -383,6 +383,23 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
         lr.pdf[a] = pdf_shape(lr.hist_centres, counts, width);
       }
     }
+    if (run.shape.map_nx > 0) {
+      const int nx = run.shape.map_nx, ny = run.shape.map_ny;
+      for (int i = 0; i < nx; ++i) lr.map_x.push_back((i - (nx - 1) / 2) * d.map_dx);
+      for (int j = 0; j < ny; ++j) lr.map_y.push_back((j - (ny - 1) / 2) * d.map_dy);
+      for (const std::string &name : ctx.names) {
+        const int b = name[1] - 'x';
+        if (!lr.map[b].empty()) continue;
+        const double den0 = total.map_denominator(l, (nx - 1) / 2, (ny - 1) / 2);
+        const double c0 =
+            den0 > 0 ? total.map_numerator(l, b, (nx - 1) / 2, (ny - 1) / 2) / den0 : NAN;
+        for (int i = 0; i < nx; ++i)
+          for (int j = 0; j < ny; ++j) {
+            const double den = total.map_denominator(l, i, j);
+            lr.map[b].push_back(den > 0 ? total.map_numerator(l, b, i, j) / den / c0 : NAN);
+          }
+      }
+    }
     out.lags.push_back(lr);
   }
   return out;

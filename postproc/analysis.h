@@ -54,6 +54,11 @@ struct LagResult {
   std::vector<double> hist_centres;
   std::vector<double> hist[3];  // probability density of u / sqrt(<u^2>)
   PdfShape pdf[3];              // its kurtosis and tail (Appendix A), NaN without histograms
+  // The 2-D map (files written with compute chute/corr map): C_b(dx, dy) / C_b(0, 0) for the
+  // velocity components b that the file's components use (empty otherwise), map[b][i * ny + j]
+  // at (map_x[i], map_y[j]).
+  std::vector<double> map_x, map_y;
+  std::vector<double> map[3];
 };
 
 struct ProfileResult {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "fit.h"
+#include "heatmap.h"
 #include "paper_table.h"
 #include "svg.h"
 
@@ -436,6 +437,33 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
     save(vx, "profile_vx.svg");
     save(inertial, "profile_I.svg");
   }
+  // the 2-D maps C_b(dx, dy) / C_b(0, 0), one per lag and velocity component (Sec. II.B, Eq. (8)
+  // with a separation vector)
+  for (size_t l = 0; l < a.lags.size(); ++l)
+    for (int b = 0; b < 3; ++b) {
+      const auto &lag = a.lags[l];
+      if (lag.map[b].empty()) continue;
+      const char *xyz = "xyz";
+      HeatMap h{"C_" + std::string(1, xyz[b]) + "(dx, dy)/C(0), dt = " + fmt(lag.lag_tau, 3) +
+                    " tau0 (eps = " + fmt(lag.strain, 3) + "), " + run,
+                "dx / d (downslope)",
+                "dy / d",
+                "C(dx, dy) / C(0, 0)",
+                lag.map_x,
+                lag.map_y,
+                lag.map[b]};
+      const std::string base = dir + "/map_lag" + std::to_string(l) + "_" + xyz[b];
+      for (const char *ext : {".svg", ".csv"}) {
+        const std::string path = base + ext, tmp = path + ".tmp";
+        if (std::string(ext) == ".svg")
+          h.save(tmp);
+        else
+          h.save_csv(tmp);
+        if (std::rename(tmp.c_str(), path.c_str()) != 0)
+          throw std::runtime_error("cannot write " + path);
+        written.push_back(path);
+      }
+    }
   return written;
 }
 

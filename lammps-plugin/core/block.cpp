@@ -53,6 +53,14 @@ std::vector<BlockArray> Block::arrays(const BlockShape &s) {
                                 {"corr/den_vbar", &Block::corr_den_vbar},
                                 {"corr/den_vbar2", &Block::corr_den_vbar2}})
       f.push_back({name, {n(s.nlags), n(s.ncomp), n(s.nr)}, member});
+  if (s.map_nx > 0) {
+    f.push_back({"corr/map_numerator",
+                 {n(s.nlags), 3, n(s.map_nx), n(s.map_ny)},
+                 &Block::corr_map_numerator});
+    f.push_back({"corr/map_denominator",
+                 {n(s.nlags), n(s.map_nx), n(s.map_ny)},
+                 &Block::corr_map_denominator});
+  }
   if (s.nhist > 0) f.push_back({"hist/u", {n(s.nlags), 3, n(s.nhist)}, &Block::hist});
   if (s.nz > 0) {
     f.push_back({"profile/volume", {n(s.nz)}, &Block::profile_volume});
@@ -116,6 +124,15 @@ void Block::add_frame(int lag, const CorrelationSums &sums, const LayerVelocitie
     throw std::invalid_argument("correlation sums of another shape than the block's");
   for (std::size_t i = 0; i < nn; ++i) corr_numerator[lag * nn + i] += sums.numerator[i];
   for (std::size_t i = 0; i < nd; ++i) corr_denominator[lag * nd + i] += sums.denominator[i];
+  if (shape_.map_nx > 0) {
+    const std::size_t cells = static_cast<std::size_t>(shape_.map_nx) * shape_.map_ny;
+    if (sums.map_denominator.size() != cells || sums.map_numerator.size() != 3 * cells)
+      throw std::invalid_argument("a correlation map of another window than the block's");
+    for (std::size_t i = 0; i < 3 * cells; ++i)
+      corr_map_numerator[lag * 3 * cells + i] += sums.map_numerator[i];
+    for (std::size_t i = 0; i < cells; ++i)
+      corr_map_denominator[lag * cells + i] += sums.map_denominator[i];
+  }
   corr_frames[lag] += 1;
   layer_samples[lag] += 1;
   layer_count[lag] += static_cast<double>(v.count);

@@ -24,9 +24,11 @@ struct BlockShape {
   // the sums for the time-averaged mean (compute chute/corr mean time): corr/mixed and the three
   // below it
   bool time_mean = false;
+  // the 2-D map's window (compute chute/corr map): map_nx x map_ny points (0: no map)
+  int map_nx = 0, map_ny = 0;
   bool operator==(const BlockShape &o) const {
     return nlags == o.nlags && ncomp == o.ncomp && nr == o.nr && nhist == o.nhist && nz == o.nz &&
-           time_mean == o.time_mean;
+           time_mean == o.time_mean && map_nx == o.map_nx && map_ny == o.map_ny;
   }
 };
 
@@ -66,6 +68,10 @@ struct Block {
   // (beta component) and D_t = the denominator (alpha): sum M_t, sum vbar_t M_t,
   // sum vbar_t D_t, sum vbar_t^2 D_t (time_mean_correlation).
   std::vector<double> corr_mixed, corr_mixed_vbar, corr_den_vbar, corr_den_vbar2;
+  // The 2-D map (shape.map_nx > 0): map_numerator(lag, b, i, j) for velocity component b and
+  // map_denominator(lag, i, j), at dx = (i - (nx-1)/2) hx, dy = (j - (ny-1)/2) hy (run-file
+  // attributes map_dx, map_dy); CorrelationSums::map_* summed over frames.
+  std::vector<double> corr_map_numerator, corr_map_denominator;
   // layer statistics, summed over the valid samples
   std::vector<double> layer_samples;  // [lag] valid samples
   std::vector<double> layer_count;    // [lag] sum of N_layer
@@ -109,6 +115,16 @@ struct Block {
   // exact for any set of blocks added together (Vbar is taken over that set). Needs
   // shape.time_mean; throws std::logic_error otherwise.
   double time_mean_correlation(int lag, int comp, int alpha, int beta, int k) const;
+  double map_numerator(int lag, int b, int i, int j) const {
+    return corr_map_numerator[((static_cast<std::size_t>(lag) * 3 + b) * shape_.map_nx + i) *
+                                  shape_.map_ny +
+                              j];
+  }
+  double map_denominator(int lag, int i, int j) const {
+    return corr_map_denominator[(static_cast<std::size_t>(lag) * shape_.map_nx + i) *
+                                    shape_.map_ny +
+                                j];
+  }
   double &vbar(int lag, int a) { return layer_vbar[3 * static_cast<std::size_t>(lag) + a]; }
   double vbar(int lag, int a) const { return layer_vbar[3 * static_cast<std::size_t>(lag) + a]; }
   double &u2(int lag, int a) { return layer_u2[3 * static_cast<std::size_t>(lag) + a]; }

@@ -65,6 +65,9 @@ bool CorrelationRequest::parse_keyword(KeywordArgs &a) {
   } else if (a.is("tol", 1)) {
     spec.tolerance = a.number(1);
     if (!(spec.tolerance > 0 && spec.tolerance < 1e-3)) a.fail("tol must be in (0, 1e-3)");
+  } else if (a.is("map", 1)) {
+    spec.map_half = a.number(1);
+    if (!(spec.map_half >= 0)) a.fail(std::string("map must not be negative, got ") + a.text(1));
   } else if (a.is("fftol", 1)) {
     spec.fft_tolerance = a.number(1);
     if (!(spec.fft_tolerance > 0 && spec.fft_tolerance < 1e-3))
@@ -107,6 +110,9 @@ CorrelationSpec CorrelationRequest::finish(const PeriodicPlane &plane) const {
   } catch (const std::invalid_argument &e) {
     KeywordArgs::fail(e.what());
   }
+  if (s.map_half > 0.5 * std::min(plane.lx, plane.ly) * (1 + 1e-12))
+    KeywordArgs::fail("map " + KeywordArgs::show(s.map_half) + " exceeds half the box (" +
+                      KeywordArgs::show(half) + ")");
   return s;
 }
 
@@ -142,6 +148,9 @@ void CorrelationSums::reset(const CorrelationSpec &spec) {
   numerator.assign(spec.components.size() * spec.nr, 0.0);
   denominator.assign(2 * spec.nr, 0.0);
   mixed.assign(spec.mixed_sums ? numerator.size() : 0, 0.0);
+  const size_t cells = spec.map_half > 0 ? static_cast<size_t>(map_grid(spec).cells()) : 0;
+  map_numerator.assign(3 * cells, 0.0);
+  map_denominator.assign(cells, 0.0);
   frames = 0;
 }
 
@@ -151,6 +160,10 @@ void CorrelationSums::add(const CorrelationSums &o) {
     throw std::invalid_argument("correlation sums of different shapes");
   for (size_t i = 0; i < numerator.size(); ++i) numerator[i] += o.numerator[i];
   for (size_t i = 0; i < mixed.size(); ++i) mixed[i] += o.mixed[i];
+  if (o.map_numerator.size() != map_numerator.size())
+    throw std::invalid_argument("correlation maps of different shapes");
+  for (size_t i = 0; i < map_numerator.size(); ++i) map_numerator[i] += o.map_numerator[i];
+  for (size_t i = 0; i < map_denominator.size(); ++i) map_denominator[i] += o.map_denominator[i];
   for (size_t i = 0; i < denominator.size(); ++i) denominator[i] += o.denominator[i];
   frames += o.frames;
 }

@@ -42,6 +42,9 @@ struct CorrelationSpec {
   // Also the mixed sums (CorrelationSums::mixed): what subtracting the time-averaged layer mean
   // instead of the instantaneous one needs afterwards (compute chute/corr mean time).
   bool mixed_sums = false;
+  // The 2-D map of the numerator and denominator of Eq. (8) with a separation vector
+  // (dx, dy) on the fft grid within |dx|, |dy| <= map_half (0: no map; the fft kernel only).
+  double map_half = 0;
   double rmax() const { return dr * (nr - 1); }
   // Separation directions used by the components (denominators are needed only for those).
   std::array<bool, 2> alphas_used() const;
@@ -49,7 +52,7 @@ struct CorrelationSpec {
 };
 
 // What compute chute/corr's keywords ask of the correlation: components, dr, nr or rmax, width,
-// tol, fftol. The r grid is settled once the box is known (finish).
+// tol, fftol, map. The r grid is settled once the box is known (finish).
 struct CorrelationRequest {
   CorrelationSpec spec;
   std::string components = "all";
@@ -88,6 +91,10 @@ class CorrelationColumns {
 // delta a velocity common to the layer, is numerator + delta mixed + delta^2 denominator.
 struct CorrelationSums {
   std::vector<double> numerator, denominator, mixed;
+  // With spec.map_half > 0: map_numerator[b * cells + i * ny + j] for velocity component b
+  // (x, y, z; zeros for one no component uses) at dx = (i - kx) hx, dy = (j - ky) hy, and
+  // map_denominator[i * ny + j] (MapGrid below).
+  std::vector<double> map_numerator, map_denominator;
   long frames = 0;
   void reset(const CorrelationSpec &spec);
   void add(const CorrelationSums &other);
@@ -119,6 +126,17 @@ std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel 
 // The cheaper kernel for a layer of `n` grains (operation-count model, documented in
 // docs/compute_chute_corr.md).
 Kernel choose_kernel(const CorrelationSpec &spec, long n);
+
+// The fft kernel's grid (mx x my cells of hx x hy) and the window of the 2-D map on it:
+// 2 kx + 1 by 2 ky + 1 points, kx = floor(map_half / hx) (capped below half the grid).
+struct MapGrid {
+  int mx = 0, my = 0, kx = 0, ky = 0;
+  double hx = 0, hy = 0;
+  int nx() const { return 2 * kx + 1; }
+  int ny() const { return 2 * ky + 1; }
+  int cells() const { return nx() * ny(); }
+};
+MapGrid map_grid(const CorrelationSpec &spec);
 
 // Grid spacing of the fft kernel: modes beyond its Nyquist wavenumber carry less than the
 // tolerance (exp(-w^2 q^2 / 2) < tolerance at q = pi / h).

@@ -183,11 +183,11 @@ class Fft : public Correlator {
  public:
   static constexpr size_t kShareBytes = CHUTECORR_FFT_SHARE_BYTES;
   explicit Fft(const CorrelationSpec &spec) : spec_(spec) {
-    double h = fft_grid_spacing(spec);
-    mx_ = fft_size(static_cast<int>(std::ceil(spec.plane.lx / h)));
-    my_ = fft_size(static_cast<int>(std::ceil(spec.plane.ly / h)));
-    hx_ = spec.plane.lx / mx_;
-    hy_ = spec.plane.ly / my_;
+    map_ = map_grid(spec);
+    mx_ = map_.mx;
+    my_ = map_.my;
+    hx_ = map_.hx;
+    hy_ = map_.hy;
     // Deposit width w/sqrt(2): the autocorrelation of the deposited field then carries exactly
     // the Gaussian D(x)D(y) of width w. (Narrower deposits with a Fourier-space filter were tried:
     // measured aliasing errors were up to 50x the tolerance at sigma = w/2; at w/sqrt(2) the
@@ -270,10 +270,50 @@ class Fft : public Correlator {
           }
       }
     }
+    if (spec_.map_half > 0) add_map(nsets, sums);
     for (auto *s : sums) ++s->frames;
   }
 
  private:
+  // The 2-D map: the inverse transform of each field's power |F(q)|^2 is sum_ij a_i a_j
+  // D(dx - x_ij) D(dy - y_ij) on the grid points (the deposit's autocorrelation, as in
+  // add_along); the window |i| <= kx, |j| <= ky is added to the sums.
+  void add_map(int nsets, const std::vector<CorrelationSums *> &sums) {
+    const size_t modes = static_cast<size_t>(mx_) * myc_;
+    if (!map_plan_ || map_fields_ != nfields_) {
+      if (map_plan_) fftw_destroy_plan(map_plan_);
+      if (map_in_) fftw_free(map_in_);
+      if (map_out_) fftw_free(map_out_);
+      map_fields_ = nfields_;
+      map_in_ = fftw_alloc_complex(modes * nfields_);
+      map_out_ = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * nfields_);
+      int n[2] = {mx_, my_};
+      map_plan_ = fftw_plan_many_dft_c2r(2, n, nfields_, map_in_, nullptr, nfields_, 1, map_out_,
+                                         nullptr, nfields_, 1, FFTW_ESTIMATE);
+    }
+    for (size_t m = 0; m < modes * nfields_; ++m) {
+      const fftw_complex &c = spectrum_[m];
+      map_in_[m][0] = c[0] * c[0] + c[1] * c[1];
+      map_in_[m][1] = 0;
+    }
+    fftw_execute(map_plan_);
+    const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
+    const int kx = map_.kx, ky = map_.ky, ny = map_.ny(), cells = map_.cells();
+    for (int i = -kx; i <= kx; ++i)
+      for (int j = -ky; j <= ky; ++j) {
+        const size_t grid =
+            (static_cast<size_t>((i + mx_) % mx_) * my_ + (j + my_) % my_) * nfields_;
+        const int cell = (i + kx) * ny + (j + ky);
+        for (int s = 0; s < nsets; ++s) {
+          sums[s]->map_denominator[cell] += scale * map_out_[grid];
+          for (int b = 0; b < 3; ++b)
+            if (beta_used_[b])
+              sums[s]->map_numerator[static_cast<size_t>(b) * cells + cell] +=
+                  scale * map_out_[grid + 1 + s * nbeta_ + slot_of_beta_[b]];
+        }
+      }
+  }
+
   // Grids and the FFTW plan for `fields` interleaved fields, kept while the count stays.
   void prepare(int fields) {
     if (fields == nfields_) return;
@@ -287,6 +327,13 @@ class Fft : public Correlator {
     power_.assign(static_cast<size_t>(mx_) * myc_ * fields, 0.0);
   }
   void release() {
+    if (map_plan_) fftw_destroy_plan(map_plan_);
+    if (map_in_) fftw_free(map_in_);
+    if (map_out_) fftw_free(map_out_);
+    map_plan_ = nullptr;
+    map_in_ = nullptr;
+    map_out_ = nullptr;
+    map_fields_ = 0;
     if (plan_) fftw_destroy_plan(plan_);
     if (real_) fftw_free(real_);
     if (spectrum_) fftw_free(spectrum_);
@@ -379,11 +426,30 @@ class Fft : public Correlator {
   double *real_ = nullptr;
   fftw_complex *spectrum_ = nullptr;
   fftw_plan plan_ = nullptr;
+  MapGrid map_;
+  fftw_complex *map_in_ = nullptr;
+  double *map_out_ = nullptr;
+  fftw_plan map_plan_ = nullptr;
+  int map_fields_ = 0;
   std::vector<double> power_, cross_, weight_, marginal_, wx_, wy_, values_, cos_[2];
   std::vector<int> iy_;
 };
 
 }  // namespace
+
+MapGrid map_grid(const CorrelationSpec &spec) {
+  MapGrid g;
+  const double h = fft_grid_spacing(spec);
+  g.mx = fft_size(static_cast<int>(std::ceil(spec.plane.lx / h)));
+  g.my = fft_size(static_cast<int>(std::ceil(spec.plane.ly / h)));
+  g.hx = spec.plane.lx / g.mx;
+  g.hy = spec.plane.ly / g.my;
+  if (spec.map_half > 0) {
+    g.kx = std::min(static_cast<int>(std::floor(spec.map_half / g.hx + 1e-9)), (g.mx - 1) / 2);
+    g.ky = std::min(static_cast<int>(std::floor(spec.map_half / g.hy + 1e-9)), (g.my - 1) / 2);
+  }
+  return g;
+}
 
 double fft_grid_spacing(const CorrelationSpec &spec) {
   return spec.width * 3.141592653589793 / gaussian_cutoff(spec.fft_tolerance);
@@ -405,6 +471,8 @@ void check_fft_grid(const CorrelationSpec &spec) {
 }
 
 std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel) {
+  if (spec.map_half > 0 && kernel != Kernel::fft)
+    throw std::invalid_argument("the 2-D map needs the fft kernel (method fft or auto)");
   spec.validate();
   switch (kernel) {
     case Kernel::brute_force:

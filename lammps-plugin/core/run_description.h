@@ -28,6 +28,7 @@ struct RunDescription {
   // the correlations (compute chute/corr)
   std::string components, method, mean;
   double dr = NAN, nr = NAN, width = NAN, tolerance = NAN, fft_tolerance = NAN;
+  double map_dx = NAN, map_dy = NAN;  // the 2-D map's grid spacing (compute chute/corr map)
   // histograms, profiles, frames (fix chute/h5)
   double hist_range = 6.0, profile_bin = 0, profile_zlo = 0, frames = 0;
   // updated with every block (fix chute/h5 from fix chute/base)
@@ -105,6 +106,8 @@ inline const std::vector<Field> &fields() {
       num("width", &R::width, kMeasures),
       num("tolerance", &R::tolerance, kDescribes),
       num("fft_tolerance", &R::fft_tolerance, kDescribes),
+      num("map_dx", &R::map_dx, kMeasures),
+      num("map_dy", &R::map_dy, kMeasures),
       num("hist_range", &R::hist_range, kMeasures),
       num("profile_bin", &R::profile_bin, kMeasures),
       num("profile_zlo", &R::profile_zlo, kMeasures),

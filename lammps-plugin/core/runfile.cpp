@@ -274,7 +274,8 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
   // a sixth entry only for files with the time-mean sums, so that other files read as before
   std::vector<double> dims = {double(shape.nlags), double(shape.ncomp), double(shape.nr),
                               double(shape.nhist), double(shape.nz)};
-  if (shape.time_mean) dims.push_back(1);
+  if (shape.time_mean || shape.map_nx > 0) dims.push_back(shape.time_mean ? 1 : 0);
+  if (shape.map_nx > 0) dims.insert(dims.end(), {double(shape.map_nx), double(shape.map_ny)});
   write_attr_array(file, "shape", dims);
   create_steps(file);
   for (const BlockArray &f : Block::arrays(shape_)) create_extendible(file, f.name, entry_dims(f));
@@ -413,10 +414,14 @@ RunFile read_run_file(const std::string &path) {
       throw RunFileError(path + " has run-file schema version " + std::to_string(rf.schema) +
                          "; this fitcorr reads version " + std::to_string(kRunFileSchema));
     const auto &sh = rf.meta.array("shape");
-    if (sh.size() != 5 && sh.size() != 6)
-      throw RunFileError(path + ": attribute shape must have 5 or 6 entries");
+    if (sh.size() != 5 && sh.size() != 6 && sh.size() != 8)
+      throw RunFileError(path + ": attribute shape must have 5, 6 or 8 entries");
     rf.shape = {int(sh[0]), int(sh[1]), int(sh[2]),
-                int(sh[3]), int(sh[4]), sh.size() == 6 && sh[5] != 0};
+                int(sh[3]), int(sh[4]), sh.size() >= 6 && sh[5] != 0};
+    if (sh.size() == 8) {
+      rf.shape.map_nx = int(sh[6]);
+      rf.shape.map_ny = int(sh[7]);
+    }
     auto read_all = [&](const std::string &name, size_t per_row, std::vector<double> &out) -> long {
       hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
       if (d < 0) throw RunFileError(path + ": dataset " + name + " is missing");

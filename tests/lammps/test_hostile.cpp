@@ -209,6 +209,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"FftolZero", corr("fftol 0"), "fftol must be in (0, 1e-3)"},
         BadInput{"ComponentsEmpty", corr("components ,"), "components:"},
         BadInput{"MeanUnknown", corr("mean global"), "mean must be instant, none or time"},
+        BadInput{"MapNegative", corr("map -1"), "map must not be negative"},
+        BadInput{"MapNaN", corr("map nan"), "instead of 'nan'"},
+        BadInput{"MapBeyondHalfTheBox", corr("map 100"), "map 100 exceeds half the box"},
+        BadInput{"MapWithTheDirectKernel", corr("map 2 method direct"), "map needs method fft"},
+        BadInput{"MapTooFine", corr("map 2 width 0.003 fftol 1e-4"), "values per sample"},
         BadInput{"UnknownKeyword", corr("kernel gauss"), "unknown keyword kernel"},
         BadInput{"LayerRemoved",
                  streaming(kLayer + "compute C all chute/corr L\nthermo_style custom step "

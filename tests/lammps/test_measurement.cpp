@@ -238,6 +238,48 @@ TEST(RunFileFromLammps, TimeAveragedMeanMatchesABruteForceSumOverTheRawFrames) {
   }
 }
 
+// compute chute/corr map: the 2-D map of a granular run is the same on 1 and 2 ranks, its centre
+// is the 1-d sums at r = 0, and fitcorr plot draws it as heat maps.
+TEST(RunFileFromLammps, TwoDimensionalMapOnOneAndTwoRanksAndItsHeatMaps) {
+  LmpRun traj = granular_trajectory();
+  ASSERT_EQ(traj.exit_code, 0) << traj.output;
+  const std::string in =
+      replay_input(traj,
+                   "compute L flow chute/layer every 100 lags 100 500 bulk 3 0.5\n"
+                   "compute C flow chute/corr L dr 0.25 components xx,yy,yz map 2\n"
+                   "fix H flow chute/h5 100 4 run.h5 corr C\n");
+  LmpRun one = run_lmp(in, 1), two = run_lmp(in, 2);
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  const chutecorr::RunFile a = chutecorr::read_run_file(one.dir + "/run.h5");
+  const chutecorr::RunFile b = chutecorr::read_run_file(two.dir + "/run.h5");
+  ASSERT_GT(a.shape.map_nx, 9);
+  ASSERT_TRUE(a.shape == b.shape);
+  EXPECT_EQ(a.meta.string("method"), "fft");  // the map is the fft kernel's
+  const chutecorr::Block ta = a.total(), tb = b.total();
+  double scale = 0;
+  for (double v : ta.corr_map_denominator) scale = std::max(scale, std::fabs(v));
+  for (size_t i = 0; i < ta.corr_map_numerator.size(); ++i)
+    EXPECT_NEAR(ta.corr_map_numerator[i], tb.corr_map_numerator[i], 1e-12 * scale) << i;
+  const int cx = (a.shape.map_nx - 1) / 2, cy = (a.shape.map_ny - 1) / 2;
+  for (int l = 0; l < a.shape.nlags; ++l) {
+    // xx: component 0 (alpha x), velocity x; yz: component 2 (alpha y), velocity z
+    EXPECT_NEAR(ta.map_numerator(l, 0, cx, cy), ta.numerator(l, 0, 0), 1e-9 * scale);
+    EXPECT_NEAR(ta.map_numerator(l, 2, cx, cy), ta.numerator(l, 2, 0), 1e-9 * scale);
+    EXPECT_NEAR(ta.map_denominator(l, cx, cy), ta.denominator(l, 0, 0), 1e-9 * scale);
+    EXPECT_GT(ta.map_denominator(l, cx, cy), 0);
+  }
+  const std::string plot = std::string(CHUTECORR_FITCORR) + " plot " + one.dir + "/run.h5 -o " +
+                           one.dir + "/fig > /dev/null";
+  ASSERT_EQ(std::system(plot.c_str()), 0);
+  for (const char *f : {"/fig/map_lag0_x.svg", "/fig/map_lag1_z.csv", "/fig/map_lag1_y.svg"})
+    EXPECT_TRUE(std::ifstream(one.dir + f).good()) << f;
+  std::ifstream csv(one.dir + "/fig/map_lag0_x.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_NE(header.find("dx / d"), std::string::npos) << header;
+}
+
 // A kill lands between blocks in all but the few milliseconds a block takes to be written
 // (docs/run-file.md): blocks of 500 samples (~0.4 s of this run apart, ~4 ms to write) keep the
 // chance of killing a write below 1 %, as in a real run (a block every ~10 s).

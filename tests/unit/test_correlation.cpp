@@ -224,3 +224,43 @@ TEST(Kernels, MixedSumsMatchBruteForceAndGiveTheShiftedNumerator) {
   s.mixed_sums = false;
   EXPECT_TRUE(run(s, Kernel::fft, frames).mixed.empty());
 }
+
+TEST(Fft, TheTwoDimensionalMapMatchesBruteForceAtEveryWindowPoint) {
+  PeriodicPlane p{0.0, -1.0, 10.0, 8.0};
+  auto s = spec_for(p, 0.25, 9, "xx,yz");  // velocity components x and z used, y not
+  s.map_half = 1.5;
+  std::vector<LayerFrame> frames{random_layer(p, 90, 11), random_layer(p, 90, 12)};
+  auto fft = run(s, Kernel::fft, frames);
+  const MapGrid g = map_grid(s);
+  ASSERT_GE(g.kx, 3);
+  ASSERT_EQ(fft.map_denominator.size(), static_cast<size_t>(g.cells()));
+  const double w2 = s.width * s.width, norm = 1.0 / (2 * M_PI * w2);
+  double scale = 0, worst = 0;
+  for (double v : fft.map_denominator) scale = std::max(scale, std::fabs(v));
+  for (int i = 0; i < g.nx(); ++i)
+    for (int j = 0; j < g.ny(); ++j) {
+      const double dx = (i - g.kx) * g.hx, dy = (j - g.ky) * g.hy;
+      double den = 0, num[3] = {0, 0, 0};
+      for (const auto &f : frames)
+        for (size_t a = 0; a < f.x.size(); ++a)
+          for (size_t b = 0; b < f.x.size(); ++b) {
+            const double sx = PeriodicPlane::minimum_image(f.x[a] - f.x[b] + dx, p.lx);
+            const double sy = PeriodicPlane::minimum_image(f.y[a] - f.y[b] + dy, p.ly);
+            const double w = norm * std::exp(-(sx * sx + sy * sy) / (2 * w2));
+            den += w;
+            for (int v = 0; v < 3; ++v) num[v] += w * f.u[a][v] * f.u[b][v];
+          }
+      const int cell = i * g.ny() + j;
+      worst = std::max(worst, std::fabs(fft.map_denominator[cell] - den));
+      worst = std::max(worst, std::fabs(fft.map_numerator[0 * g.cells() + cell] - num[0]));
+      worst = std::max(worst, std::fabs(fft.map_numerator[2 * g.cells() + cell] - num[2]));
+      EXPECT_EQ(fft.map_numerator[1 * g.cells() + cell], 0);  // y: no component asked for it
+    }
+  EXPECT_LT(worst / scale, s.fft_tolerance);
+  // the map's row through dy = 0 is the 1-d C_xx(r) where r falls on the grid: r = 0
+  const int centre = g.kx * g.ny() + g.ky;
+  EXPECT_NEAR(fft.map_numerator[centre], fft.numerator[0], 1e-9 * scale);
+  EXPECT_NEAR(fft.map_denominator[centre], fft.denominator[0], 1e-9 * scale);
+  // only the fft kernel makes maps
+  EXPECT_THROW(make_correlator(s, Kernel::direct), std::invalid_argument);
+}
