@@ -306,9 +306,10 @@ std::pair<Series, Series> lambda_yy_series(const chutecorr::RunAnalysis &a,
 }
 
 namespace {
-// A figure and the numbers it draws, DIR/NAME.svg and DIR/NAME.csv, each through a temporary file
-// and a rename (never half-written).
-void save_figure(const Plot &p, const std::string &dir, const std::string &name,
+// A figure (Plot or HeatMap) and the numbers it draws, DIR/NAME.svg and DIR/NAME.csv, each
+// through a temporary file and a rename (never half-written).
+template <class Figure>
+void save_figure(const Figure &p, const std::string &dir, const std::string &name,
                  std::vector<std::string> &written) {
   const std::string base = dir + "/" + name.substr(0, name.size() - 4);  // name ends in .svg
   for (const char *ext : {".svg", ".csv"}) {
@@ -452,17 +453,7 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
                 lag.map_x,
                 lag.map_y,
                 lag.map[b]};
-      const std::string base = dir + "/map_lag" + std::to_string(l) + "_" + xyz[b];
-      for (const char *ext : {".svg", ".csv"}) {
-        const std::string path = base + ext, tmp = path + ".tmp";
-        if (std::string(ext) == ".svg")
-          h.save(tmp);
-        else
-          h.save_csv(tmp);
-        if (std::rename(tmp.c_str(), path.c_str()) != 0)
-          throw std::runtime_error("cannot write " + path);
-        written.push_back(path);
-      }
+      save_figure(h, dir, "map_lag" + std::to_string(l) + "_" + xyz[b] + ".svg", written);
     }
   return written;
 }

@@ -281,9 +281,7 @@ class Fft : public Correlator {
   void add_map(int nsets, const std::vector<CorrelationSums *> &sums) {
     const size_t modes = static_cast<size_t>(mx_) * myc_;
     if (!map_plan_ || map_fields_ != nfields_) {
-      if (map_plan_) fftw_destroy_plan(map_plan_);
-      if (map_in_) fftw_free(map_in_);
-      if (map_out_) fftw_free(map_out_);
+      free_plan(map_plan_, map_in_, map_out_);
       map_fields_ = nfields_;
       map_in_ = fftw_alloc_complex(modes * nfields_);
       map_out_ = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * nfields_);
@@ -326,20 +324,20 @@ class Fft : public Correlator {
                                    fields, 1, FFTW_ESTIMATE);
     power_.assign(static_cast<size_t>(mx_) * myc_ * fields, 0.0);
   }
+  // a plan and its two arrays, freed and reset
+  template <class In, class Out>
+  static void free_plan(fftw_plan &plan, In *&in, Out *&out) {
+    if (plan) fftw_destroy_plan(plan);
+    if (in) fftw_free(in);
+    if (out) fftw_free(out);
+    plan = nullptr;
+    in = nullptr;
+    out = nullptr;
+  }
   void release() {
-    if (map_plan_) fftw_destroy_plan(map_plan_);
-    if (map_in_) fftw_free(map_in_);
-    if (map_out_) fftw_free(map_out_);
-    map_plan_ = nullptr;
-    map_in_ = nullptr;
-    map_out_ = nullptr;
+    free_plan(map_plan_, map_in_, map_out_);
     map_fields_ = 0;
-    if (plan_) fftw_destroy_plan(plan_);
-    if (real_) fftw_free(real_);
-    if (spectrum_) fftw_free(spectrum_);
-    plan_ = nullptr;
-    real_ = nullptr;
-    spectrum_ = nullptr;
+    free_plan(plan_, real_, spectrum_);
     nfields_ = 0;
   }
 
