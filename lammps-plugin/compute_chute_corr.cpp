@@ -131,10 +131,21 @@ chutecorr::Correlator &ComputeChuteCorr::correlator(int, long n) {
   return *slot;
 }
 
-// Lags are dealt out from the last rank down: rank 0 also bins the histograms and writes the run
-// file (fix chute/h5), so it gets the smaller share when the lags do not divide evenly.
-int ComputeChuteCorr::owner(int lag) const {
-  return comm->nprocs - 1 - lag % comm->nprocs;
+// This sample's valid lags are dealt out from the last rank down: rank 0 also bins the histograms
+// and writes the run file (fix chute/h5), so it gets the smaller share when they do not divide
+// evenly. Dealt per sample, not once: a lag is ready only every stride steps (a lag of 6000
+// steps sampled every 100 with 50 snapshots every 2nd sample), so a fixed share leaves one rank
+// with most of a sample's work (issue #12). Each lag's sums come from one rank, whichever it
+// is, so they do not depend on the rank count.
+void ComputeChuteCorr::deal_lags() {
+  owner_.assign(layer_->nlags(), -1);
+  int k = 0;
+  for (int l = 0; l < layer_->nlags(); ++l)
+    if (layer_->valid(l)) owner_[l] = comm->nprocs - 1 - k++ % comm->nprocs;
+}
+
+bool ComputeChuteCorr::owns(int lag) const {
+  return owner_[lag] == comm->me;
 }
 
 void ComputeChuteCorr::ensure_current() {
@@ -151,11 +162,12 @@ void ComputeChuteCorr::compute_array() {
   std::vector<double> local(static_cast<size_t>(spec_.nr) * ncols, 0.0);
   std::vector<double> global(local.size());
   for (int l = 0; l < nlags; ++l) sums_[l].reset(spec_);
+  deal_lags();
   // this rank's valid lags, converted to the requested mean subtraction
   std::vector<int> mine;
   std::vector<std::vector<chutecorr::Vec3>> u(nlags);
   for (int l = 0; l < nlags; ++l) {
-    if (!layer_->valid(l) || owner(l) != comm->me) continue;
+    if (!owns(l)) continue;
     mine.push_back(l);
     u[l] = layer_->frame(l).u;
     const auto &mean = layer_->velocities(l).mean;
@@ -185,7 +197,7 @@ void ComputeChuteCorr::compute_array() {
     mine.swap(rest);
   }
   for (int l = 0; l < nlags; ++l) {
-    if (!layer_->valid(l) || owner(l) != comm->me) continue;
+    if (!owns(l)) continue;
     for (int k = 0; k < spec_.nr; ++k) {
       double *row = &local[static_cast<size_t>(k) * ncols];
       for (int c = 0; c < nc; ++c)
@@ -202,7 +214,7 @@ void ComputeChuteCorr::compute_array() {
     const size_t per = sums_[0].map_numerator.size() + sums_[0].map_denominator.size();
     std::vector<double> mine_map(per * nlags, 0.0), all_map(per * nlags);
     for (int l = 0; l < nlags; ++l)
-      if (layer_->valid(l) && owner(l) == comm->me) {
+      if (owns(l)) {
         auto out = mine_map.begin() + l * per;
         out = std::copy(sums_[l].map_numerator.begin(), sums_[l].map_numerator.end(), out);
         std::copy(sums_[l].map_denominator.begin(), sums_[l].map_denominator.end(), out);
@@ -221,7 +233,7 @@ void ComputeChuteCorr::compute_array() {
     const size_t per = static_cast<size_t>(nc) * spec_.nr;
     std::vector<double> mine_mixed(per * nlags, 0.0), all_mixed(per * nlags);
     for (int l = 0; l < nlags; ++l)
-      if (layer_->valid(l) && owner(l) == comm->me)
+      if (owns(l))
         std::copy(sums_[l].mixed.begin(), sums_[l].mixed.end(), mine_mixed.begin() + l * per);
     MPI_Allreduce(mine_mixed.data(), all_mixed.data(), static_cast<int>(all_mixed.size()),
                   MPI_DOUBLE, MPI_SUM, world);

@@ -42,7 +42,8 @@ class ComputeChuteCorr : public Compute {
 
  private:
   chutecorr::Correlator &correlator(int lag, long n);
-  int owner(int lag) const;
+  void deal_lags();          // this sample's valid lags over the ranks (owner_)
+  bool owns(int lag) const;  // is this rank the lag's owner this sample?
 
   std::string layer_id_;
   class ComputeChuteLayer *layer_ = nullptr;
@@ -52,6 +53,7 @@ class ComputeChuteCorr : public Compute {
   enum class Mean { as_layer, instant, none, time } mean_ = Mean::as_layer;
   chutecorr::CorrelationColumns columns_{{}};
   std::vector<chutecorr::CorrelationSums> sums_;
+  std::vector<int> owner_;  // the rank of each valid lag this sample (-1: not valid)
   std::unique_ptr<chutecorr::Correlator> direct_, fft_;
   double **array_storage_ = nullptr;
 };

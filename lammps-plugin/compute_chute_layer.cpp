@@ -163,71 +163,84 @@ std::vector<const double *> ComputeChuteLayer::gather_by_tag(const std::vector<d
   return rows;
 }
 
-void ComputeChuteLayer::gather_layer(int l, bigint now) {
-  // Local grains of the layer at `now` with a snapshot lag(l) earlier: tag, x, y, r(now), r(then)
+// The layer at `now`, for every valid lag at once: one gather of the layer's grains (tag, x, y,
+// r(now), then r(then) of each valid lag, NaN where the grain has none, and v(now) when the
+// instantaneous moments are wanted), ordered by atom ID; each lag's frame is then its rows with
+// a snapshot, in that order. (One collective, and for a surface layer one threshold, per sample:
+// a gather per lag cost five collectives and five sorts, issue #12.)
+void ComputeChuteLayer::gather_layers(bigint now, bool with_velocities) {
+  std::vector<int> lags;
+  for (int l = 0; l < nlags(); ++l)
+    if (valid_[l]) lags.push_back(l);
+  const int nv = static_cast<int>(lags.size());
+  const int per = 6 + 3 * nv + (with_velocities ? 3 : 0);
   const int *mask = atom->mask;
   const bool surface = layer_.kind == chutecorr::LayerSpec::Kind::surface;
-  double threshold = surface ? surface_threshold(static_cast<int>(layer_.surface_count)) : 0.0;
+  const double threshold =
+      surface ? surface_threshold(static_cast<int>(layer_.surface_count)) : 0.0;
   std::vector<double> mine;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     const double *now_r = history_->unwrapped(i);
-    double z = atom->x[i][2] - zbase_;
-    bool in = surface ? now_r[2] >= threshold : std::fabs(z - layer_.zcenter) <= layer_.half;
+    const double z = atom->x[i][2] - zbase_;
+    const bool in = surface ? now_r[2] >= threshold : std::fabs(z - layer_.zcenter) <= layer_.half;
     if (!in) continue;
-    const double *then_r = history_->snapshot_before(i, l, now);
-    if (!then_r) continue;  // not in the run lag(l) ago
     mine.insert(mine.end(), {static_cast<double>(atom->tag[i]), atom->x[i][0], atom->x[i][1],
-                             now_r[0], now_r[1], now_r[2], then_r[0], then_r[1], then_r[2]});
+                             now_r[0], now_r[1], now_r[2]});
+    for (int l : lags) {
+      const double *then_r = history_->snapshot_before(i, l, now);  // null: not in the run then
+      if (then_r)
+        mine.insert(mine.end(), {then_r[0], then_r[1], then_r[2]});
+      else
+        mine.insert(mine.end(), {NAN, NAN, NAN});
+    }
+    if (with_velocities) mine.insert(mine.end(), {atom->v[i][0], atom->v[i][1], atom->v[i][2]});
   }
   std::vector<double> all;
-  std::vector<const double *> rows = gather_by_tag(mine, 9, all);
-  const int count = static_cast<int>(rows.size());
-  std::vector<chutecorr::Vec3> now_r(count), then_r(count);
-  chutecorr::LayerFrame &f = frames_[l];
-  f.x.resize(count);
-  f.y.resize(count);
-  tags_[l].resize(count);
-  for (int k = 0; k < count; ++k) {
-    const double *p = rows[k];
-    tags_[l][k] = static_cast<tagint>(p[0]);
-    f.x[k] = p[1];
-    f.y[k] = p[2];
-    now_r[k] = {p[3], p[4], p[5]};
-    then_r[k] = {p[6], p[7], p[8]};
+  const std::vector<const double *> rows = gather_by_tag(mine, per, all);
+  for (int j = 0; j < nv; ++j) {
+    const int l = lags[j];
+    std::vector<chutecorr::Vec3> now_r, then_r;
+    chutecorr::LayerFrame &f = frames_[l];
+    for (const double *p : rows) {
+      const double *then = p + 6 + 3 * j;
+      if (std::isnan(then[0])) continue;
+      tags_[l].push_back(static_cast<tagint>(p[0]));
+      f.x.push_back(p[1]);
+      f.y.push_back(p[2]);
+      now_r.push_back({p[3], p[4], p[5]});
+      then_r.push_back({then[0], then[1], then[2]});
+    }
+    const double dt = static_cast<double>(lags_[l]) * update->dt;
+    velocities_[l] = chutecorr::displacement_velocities(now_r, then_r, dt, subtract_mean_);
+    f.u = velocities_[l].u;
   }
-  double dt = static_cast<double>(lags_[l]) * update->dt;
-  velocities_[l] = chutecorr::displacement_velocities(now_r, then_r, dt, subtract_mean_);
-  f.u = velocities_[l].u;
+  if (with_velocities) {
+    std::vector<chutecorr::Vec3> v(rows.size());
+    for (size_t k = 0; k < rows.size(); ++k) {
+      const double *p = rows[k] + 6 + 3 * nv;
+      v[k] = {p[0], p[1], p[2]};
+    }
+    set_instantaneous(std::move(v));
+  }
 }
 
 const chutecorr::LayerVelocities &ComputeChuteLayer::instantaneous() {
   if (instantaneous_step_ != update->ntimestep) {
-    gather_instantaneous();
-    instantaneous_step_ = update->ntimestep;
+    if (!instantaneous_wanted_) {
+      // from now on the layer's gather brings the velocities too
+      instantaneous_wanted_ = true;
+      invoked_array = -1;
+    }
+    ensure_current();
   }
   return instantaneous_;
 }
 
-void ComputeChuteLayer::gather_instantaneous() {
-  // The grains in the layer now and their velocities, ordered by atom ID (as gather_layer)
-  const bool surface = layer_.kind == chutecorr::LayerSpec::Kind::surface;
-  double threshold = surface ? surface_threshold(static_cast<int>(layer_.surface_count)) : 0.0;
-  std::vector<double> mine;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    bool in = surface ? history_->unwrapped(i)[2] >= threshold
-                      : std::fabs(atom->x[i][2] - zbase_ - layer_.zcenter) <= layer_.half;
-    if (in)
-      mine.insert(mine.end(),
-                  {static_cast<double>(atom->tag[i]), atom->v[i][0], atom->v[i][1], atom->v[i][2]});
-  }
-  std::vector<double> all;
-  std::vector<const double *> rows = gather_by_tag(mine, 4, all);
-  std::vector<chutecorr::Vec3> v(rows.size());
-  for (size_t k = 0; k < rows.size(); ++k) v[k] = {rows[k][1], rows[k][2], rows[k][3]};
+void ComputeChuteLayer::set_instantaneous(std::vector<chutecorr::Vec3> v) {
   instantaneous_ = chutecorr::layer_fluctuations(std::move(v), subtract_mean_);
   instantaneous_.u.clear();  // only the moments are kept
+  instantaneous_step_ = update->ntimestep;
 }
 
 void ComputeChuteLayer::compute_array() {
@@ -236,15 +249,19 @@ void ComputeChuteLayer::compute_array() {
   if (now % every_)
     error->all(FLERR, "Compute chute/layer {} invoked at step {}, not a multiple of every {}", id,
                now, every_);
+  bool any = false;
   for (int l = 0; l < nlags(); ++l) {
     valid_[l] = history_->lag_ready(l, now);
-    double *row = array[l];
-    std::fill(row, row + kColumns, 0.0);
+    any = any || valid_[l];
     frames_[l] = chutecorr::LayerFrame{};
     tags_[l].clear();
     velocities_[l] = chutecorr::LayerVelocities{};
+  }
+  if (any || instantaneous_wanted_) gather_layers(now, instantaneous_wanted_);
+  for (int l = 0; l < nlags(); ++l) {
+    double *row = array[l];
+    std::fill(row, row + kColumns, 0.0);
     if (!valid_[l]) continue;
-    gather_layer(l, now);
     const auto &v = velocities_[l];
     row[0] = static_cast<double>(v.count);
     for (int a = 0; a < 3; ++a) {

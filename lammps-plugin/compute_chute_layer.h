@@ -47,8 +47,8 @@ class ComputeChuteLayer : public Compute {
   void ensure_current();
 
  private:
-  void gather_layer(int l, bigint now);
-  void gather_instantaneous();
+  void gather_layers(bigint now, bool with_velocities);
+  void set_instantaneous(std::vector<chutecorr::Vec3> v);
   std::vector<const double *> gather_by_tag(const std::vector<double> &mine, int per,
                                             std::vector<double> &storage);
   double surface_threshold(int count);
@@ -69,6 +69,7 @@ class ComputeChuteLayer : public Compute {
   std::vector<chutecorr::LayerVelocities> velocities_;
   chutecorr::LayerVelocities instantaneous_;
   bigint instantaneous_step_ = -1;
+  bool instantaneous_wanted_ = false;  // set by the first instantaneous() call
   double **array_storage_ = nullptr;
   double **peratom_u_ = nullptr;
   int nmax_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "atom.h"
 #include "comm.h"
@@ -102,14 +103,33 @@ void FixChuteHistory::advance(bigint now) {
   const int *mask = atom->mask;
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  // the snapshot columns written this step, one per lag whose stride divides it
+  std::vector<int> due;
+  for (int l = 0; l < nlags(); ++l) {
+    if (now % stride_[l]) continue;
+    const int slot = static_cast<int>((now / stride_[l]) % slots_[l]);
+    due.push_back(column(l, slot));
+    stamp_[l][slot] = now;
+  }
+  // one pass over the grains (a grain's row is 3 + 3 sum_l (K_l + 1) doubles: a pass per lag
+  // would fetch every row again)
   int too_far = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
-    if (!(mask[i] & groupbit)) continue;
+    double *row = store_[i];
+    if (!(mask[i] & groupbit)) {
+      for (int c : due) row[c] = row[c + 1] = row[c + 2] = NAN;
+      continue;
+    }
     for (int a = 0; a < 3; ++a) {
-      double d = x[i][a] - store_[i][a];
+      double d = x[i][a] - row[a];
       if (periodic[a]) d -= prd[a] * std::nearbyint(d / prd[a]);
       if (std::fabs(d) > 0.25 * prd[a]) too_far = 1;
-      store_[i][a] += d;
+      row[a] += d;
+    }
+    for (int c : due) {
+      row[c] = row[0];
+      row[c + 1] = row[1];
+      row[c + 2] = row[2];
     }
   }
   int any = 0;
@@ -119,21 +139,6 @@ void FixChuteHistory::advance(bigint now) {
                "Compute chute/layer: a grain moved more than a quarter box length in {} "
                "steps; sample more often (keyword every)",
                every_);
-  for (int l = 0; l < nlags(); ++l) {
-    if (now % stride_[l]) continue;
-    int slot = static_cast<int>((now / stride_[l]) % slots_[l]);
-    int c = column(l, slot);
-    for (int i = 0; i < atom->nlocal; ++i) {
-      if (mask[i] & groupbit) {
-        store_[i][c] = store_[i][0];
-        store_[i][c + 1] = store_[i][1];
-        store_[i][c + 2] = store_[i][2];
-      } else {
-        store_[i][c] = store_[i][c + 1] = store_[i][c + 2] = NAN;
-      }
-    }
-    stamp_[l][slot] = now;
-  }
   last_update_ = now;
 }
 

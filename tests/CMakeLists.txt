@@ -58,7 +58,7 @@ endif()
 # of it (scratch folder, LAMMPS on 1 and on 2 ranks) runs to its summary line.
 if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME BenchScriptsRunOnTheSharedPreamble
-    COMMAND bash -c "set -e; for f in '${PROJECT_SOURCE_DIR}'/bench/*.sh '${PROJECT_SOURCE_DIR}'/bench/validation/*.sh; do bash -n \"$f\"; done; for np in 1 2; do CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/overhead_ratio.sh' $np 1 200 | grep -q \"NP $np: median ratio\"; done")
+    COMMAND bash -c "set -e; for f in '${PROJECT_SOURCE_DIR}'/bench/*.sh '${PROJECT_SOURCE_DIR}'/bench/validation/*.sh; do bash -n \"$f\"; done; for np in 1 2; do PREP=200 CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/overhead_ratio.sh' $np 1 200 | grep -q \"NP $np: median ratio\"; done")
   set_tests_properties(BenchScriptsRunOnTheSharedPreamble PROPERTIES TIMEOUT 300)
 endif()
 

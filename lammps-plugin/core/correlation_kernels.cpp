@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "correlation.h"
@@ -206,7 +207,9 @@ class Fft : public Correlator {
         weight_[i * myc_ + j] = (j == 0 || (my_ % 2 == 0 && j == my_ / 2)) ? 1.0 : 2.0;
     build_cos_tables();
   }
-  ~Fft() override { release(); }
+  ~Fft() override {
+    for (auto &t : transforms_) free_transform(*t);
+  }
   Kernel kernel() const override { return Kernel::fft; }
 
   void accumulate(const LayerFrame &f, CorrelationSums &sums) override {
@@ -227,16 +230,18 @@ class Fft : public Correlator {
     // 20 MB of L = 80 d and the 46 MB of L = 120 d, 6 components). Larger requests go one by one.
     // (One set at a time then: every call keeps the same FFTW plan.)
     const size_t grid_bytes =
-        static_cast<size_t>(mx_) * my_ * (1 + nsets * nbeta_) * sizeof(double);
+        static_cast<size_t>(mx_) * my_ * padded(1 + nsets * nbeta_) * sizeof(double);
     if (nsets > 1 && grid_bytes > kShareBytes) {
       for (int k = 0; k < nsets; ++k) accumulate_many(x, y, {us[k]}, {sums[k]});
       return;
     }
     prepare(1 + nsets * nbeta_);
     deposit(x, y, us);
-    fftw_execute(plan_);
+    fftw_execute(t_->plan);
+    const fftw_complex *spectrum_ = t_->spectrum;
     // power spectrum of every field, with the Hermitian weights
     const size_t modes = static_cast<size_t>(mx_) * myc_;
+    power_.resize(modes * nfields_);
     for (size_t m = 0; m < modes; ++m) {
       const fftw_complex *c = &spectrum_[m * nfields_];
       double *p = &power_[m * nfields_];
@@ -246,7 +251,7 @@ class Fft : public Correlator {
     if (spec_.mixed_sums) {
       // sum_ij (u_i + u_j) W_ij: the cross spectrum of each velocity field with the density
       // field (field 0), 2 Re(F_u conj(F_1)), which is even in q like the power
-      cross_.assign(power_.size(), 0.0);
+      cross_.assign(modes * nfields_, 0.0);
       for (size_t m = 0; m < modes; ++m) {
         const fftw_complex *c = &spectrum_[m * nfields_];
         double *p = &cross_[m * nfields_];
@@ -280,21 +285,22 @@ class Fft : public Correlator {
   // add_along); the window |i| <= kx, |j| <= ky is added to the sums.
   void add_map(int nsets, const std::vector<CorrelationSums *> &sums) {
     const size_t modes = static_cast<size_t>(mx_) * myc_;
-    if (!map_plan_ || map_fields_ != nfields_) {
-      free_plan(map_plan_, map_in_, map_out_);
-      map_fields_ = nfields_;
-      map_in_ = fftw_alloc_complex(modes * nfields_);
-      map_out_ = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * nfields_);
+    Transform &t = *t_;
+    if (!t.map_plan) {
+      t.map_in = fftw_alloc_complex(modes * nfields_);
+      t.map_out = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * nfields_);
       int n[2] = {mx_, my_};
-      map_plan_ = fftw_plan_many_dft_c2r(2, n, nfields_, map_in_, nullptr, nfields_, 1, map_out_,
-                                         nullptr, nfields_, 1, FFTW_ESTIMATE);
+      t.map_plan = fftw_plan_many_dft_c2r(2, n, nfields_, t.map_in, nullptr, nfields_, 1, t.map_out,
+                                          nullptr, nfields_, 1, FFTW_ESTIMATE);
     }
+    fftw_complex *map_in_ = t.map_in;
+    const double *map_out_ = t.map_out;
     for (size_t m = 0; m < modes * nfields_; ++m) {
-      const fftw_complex &c = spectrum_[m];
+      const fftw_complex &c = t.spectrum[m];
       map_in_[m][0] = c[0] * c[0] + c[1] * c[1];
       map_in_[m][1] = 0;
     }
-    fftw_execute(map_plan_);
+    fftw_execute(t.map_plan);
     const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
     const int kx = map_.kx, ky = map_.ky, ny = map_.ny(), cells = map_.cells();
     for (int i = -kx; i <= kx; ++i)
@@ -312,45 +318,77 @@ class Fft : public Correlator {
       }
   }
 
-  // Grids and the FFTW plan for `fields` interleaved fields, kept while the count stays.
+  // The deposit's stride: the field count rounded up to whole SIMD vectors, so that the
+  // innermost loop of deposit() is whole vector operations (the padding fields stay zero and are
+  // not transformed; each field's numbers are those of an unpadded grid, bit for bit).
+  static int padded(int fields) { return (fields + kLanes - 1) / kLanes * kLanes; }
+
+  // The grids and FFTW plans for one field count. A few are kept: the valid lags of a sample,
+  // and so the field count, change from sample to sample (a lag's snapshots come every stride
+  // steps: at lags 200 ... 20000 every 100, lag 6000 is ready every 2nd sample, 20000 every 5th),
+  // and planning anew with fresh, page-faulting grids at every change cost more than the
+  // transforms themselves (issue #12: 2 ms instead of 1 per sample on the rank holding them).
+  struct Transform {
+    int fields = 0, stride = 0;
+    double *real = nullptr;            // [ix][iy][stride]
+    fftw_complex *spectrum = nullptr;  // [qx][qy][fields]
+    fftw_plan plan = nullptr;
+    fftw_complex *map_in = nullptr;  // the 2-D map's inverse transform, made when asked for
+    double *map_out = nullptr;
+    fftw_plan map_plan = nullptr;
+    long last_used = 0;
+  };
+  static void free_transform(Transform &t) {
+    if (t.plan) fftw_destroy_plan(t.plan);
+    if (t.map_plan) fftw_destroy_plan(t.map_plan);
+    fftw_free(t.real);
+    fftw_free(t.spectrum);
+    fftw_free(t.map_in);
+    fftw_free(t.map_out);
+    t = Transform{};
+  }
   void prepare(int fields) {
-    if (fields == nfields_) return;
-    release();
-    nfields_ = fields;
-    real_ = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * fields);
-    spectrum_ = fftw_alloc_complex(static_cast<size_t>(mx_) * myc_ * fields);
+    ++uses_;
+    for (auto &t : transforms_)
+      if (t->fields == fields) {
+        t_ = t.get();
+        t_->last_used = uses_;
+        nfields_ = fields;
+        return;
+      }
+    if (transforms_.size() >= kKeptTransforms) {
+      // the least recently used goes (the memory stays bounded: grids up to kShareBytes each)
+      auto oldest = std::min_element(
+          transforms_.begin(), transforms_.end(),
+          [](const auto &a, const auto &b) { return a->last_used < b->last_used; });
+      free_transform(**oldest);
+      transforms_.erase(oldest);
+    }
+    auto t = std::make_unique<Transform>();
+    t->fields = fields;
+    t->stride = padded(fields);
+    t->real = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * t->stride);
+    t->spectrum = fftw_alloc_complex(static_cast<size_t>(mx_) * myc_ * fields);
     int n[2] = {mx_, my_};
-    plan_ = fftw_plan_many_dft_r2c(2, n, fields, real_, nullptr, fields, 1, spectrum_, nullptr,
-                                   fields, 1, FFTW_ESTIMATE);
-    power_.assign(static_cast<size_t>(mx_) * myc_ * fields, 0.0);
-  }
-  // a plan and its two arrays, freed and reset
-  template <class In, class Out>
-  static void free_plan(fftw_plan &plan, In *&in, Out *&out) {
-    if (plan) fftw_destroy_plan(plan);
-    if (in) fftw_free(in);
-    if (out) fftw_free(out);
-    plan = nullptr;
-    in = nullptr;
-    out = nullptr;
-  }
-  void release() {
-    free_plan(map_plan_, map_in_, map_out_);
-    map_fields_ = 0;
-    free_plan(plan_, real_, spectrum_);
-    nfields_ = 0;
+    t->plan = fftw_plan_many_dft_r2c(2, n, fields, t->real, nullptr, t->stride, 1, t->spectrum,
+                                     nullptr, fields, 1, FFTW_ESTIMATE);
+    t->last_used = uses_;
+    t_ = t.get();
+    nfields_ = fields;
+    transforms_.push_back(std::move(t));
   }
 
   void deposit(const std::vector<double> &xs, const std::vector<double> &ys,
                const std::vector<const std::vector<Vec3> *> &us) {
-    const int nf = nfields_;
+    const int nf = t_->stride;
+    double *const real_ = t_->real;
     std::fill(real_, real_ + static_cast<size_t>(mx_) * my_ * nf, 0.0);
     const int sx = static_cast<int>(std::ceil(support_ / hx_)),
               sy = static_cast<int>(std::ceil(support_ / hy_));
     wx_.resize(2 * sx + 1);
     wy_.resize(2 * sy + 1);
     iy_.resize(2 * sy + 1);
-    values_.resize(nf);
+    values_.assign(nf, 0.0);
     const double inv2s2 = 1.0 / (2 * sigma_ * sigma_);
     const double norm = 1.0 / (kTwoPi * sigma_ * sigma_);
     for (size_t p = 0; p < xs.size(); ++p) {
@@ -370,15 +408,16 @@ class Fft : public Correlator {
       for (size_t s = 0; s < us.size(); ++s)
         for (int b = 0; b < 3; ++b)
           if (beta_used_[b]) values_[1 + s * nbeta_ + slot_of_beta_[b]] = (*us[s])[p][b];
-      const double *v = values_.data();
+      const double *__restrict v = values_.data();
       for (int o = -sx; o <= sx; ++o) {
         int ix = ((cx + o) % mx_ + mx_) % mx_;
         double *row = real_ + static_cast<size_t>(ix) * my_ * nf;
         const double wxo = wx_[o + sx];
         for (int q = 0; q < 2 * sy + 1; ++q) {
-          double *cell = row + static_cast<size_t>(iy_[q]) * nf;
+          double *__restrict cell = row + static_cast<size_t>(iy_[q]) * nf;
           const double w = wxo * wy_[q];
-          for (int f = 0; f < nf; ++f) cell[f] += w * v[f];
+          for (int f = 0; f < nf; f += kLanes)  // whole vectors (nf is padded)
+            for (int g = 0; g < kLanes; ++g) cell[f + g] += w * v[f + g];
         }
       }
     }
@@ -417,18 +456,16 @@ class Fft : public Correlator {
   }
 
   CorrelationSpec spec_;
+  static constexpr int kLanes = 4;  // doubles per SIMD vector (AVX2; two per AVX-512 vector)
+  static constexpr size_t kKeptTransforms = 4;
   int mx_, my_, myc_, nfields_ = 0, nbeta_ = 0;
   double hx_, hy_, sigma_, support_;
   std::array<bool, 3> beta_used_{false, false, false};
   std::array<int, 3> slot_of_beta_{-1, -1, -1};
-  double *real_ = nullptr;
-  fftw_complex *spectrum_ = nullptr;
-  fftw_plan plan_ = nullptr;
+  std::vector<std::unique_ptr<Transform>> transforms_;
+  Transform *t_ = nullptr;  // the one in use
+  long uses_ = 0;
   MapGrid map_;
-  fftw_complex *map_in_ = nullptr;
-  double *map_out_ = nullptr;
-  fftw_plan map_plan_ = nullptr;
-  int map_fields_ = 0;
   std::vector<double> power_, cross_, weight_, marginal_, wx_, wy_, values_, cos_[2];
   std::vector<int> iy_;
 };

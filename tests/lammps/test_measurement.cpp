@@ -150,13 +150,17 @@ std::string replay_input(const LmpRun &traj, const std::string &measure) {
 }
 }  // namespace
 
+// Bit for bit: each lag's sums come from one rank, and the lags are dealt out per sample (with
+// 2 snapshots, lag 300 is ready every 3rd sample and 500 every 5th, so the deal changes from
+// sample to sample, and with it how many lags share one fft call).
 TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
   LmpRun traj = granular_trajectory();
   ASSERT_EQ(traj.exit_code, 0) << traj.output;
-  std::string replay = replay_input(traj,
-                                    "compute L flow chute/layer every 100 lags 100 500 bulk 3 0.5\n"
-                                    "compute C flow chute/corr L dr 0.25 METHOD\n"
-                                    "fix H flow chute/h5 100 4 run.h5 corr C\n");
+  std::string replay =
+      replay_input(traj,
+                   "compute L flow chute/layer every 100 lags 100 300 500 snapshots 2 bulk 3 0.5\n"
+                   "compute C flow chute/corr L dr 0.25 METHOD\n"
+                   "fix H flow chute/h5 100 4 run.h5 corr C\n");
   for (const char *method : {"method direct", "method fft"}) {
     std::string in = replay;
     in.replace(in.find("METHOD"), 6, method);
@@ -164,7 +168,9 @@ TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
     ASSERT_EQ(one.exit_code, 0) << one.output;
     ASSERT_EQ(two.exit_code, 0) << two.output;
     auto a = total_of(one.dir + "/run.h5"), b = total_of(two.dir + "/run.h5");
-    expect_same_sums(b, a, 1e-12);
+    expect_same_sums(b, a, 0.0);
+    EXPECT_GT(a.corr_frames[2], 0);
+    EXPECT_LT(a.corr_frames[2], a.corr_frames[0]) << "lag 500 should be ready only sometimes";
     for (size_t i = 0; i < a.profile_volume.size(); ++i)
       EXPECT_NEAR(a.profile_volume[i], b.profile_volume[i], 1e-9 * (1 + a.profile_volume[i]));
   }
