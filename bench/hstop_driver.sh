@@ -10,6 +10,8 @@
 # stopped and the thinnest that flows steadily; a pile still decelerating at the limit is
 # undecided (the time to stop, not the base, may be what differs).
 #   bench/hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]   (defaults 200 and 20 tau0)
+# WINDOW_TAU=W gives the verdict a fixed window of W tau0 (fix chute/base keyword stationary)
+# instead of 200 tau0 (H/20)^2, which near h_stop is far shorter than the time to stop.
 # Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -23,6 +25,10 @@ cp "$build/data.chute" data.chute
 tsv=t$theta.tsv
 [ -f "$tsv" ] || printf 'base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\toutcome\n' > "$tsv"
 steps=$(awk -v t="$limit_tau" 'BEGIN { printf "%d", t / 1e-4 }')
+window=()
+if [ -n "${WINDOW_TAU:-}" ]; then
+  window=(-var base "stationary $(awk -v t="$WINDOW_TAU" 'BEGIN { printf "%d", t / 1e-4 }') 0.01")
+fi
 min_steps=$(awk -v t="$min_tau" 'BEGIN { printf "%d", t / 1e-4 }')
 cat > halt.inc <<HALT
 # stop the run once the pile has stopped, or flows steadily (after the minimum time)
@@ -37,7 +43,7 @@ for h in $heights; do
     file=(); [ $base = authors ] && file=(-var bfile data.chute -var btilex 20 -var btiley 10)
     "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx "$lx" -var ly "$ly" \
       -var h "$h" -var theta "$theta" -var seed 12345 -var bagnold "$v" -var run "$steps" \
-      -var thermo 10000 -var extra halt.inc "${file[@]}" -var out "$name" -log "$name.log" \
+      -var thermo 10000 -var extra halt.inc "${file[@]}" "${window[@]}" -var out "$name" -log "$name.log" \
       -screen none
     awk -v base="$base" -v h="$h" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
       on && NF > 14 && $1 ~ /^[0-9]+$/ { step = $1; n = $4; vx = $5; st = $10; ver = $16 }
