@@ -8,6 +8,7 @@
 # quiet machine. With BASELINE_PLUGIN=FILE (e.g. a copy of the plugin before a change) every round
 # also runs the measured case with that plugin, so that before and after alternate in one session.
 #   bench/overhead_ratio.sh [NP] [PAIRS] [STEPS]      (PREP=N: the untimed first run, default 20000)
+# MEASURE_VARS="-var every 200 -var fftol 1e-4" (bench/measure.in's variables) changes the request.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 np=${1:-1} pairs=${2:-5} steps=${3:-20000}
@@ -17,7 +18,7 @@ plugin=$build/chuteplugin.so
 # the lag history full from the first timed step, as in a production run: the state after 20 000
 # measured steps (the longest lag), as a restart file (untimed)
 "${lmp[@]}" -in "$here/bench/measure.in" -var start "$here/inputs/states/t25h20.data.gz" \
-  -var run "${PREP:-20000}" -var plugin "$plugin" -var mode insitu -var save full.restart -log log.p \
+  -var run "${PREP:-20000}" -var plugin "$plugin" -var mode insitu ${MEASURE_VARS:-} -var save full.restart -log log.p \
   -screen none
 wall() {  # the loop time of the timed run (warm-up excluded)
   "${lmp[@]}" -in "$here/bench/measure.in" -var restart full.restart \
@@ -29,13 +30,15 @@ ratios=() baseline_ratios=()
 for (( i = 0; i < pairs; i++ )); do
   plugin=$build/chuteplugin.so
   bare=$(wall -var mode none)
-  measured=$(wall -var mode insitu)
+  # shellcheck disable=SC2086
+  measured=$(wall -var mode insitu ${MEASURE_VARS:-})
   r=$(awk -v a="$measured" -v b="$bare" 'BEGIN { printf "%.4f", a / b }')
   ratios+=("$r")
   line="pair $((i + 1)): bare $bare s, measured $measured s, ratio $r"
   if [ -n "${BASELINE_PLUGIN:-}" ]; then
     plugin=$BASELINE_PLUGIN
-    before=$(wall -var mode insitu)
+    # shellcheck disable=SC2086
+    before=$(wall -var mode insitu ${MEASURE_VARS:-})
     rb=$(awk -v a="$before" -v b="$bare" 'BEGIN { printf "%.4f", a / b }')
     baseline_ratios+=("$rb")
     line+="; baseline plugin measured $before s, ratio $rb"
