@@ -12,6 +12,9 @@
 #   bench/hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]   (defaults 200 and 20 tau0)
 # WINDOW_TAU=W gives the verdict a fixed window of W tau0 (fix chute/base keyword stationary)
 # instead of 200 tau0 (H/20)^2, which near h_stop is far shorter than the time to stop.
+# CONTINUE=1 runs each pile LIMIT_TAU more from its own end state (NAME.data of the earlier run
+# in the run folder; contact histories start anew), into tTHETA_continued.tsv, whose tau column
+# counts the earlier run's time too. BASES="authors generated" (default) chooses the bases.
 # Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -22,7 +25,9 @@ lx=${LX:-20} ly=${LY:-10}  # the authors' tile is 20 d x 10 d
 run_folder bench/hstop_driver
 private_copies
 cp "$build/data.chute" data.chute
-tsv=t$theta.tsv
+first_tsv=t$theta.tsv
+tsv=$first_tsv
+[ "${CONTINUE:-0}" = 1 ] && tsv=t${theta}_continued.tsv
 [ -f "$tsv" ] || printf 'base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\toutcome\n' > "$tsv"
 steps=$(awk -v t="$limit_tau" 'BEGIN { printf "%d", t / 1e-4 }')
 window=()
@@ -37,19 +42,27 @@ fix hstop_halt all halt 10000 v_hstop_done > 0.5 error continue
 HALT
 for h in $heights; do
   v=$(awk -v h="$h" 'BEGIN { printf "%.3f", 9.2 * (h / 20) ^ 1.5 }')
-  for base in authors generated; do
+  for base in ${BASES:-authors generated}; do
     name=${base}_h$h
     grep -q "^$base	$h	" "$tsv" && continue  # done before (resumable)
     file=(); [ $base = authors ] && file=(-var bfile data.chute -var btilex 20 -var btiley 10)
+    from=(-var seed 12345 -var bagnold "$v") log=$name.log out=$name earlier=0
+    if [ "${CONTINUE:-0}" = 1 ]; then
+      # the earlier run's end state: its base grains come with it (btype 2)
+      earlier=$(awk -v b="$base" -v h="$h" '$1 == b && $2 == h { print $4 }' "$first_tsv")
+      [ -n "$earlier" ] && [ -f "$name.data" ] || { echo "no earlier run of $name" >&2; continue; }
+      cp "$name.data" "${name}_start.data"
+      from=(-var start "${name}_start.data") file=() log=${name}_c.log out=${name}_c
+    fi
     "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx "$lx" -var ly "$ly" \
-      -var h "$h" -var theta "$theta" -var seed 12345 -var bagnold "$v" -var run "$steps" \
-      -var thermo 10000 -var extra halt.inc "${file[@]}" "${window[@]}" -var out "$name" -log "$name.log" \
+      -var h "$h" -var theta "$theta" "${from[@]}" -var run "$steps" \
+      -var thermo 10000 -var extra halt.inc "${file[@]}" "${window[@]}" -var out "$out" -log "$log" \
       -screen none
-    awk -v base="$base" -v h="$h" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
+    awk -v base="$base" -v h="$h" -v earlier="$earlier" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
       on && NF > 14 && $1 ~ /^[0-9]+$/ { step = $1; n = $4; vx = $5; st = $10; ver = $16 }
       END { out = st == 4 ? "stopped" : (ver == 1 ? "flows" : "undecided")
-            printf "%s\t%s\t%s\t%s\t%.0f\t%s\t%s\t%s\t%s\n", base, h, n, step, step * 1e-4, vx, st, ver, out }' \
-      "$name.log" >> "$tsv"
+            printf "%s\t%s\t%s\t%s\t%.0f\t%s\t%s\t%s\t%s\n", base, h, n, step, (step + earlier) * 1e-4, vx, st, ver, out }' \
+      "$log" >> "$tsv"
   done
 done
 cat "$tsv"
