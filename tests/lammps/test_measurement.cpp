@@ -241,6 +241,14 @@ TEST(RunFileFromLammps, TimeAveragedMeanMatchesABruteForceSumOverTheRawFrames) {
         }
     }
     EXPECT_GT(largest_change, 1e-3) << "the layer mean should fluctuate in this flow";
+    // fitcorr fit --mean time says that the moments it prints are still the instantaneous mean's
+    const std::string fit = std::string(CHUTECORR_FITCORR) + " fit " + r.dir +
+                            "/run.h5 --mean time > " + r.dir + "/fit.txt 2>&1";
+    ASSERT_EQ(std::system(fit.c_str()), 0) << fit;
+    std::ifstream in(r.dir + "/fit.txt");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("time-averaged mean (--mean time)"), std::string::npos) << text;
+    EXPECT_NE(text.find("both: the instantaneous mean subtracted"), std::string::npos) << text;
   }
 }
 
