@@ -143,7 +143,8 @@ std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a) {
     << fmt_err(a.inertial, a.inertial_err) << "  I(P/rho_bulk) "
     << fmt_err(a.inertial_bulk, a.inertial_bulk_err) << "\n";
   o << "<(u^inst)^2> " << fmt(a.u2_inst[0]) << " " << fmt(a.u2_inst[1]) << " " << fmt(a.u2_inst[2])
-    << "  <u^2> (smallest lag) " << fmt(a.u2[0]) << " " << fmt(a.u2[1]) << " " << fmt(a.u2[2])
+    << "  <u^2> (smallest lag) " << fmt(a.u2[0]) << " " << fmt(a.u2[1]) << " "
+    << fmt(a.u2[2])
     // the run file's moments are those of the instantaneous mean, whatever --mean says
     << (a.time_mean ? "  (both: the instantaneous mean subtracted, as in Table I)" : "") << "\n";
   o << "lambda_yy at eps = " << a.epsilon << ": " << fmt_err(a.lambda_yy_eps, a.lambda_yy_eps_err)
