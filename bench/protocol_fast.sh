@@ -6,7 +6,10 @@
 # all at dt = 1e-4): the time and the steps until the 10-sample running mean stays >= 90 % and
 # 95 % of the Bagnold run's final level (25.85), and the level at the end.
 #   bench/protocol_fast.sh [FAST_TAU] [REST_TAU]     (default 100 and 50)
-# Writes bench/results/protocol_fast.tsv (the series) and prints the summary.
+# Writes bench/results/protocol_fast.tsv (the series) and prints the summary. REFERENCE=1 also
+# reruns the Bagnold start at dt for the same FAST + REST tau0 and compares the end states: the
+# means of h, <v_x> and the kinetic energy over the last 30 tau0 of each
+# (bench/results/protocol_fast_end.tsv).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 fast=${1:-100} rest=${2:-50}
@@ -37,3 +40,19 @@ for col in 3 4; do
     printf "%s: >= 90 %% after %s tau0 (%s steps), >= 95 %% after %s tau0 (%s steps), %.2f at %s tau0\n",
       name, (t90 < 0 ? "never" : t90), (t90 < 0 ? "-" : s90), (t95 < 0 ? "never" : t95), (t95 < 0 ? "-" : s95), k[n], t[n] }' "$tsv"
 done
+if [ "${REFERENCE:-0}" = 1 ]; then
+  "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx 10 -var ly 10 -var h 20 \
+    -var theta 25 -var bagnold 9.2 -var run "$(awk -v t="$fast" -v r="$rest" 'BEGIN { printf "%d", (t + r) / 1e-4 }')" \
+    -var thermo 10000 -var out reference -log reference.log -screen none
+  end=$res/protocol_fast_end.tsv
+  printf 'start\tlast_tau\th\tvx\tke\n' > "$end"
+  for run in fast reference; do
+    # thermo rows of the last 30 tau0 (h $3, <v_x> $5, KE $7), in tau0 as above
+    awk -v n1="$([ $run = fast ] && echo "$n1" || echo 0)" -v total="$(awk -v t="$fast" -v r="$rest" 'BEGIN { print t + r }')" -v name=$run '
+      /^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
+      on && NF > 8 && $1 ~ /^[0-9]+$/ { s = $1; t = (s <= n1 ? s * 4e-4 : n1 * 4e-4 + (s - n1) * 1e-4)
+        if (t > total - 30 + 1e-9) { n++; h += $3; v += $5; k += $7 } }
+      END { printf "%s\t30\t%.4f\t%.4f\t%.3f\n", name, h / n, v / n, k / n }' $run.log >> "$end"
+  done
+  cat "$end"
+fi
