@@ -207,9 +207,7 @@ class Fft : public Correlator {
         weight_[i * myc_ + j] = (j == 0 || (my_ % 2 == 0 && j == my_ / 2)) ? 1.0 : 2.0;
     build_cos_tables();
   }
-  ~Fft() override {
-    for (auto &t : transforms_) free_transform(*t);
-  }
+  ~Fft() override = default;
   Kernel kernel() const override { return Kernel::fft; }
 
   void accumulate(const LayerFrame &f, CorrelationSums &sums) override {
@@ -238,24 +236,24 @@ class Fft : public Correlator {
     prepare(1 + nsets * nbeta_);
     deposit(x, y, us);
     fftw_execute(t_->plan);
-    const fftw_complex *spectrum_ = t_->spectrum;
+    const fftw_complex *spectrum = t_->spectrum;
+    const int nfields = t_->fields;
     // power spectrum of every field, with the Hermitian weights
     const size_t modes = static_cast<size_t>(mx_) * myc_;
-    power_.resize(modes * nfields_);
+    power_.resize(modes * nfields);
     for (size_t m = 0; m < modes; ++m) {
-      const fftw_complex *c = &spectrum_[m * nfields_];
-      double *p = &power_[m * nfields_];
-      for (int f = 0; f < nfields_; ++f)
-        p[f] = weight_[m] * (c[f][0] * c[f][0] + c[f][1] * c[f][1]);
+      const fftw_complex *c = &spectrum[m * nfields];
+      double *p = &power_[m * nfields];
+      for (int f = 0; f < nfields; ++f) p[f] = weight_[m] * (c[f][0] * c[f][0] + c[f][1] * c[f][1]);
     }
     if (spec_.mixed_sums) {
       // sum_ij (u_i + u_j) W_ij: the cross spectrum of each velocity field with the density
       // field (field 0), 2 Re(F_u conj(F_1)), which is even in q like the power
-      cross_.assign(modes * nfields_, 0.0);
+      cross_.assign(modes * nfields, 0.0);
       for (size_t m = 0; m < modes; ++m) {
-        const fftw_complex *c = &spectrum_[m * nfields_];
-        double *p = &cross_[m * nfields_];
-        for (int f = 1; f < nfields_; ++f)
+        const fftw_complex *c = &spectrum[m * nfields];
+        double *p = &cross_[m * nfields];
+        for (int f = 1; f < nfields; ++f)
           p[f] = 2 * weight_[m] * (c[f][0] * c[0][0] + c[f][1] * c[0][1]);
       }
     }
@@ -286,19 +284,18 @@ class Fft : public Correlator {
   void add_map(int nsets, const std::vector<CorrelationSums *> &sums) {
     const size_t modes = static_cast<size_t>(mx_) * myc_;
     Transform &t = *t_;
+    const int nfields = t.fields;
     if (!t.map_plan) {
-      t.map_in = fftw_alloc_complex(modes * nfields_);
-      t.map_out = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * nfields_);
+      t.map_in = fftw_alloc_complex(modes * nfields);
+      t.map_out = fftw_alloc_real(static_cast<size_t>(mx_) * my_ * nfields);
       int n[2] = {mx_, my_};
-      t.map_plan = fftw_plan_many_dft_c2r(2, n, nfields_, t.map_in, nullptr, nfields_, 1, t.map_out,
-                                          nullptr, nfields_, 1, FFTW_ESTIMATE);
+      t.map_plan = fftw_plan_many_dft_c2r(2, n, nfields, t.map_in, nullptr, nfields, 1, t.map_out,
+                                          nullptr, nfields, 1, FFTW_ESTIMATE);
     }
-    fftw_complex *map_in_ = t.map_in;
-    const double *map_out_ = t.map_out;
-    for (size_t m = 0; m < modes * nfields_; ++m) {
+    for (size_t m = 0; m < modes * nfields; ++m) {
       const fftw_complex &c = t.spectrum[m];
-      map_in_[m][0] = c[0] * c[0] + c[1] * c[1];
-      map_in_[m][1] = 0;
+      t.map_in[m][0] = c[0] * c[0] + c[1] * c[1];
+      t.map_in[m][1] = 0;
     }
     fftw_execute(t.map_plan);
     const double scale = (hx_ * hy_) * (hx_ * hy_) / spec_.plane.area();
@@ -306,14 +303,14 @@ class Fft : public Correlator {
     for (int i = -kx; i <= kx; ++i)
       for (int j = -ky; j <= ky; ++j) {
         const size_t grid =
-            (static_cast<size_t>((i + mx_) % mx_) * my_ + (j + my_) % my_) * nfields_;
+            (static_cast<size_t>((i + mx_) % mx_) * my_ + (j + my_) % my_) * nfields;
         const int cell = (i + kx) * ny + (j + ky);
         for (int s = 0; s < nsets; ++s) {
-          sums[s]->map_denominator[cell] += scale * map_out_[grid];
+          sums[s]->map_denominator[cell] += scale * t.map_out[grid];
           for (int b = 0; b < 3; ++b)
             if (beta_used_[b])
               sums[s]->map_numerator[static_cast<size_t>(b) * cells + cell] +=
-                  scale * map_out_[grid + 1 + s * nbeta_ + slot_of_beta_[b]];
+                  scale * t.map_out[grid + 1 + s * nbeta_ + slot_of_beta_[b]];
         }
       }
   }
@@ -337,23 +334,24 @@ class Fft : public Correlator {
     double *map_out = nullptr;
     fftw_plan map_plan = nullptr;
     long last_used = 0;
+    Transform() = default;
+    Transform(const Transform &) = delete;
+    Transform &operator=(const Transform &) = delete;
+    ~Transform() {
+      if (plan) fftw_destroy_plan(plan);
+      if (map_plan) fftw_destroy_plan(map_plan);
+      fftw_free(real);
+      fftw_free(spectrum);
+      fftw_free(map_in);
+      fftw_free(map_out);
+    }
   };
-  static void free_transform(Transform &t) {
-    if (t.plan) fftw_destroy_plan(t.plan);
-    if (t.map_plan) fftw_destroy_plan(t.map_plan);
-    fftw_free(t.real);
-    fftw_free(t.spectrum);
-    fftw_free(t.map_in);
-    fftw_free(t.map_out);
-    t = Transform{};
-  }
   void prepare(int fields) {
     ++uses_;
     for (auto &t : transforms_)
       if (t->fields == fields) {
         t_ = t.get();
         t_->last_used = uses_;
-        nfields_ = fields;
         return;
       }
     if (transforms_.size() >= kKeptTransforms) {
@@ -361,7 +359,6 @@ class Fft : public Correlator {
       auto oldest = std::min_element(
           transforms_.begin(), transforms_.end(),
           [](const auto &a, const auto &b) { return a->last_used < b->last_used; });
-      free_transform(**oldest);
       transforms_.erase(oldest);
     }
     auto t = std::make_unique<Transform>();
@@ -374,15 +371,14 @@ class Fft : public Correlator {
                                      nullptr, fields, 1, FFTW_ESTIMATE);
     t->last_used = uses_;
     t_ = t.get();
-    nfields_ = fields;
     transforms_.push_back(std::move(t));
   }
 
   void deposit(const std::vector<double> &xs, const std::vector<double> &ys,
                const std::vector<const std::vector<Vec3> *> &us) {
     const int nf = t_->stride;
-    double *const real_ = t_->real;
-    std::fill(real_, real_ + static_cast<size_t>(mx_) * my_ * nf, 0.0);
+    double *const real = t_->real;
+    std::fill(real, real + static_cast<size_t>(mx_) * my_ * nf, 0.0);
     const int sx = static_cast<int>(std::ceil(support_ / hx_)),
               sy = static_cast<int>(std::ceil(support_ / hy_));
     wx_.resize(2 * sx + 1);
@@ -411,7 +407,7 @@ class Fft : public Correlator {
       const double *__restrict v = values_.data();
       for (int o = -sx; o <= sx; ++o) {
         int ix = ((cx + o) % mx_ + mx_) % mx_;
-        double *row = real_ + static_cast<size_t>(ix) * my_ * nf;
+        double *row = real + static_cast<size_t>(ix) * my_ * nf;
         const double wxo = wx_[o + sx];
         for (int q = 0; q < 2 * sy + 1; ++q) {
           double *__restrict cell = row + static_cast<size_t>(iy_[q]) * nf;
@@ -426,11 +422,11 @@ class Fft : public Correlator {
   // sum over modes of spectrum(field) * cos(q_a r_k), for r along direction a (spectrum: the
   // power of each field, or its cross spectrum with the density)
   void add_along(const std::vector<double> &spectrum, int field, int a, double scale, double *out) {
-    const int count = a == 0 ? mx_ : myc_;
+    const int count = a == 0 ? mx_ : myc_, nfields = t_->fields;
     marginal_.assign(count, 0.0);
     for (int i = 0; i < mx_; ++i)
       for (int j = 0; j < myc_; ++j) {
-        double v = spectrum[(static_cast<size_t>(i) * myc_ + j) * nfields_ + field];
+        double v = spectrum[(static_cast<size_t>(i) * myc_ + j) * nfields + field];
         marginal_[a == 0 ? i : j] += v;  // only j <= my/2 stored; the weight holds the mirror
       }
     const double *table = cos_[a].data();
@@ -458,7 +454,7 @@ class Fft : public Correlator {
   CorrelationSpec spec_;
   static constexpr int kLanes = 4;  // doubles per SIMD vector (AVX2; two per AVX-512 vector)
   static constexpr size_t kKeptTransforms = 4;
-  int mx_, my_, myc_, nfields_ = 0, nbeta_ = 0;
+  int mx_, my_, myc_, nbeta_ = 0;
   double hx_, hy_, sigma_, support_;
   std::array<bool, 3> beta_used_{false, false, false};
   std::array<int, 3> slot_of_beta_{-1, -1, -1};
