@@ -62,11 +62,12 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   set_tests_properties(BenchScriptsRunOnTheSharedPreamble PROPERTIES TIMEOUT 300)
 endif()
 
-# The results of the pre-registered columns in docs/validation.md are columns_table.sh's output.
+# The results of the pre-registered columns in docs/validation.md are columns_table.sh's rendering
+# of the committed results.json (whose column objects the next test holds to the column logs).
 add_test(NAME ColumnsTableIsRegenerated
   COMMAND bash -c "out=$(bash '${PROJECT_SOURCE_DIR}/bench/validation/columns_table.sh') && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
 
 # bench/validation/results.json is generated: it must be what collect.sh makes of the committed
-# fits (fails if either changed without the other).
+# fits and column logs (fails if either changed without the other).
 add_test(NAME ValidationResultsAreRegenerated
   COMMAND bash -c "out=$(mktemp) && bash '${PROJECT_SOURCE_DIR}/bench/validation/collect.sh' \"$out\" && cmp \"$out\" '${PROJECT_SOURCE_DIR}/bench/validation/results.json'; s=$?; rm -f \"$out\"; exit $s")

@@ -7,7 +7,7 @@
 #   lambda_yy lambda_yy_err equil_steps prod_steps seed convention paper (+ errors, and for the
 #   Appendix B rows lambda_yy_dt1 / lambda_xx_dt1; surface rows lambda_yy_vs_dt). Rows ROWnb
 #   (bench/validation/base_count.sh) are the same rows read with the base counted; they carry
-#   `reading` and the paper's values of ROW.
+#   `reading` and the paper's values of ROW. Rows aNAME are the pre-registered columns (below).
 # I is gdot d / sqrt(P / (phi_bulk rho_g)), the convention that reproduces the paper's column
 # (docs/validation.md); I_rho_g uses P / rho_g. u2 is <(u^inst)^2> from the grains' velocities.
 set -euo pipefail
@@ -54,5 +54,60 @@ for name in $(jq -r '.rows | keys[]' paper.json); do
     {name: $name, theta: $paper.theta, h: $paper.h, z_layer: $paper.z_layer,
      status: "not run: equilibration not finished (docs/validation.md)", paper: $paper}')")
 done
+# the pre-registered columns (docs/validation.md, "Pre-registration"; bench/validation/column.sh),
+# from what archive_column.sh keeps of each: a finished one (replicas.json: fitcorr table
+# --replicas of its last three replicas) gets its numbers, replica and bootstrap bars, the drift
+# across its replicas, the verdict's pile drifts, and a mark per target (registration item 9: "✓"
+# when the replica mean is within the target, "✗ (≈)" when the miss is within two replica standard
+# errors of the target's edge, else "✗"); an unfinished one its steps so far and last verdict.
+# This file owns the target rule: columns_table.sh renders these rows.
+for dir in logs/columns/*/; do
+  name=$(basename "$dir")
+  if [ -f "$dir/replicas.json" ]; then
+    rows+=("$(jq -n --arg name "$name" --slurpfile r "$dir/replicas.json" --slurpfile v "$dir/verdict.json" \
+      --slurpfile p paper.json '
+      $r[0] as $r | $r.quantities as $q | $v[0] as $v | $p[0].rows["t" + ($name | ltrimstr("a"))] as $paper |
+      def q($key): $q[$key] | {value: .mean, err_replicas: .se_replicas, err_bootstrap: .se_bootstrap,
+        replicas: .values, drift_across_replicas: .drift};
+      # target: tol relative to the paper value, or absolute (abs true)
+      def mark($x; $ref; $tol; $abs):
+        (if $abs then $tol else $tol * $ref end) as $lim | (($x.value - $ref) | fabs) as $d |
+        $x + {paper: $ref, target: (if $abs then {abs: $tol} else {rel: $tol} end),
+              mark: (if $d <= $lim then "✓" elif $d <= $lim + 2 * $x.err_replicas then "✗ (≈)" else "✗" end)};
+      {name: $name, reading: "pre-registered (docs/validation.md, Pre-registration)", status: "finished",
+       theta: $q.theta.mean, h: $q.h.mean, z_layer: $q.z_layer.mean, replicas: $r.replicas,
+       error_bar: "err_replicas (s/sqrt(n) across the replicas) decides the mark; err_bootstrap: the moving-block bootstrap bar of the mean",
+       steps: $v.last_step,
+       stationarity: {verdict: $v.verdict, window_steps: $v.window_steps,
+         drift: ($v | {h, vx, ke} | map_values({value: .drift, err: .drift_se}))},
+       phi_bulk: mark(q("phi_bulk"); $paper.phi_bulk; 0.005; true),
+       vx: mark(q("vx"); $paper.vx; 0.05; false),
+       gammadot: mark(q("gammadot"); $paper.gammadot; 0.10; false),
+       I: mark(q("I_bulk"); $paper.I; 0.10; false),
+       u2x: mark(q("u2ix"); $paper.u2[0]; 0.10; false),
+       u2y: mark(q("u2iy"); $paper.u2[1]; 0.10; false),
+       u2z: mark(q("u2iz"); $paper.u2[2]; 0.10; false),
+       lambda_yy: mark(q("lambda_yy"); $paper.lambda_yy; 0.05; false),
+       paper: $paper}')")
+  elif [ -f "$dir/progress.log" ]; then
+    steps=$(sed -n 's/.* chunk [0-9]* done (\([0-9]*\) steps).*/\1/p' "$dir/progress.log" | tail -1)
+    verdict=$(sed -n 's/.* chunk [0-9]* done ([0-9]* steps): //p' "$dir/progress.log" | tail -1)
+    rows+=("$(jq -n --arg name "$name" --argjson steps "${steps:-0}" --arg verdict "${verdict:-none yet}" --slurpfile p paper.json '
+      $p[0].rows["t" + ($name | ltrimstr("a"))] as $paper |
+      {name: $name, reading: "pre-registered (docs/validation.md, Pre-registration)",
+       status: "running: not stationary yet", theta: $paper.theta, h: $paper.h, z_layer: $paper.z_layer,
+       steps: $steps, last_verdict: $verdict, paper: $paper}')")
+  fi
+done
+# Table I's ten columns (h 20 and 40) that no column run has started yet
+for row in $(jq -r '.rows | to_entries[] | select(.value.h == 20 or .value.h == 40) | .key' paper.json); do
+  name=a${row#t}
+  [ -d "logs/columns/$name" ] && continue
+  rows+=("$(jq -n --arg name "$name" --slurpfile p paper.json --arg row "$row" '$p[0].rows[$row] as $paper |
+    {name: $name, reading: "pre-registered (docs/validation.md, Pre-registration)", status: "not started",
+     theta: $paper.theta, h: $paper.h, z_layer: $paper.z_layer, paper: $paper}')")
+done
 printf '%s\n' "${rows[@]}" | jq -s . > "$out"
-[ -n "${1:-}" ] || jq -r '.[] | select(.paper | type == "object") | [.name, .phi_bulk, .paper.phi_bulk, .vx, .paper.vx, .lambda_yy, .paper.lambda_yy] | @tsv' "$out"
+[ -n "${1:-}" ] || jq -r '.[] | select(.paper | type == "object") | select(.vx != null) |
+  [.name, (.phi_bulk | .value? // .), .paper.phi_bulk, (.vx | .value? // .), .paper.vx,
+   (.lambda_yy | .value? // .), .paper.lambda_yy] | @tsv' "$out"
