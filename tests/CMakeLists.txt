@@ -67,6 +67,11 @@ endif()
 add_test(NAME ColumnsTableIsRegenerated
   COMMAND bash -c "out=$(bash '${PROJECT_SOURCE_DIR}/bench/validation/columns_table.sh') && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
 
+# inputs/chute.in's mu(I) constants (-var rheology 1) are bench/rheology_fit.sh's fit of the
+# committed rows.
+add_test(NAME ChuteInRheologyDefaultsAreTheFit
+  COMMAND bash '${PROJECT_SOURCE_DIR}/bench/rheology_fit.sh' --check)
+
 # bench/validation/results.json is generated: it must be what collect.sh makes of the committed
 # fits and column logs (fails if either changed without the other).
 add_test(NAME ValidationResultsAreRegenerated

@@ -508,6 +508,24 @@ std::string tiny_chute_vars(const std::string &out, const std::string &extra = "
 }
 }  // namespace
 
+// The mu(I) start (-var rheology 1): the Bagnold start's speed is the law's
+// V = (2/3) I0 (tan theta - mus) / (mu2 - tan theta) sqrt(cos theta) h^1.5 for the constants given,
+// and an angle outside the law's range stops the script with a message naming it.
+TEST(InputScript, RheologyStartTakesTheMuIPredictedSpeed) {
+  const std::string law = " -var rheology 1 -var mus 0.35 -var mu2 0.67 -var I0 0.33 -var measure 0";
+  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\nprint \"RESULT V ${bagnold}\"\n", 1,
+                     tiny_chute_vars("t", law, "10"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double t = std::tan(25.0 * M_PI / 180.0);
+  const double v = 2.0 / 3.0 * 0.33 * (t - 0.35) / (0.67 - t) * std::sqrt(std::cos(25.0 * M_PI / 180.0)) * 8.0;
+  EXPECT_NEAR(r.result("V"), v, 1e-9 * v);
+  std::string steep_vars = tiny_chute_vars("t", law, "10");
+  steep_vars.replace(steep_vars.find("-var theta 25"), 13, "-var theta 35");
+  LmpRun steep = run_lmp("include SOURCE/inputs/chute.in\n", 1, steep_vars);
+  EXPECT_NE(steep.exit_code, 0);
+  EXPECT_NE(steep.output.find("rheology 1 needs"), std::string::npos) << steep.output;
+}
+
 // No silent data loss: a second run with the same -var out refuses to replace the run file (and
 // names the variable that would allow it), and leaves the first file as it was.
 TEST(InputScript, ChuteInNeverReplacesARunFileUnasked) {
