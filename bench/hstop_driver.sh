@@ -15,6 +15,8 @@
 # CONTINUE=1 runs each pile LIMIT_TAU more from its own end state (NAME.data of the earlier run
 # in the run folder; contact histories start anew), into tTHETA_continued.tsv, whose tau column
 # counts the earlier run's time too. BASES="authors generated" (default) chooses the bases.
+# GAMMAT=G runs the piles with tangential damping G (inputs/chute.in -var gammat; Silbert et al.
+# 2003 used gamman/2 = 25), into tTHETA_gammatG.tsv, the piles named *_gtG.
 # Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -25,9 +27,11 @@ lx=${LX:-20} ly=${LY:-10}  # the authors' tile is 20 d x 10 d
 run_folder bench/hstop_driver
 private_copies
 cp "$build/data.chute" data.chute
-first_tsv=t$theta.tsv
+tag="" contact=()
+if [ -n "${GAMMAT:-}" ]; then tag=_gammat$GAMMAT contact=(-var gammat "$GAMMAT"); fi
+first_tsv=t$theta$tag.tsv
 tsv=$first_tsv
-[ "${CONTINUE:-0}" = 1 ] && tsv=t${theta}_continued.tsv
+[ "${CONTINUE:-0}" = 1 ] && tsv=t$theta${tag}_continued.tsv
 [ -f "$tsv" ] || printf 'base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\toutcome\n' > "$tsv"
 steps=$(awk -v t="$limit_tau" 'BEGIN { printf "%d", t / 1e-4 }')
 window=()
@@ -43,7 +47,7 @@ HALT
 for h in $heights; do
   v=$(awk -v h="$h" 'BEGIN { printf "%.3f", 9.2 * (h / 20) ^ 1.5 }')
   for base in ${BASES:-authors generated}; do
-    name=${base}_h$h
+    name=${base}_h$h${tag:+_gt$GAMMAT}
     grep -q "^$base	$h	" "$tsv" && continue  # done before (resumable)
     file=(); [ $base = authors ] && file=(-var bfile data.chute -var btilex 20 -var btiley 10)
     from=(-var seed 12345 -var bagnold "$v") log=$name.log out=$name earlier=0
@@ -55,7 +59,7 @@ for h in $heights; do
       from=(-var start "${name}_start.data") file=() log=${name}_c.log out=${name}_c
     fi
     "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx "$lx" -var ly "$ly" \
-      -var h "$h" -var theta "$theta" "${from[@]}" -var run "$steps" \
+      -var h "$h" -var theta "$theta" "${from[@]}" "${contact[@]}" -var run "$steps" \
       -var thermo 10000 -var extra halt.inc "${file[@]}" "${window[@]}" -var out "$out" -log "$log" \
       -screen none
     awk -v base="$base" -v h="$h" -v earlier="$earlier" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }

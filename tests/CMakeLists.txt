@@ -70,7 +70,7 @@ add_test(NAME ColumnsTableIsRegenerated
 # inputs/chute.in's mu(I) constants (-var rheology 1) are bench/rheology_fit.sh's fit of the
 # committed rows.
 add_test(NAME ChuteInRheologyDefaultsAreTheFit
-  COMMAND bash '${PROJECT_SOURCE_DIR}/bench/rheology_fit.sh' --check)
+  COMMAND bash ${PROJECT_SOURCE_DIR}/bench/rheology_fit.sh --check)
 
 # bench/validation/results.json is generated: it must be what collect.sh makes of the committed
 # fits and column logs (fails if either changed without the other).

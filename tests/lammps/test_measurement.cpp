@@ -526,6 +526,15 @@ TEST(InputScript, RheologyStartTakesTheMuIPredictedSpeed) {
   EXPECT_NE(steep.output.find("rheology 1 needs"), std::string::npos) << steep.output;
 }
 
+// -var gammat: the tangential damping goes to gran/hertz/history with the same x 2/d as gamman
+// (Silbert et al. 2003's gamman/2 = 25 -> 50), and the scene runs with it.
+TEST(InputScript, TangentialDampingTakesTheContactLawsFactor) {
+  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\nprint \"RESULT Gt ${Gt}\"\n", 1,
+                     tiny_chute_vars("t", "-var gammat 25 -var measure 0", "10"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_DOUBLE_EQ(r.result("Gt"), 50.0);
+}
+
 // No silent data loss: a second run with the same -var out refuses to replace the run file (and
 // names the variable that would allow it), and leaves the first file as it was.
 TEST(InputScript, ChuteInNeverReplacesARunFileUnasked) {
