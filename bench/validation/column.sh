@@ -21,6 +21,11 @@ here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 chunk=${CHUNK:-1000000} measure=${MEASURE:-200000} maxchunks=${MAXCHUNKS:-12}
 restart_every=${RESTART_EVERY:-200000}  # restart files inside a chunk, to resume a stopped one
+# a finished column is not run again (a chain of columns may be restarted from its top)
+if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
+  echo "column.sh: $name finished before ($runs/progress.log); nothing to do" >&2
+  exit 0
+fi
 mkdir -p "$runs"
 if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   # private copies, then run the copy
