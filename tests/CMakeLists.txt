@@ -15,6 +15,7 @@ add_executable(core_tests
   unit/test_breathing.cpp
   unit/test_blocking.cpp
   unit/test_pdf_shape.cpp
+  unit/test_profile.cpp
 )
 target_link_libraries(core_tests PRIVATE chutecorr_core fitcorr_analysis GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

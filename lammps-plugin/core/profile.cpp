@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "keyword_args.h"
@@ -29,7 +30,37 @@ double sphere_slab_volume(double r, double zc, double a, double b) {
   return M_PI * (prim(hi) - prim(lo));
 }
 
-ProfileSample::ProfileSample(const ProfileGrid &g) : grid_(g), raw_(8 * g.nbins, 0.0) {}
+namespace {
+constexpr double kVolumeScale = 1099511627776.0;        // 2^40
+constexpr double kMomentScale = 4294967296.0;           // 2^32
+constexpr double kExact = 9007199254740992.0;           // 2^53: doubles are exact integers below it
+constexpr long long kSumLimit = 4611686018427387904LL;  // 2^62
+// slot k of a bin: 0 volume, 1 count, 2-4 sum v, 5-7 sum v^2
+double scale_of(int k) {
+  return k == 0 ? kVolumeScale : (k == 1 ? 1.0 : kMomentScale);
+}
+
+long long to_fixed(double x, double scale) {
+  const double f = std::nearbyint(x * scale);
+  if (!(std::fabs(f) < kExact))
+    throw std::overflow_error("profile term " + std::to_string(x) +
+                              " is beyond the profile's fixed-point range");
+  return static_cast<long long>(f);
+}
+
+void add_checked(long long &sum, long long term) {
+  long long out = 0;
+  if (__builtin_add_overflow(sum, term, &out) || out > kSumLimit || out < -kSumLimit)
+    throw std::overflow_error("a profile bin's sum is beyond the profile's fixed-point range");
+  sum = out;
+}
+}  // namespace
+
+ProfileSample::ProfileSample(const ProfileGrid &g) : grid_(g), raw_(8 * g.nbins, 0) {}
+
+long long ProfileSample::partial_limit(int nranks) {
+  return kSumLimit / std::max(1, nranks);
+}
 
 void ProfileSample::add(double z, double radius, const double v[3]) {
   if (grid_.nbins <= 0) return;
@@ -38,22 +69,31 @@ void ProfileSample::add(double z, double radius, const double v[3]) {
       std::min(grid_.nbins - 1, static_cast<int>(std::floor((z + radius - grid_.zlo) / grid_.bin)));
   for (int i = first; i <= last; ++i) {
     double a = grid_.zlo + i * grid_.bin;
-    raw_[8 * i] += sphere_slab_volume(radius, z, a, a + grid_.bin);
+    add_checked(raw_[8 * i],
+                to_fixed(sphere_slab_volume(radius, z, a, a + grid_.bin), kVolumeScale));
   }
   int c = static_cast<int>(std::floor((z - grid_.zlo) / grid_.bin));
   if (c < 0 || c >= grid_.nbins) return;
-  double *p = &raw_[8 * c];
-  p[1] += 1;
+  long long *p = &raw_[8 * c];
+  add_checked(p[1], 1);
   for (int k = 0; k < 3; ++k) {
-    p[2 + k] += v[k];
-    p[5 + k] += v[k] * v[k];
+    add_checked(p[2 + k], to_fixed(v[k], kMomentScale));
+    add_checked(p[5 + k], to_fixed(v[k] * v[k], kMomentScale));
   }
+}
+
+void ProfileSample::add_raw(const std::vector<long long> &other) {
+  if (other.size() != raw_.size())
+    throw std::invalid_argument("profile partials of different sizes");
+  for (size_t i = 0; i < raw_.size(); ++i) add_checked(raw_[i], other[i]);
 }
 
 void ProfileSample::finish(std::vector<double> &volume, std::vector<double> &count,
                            std::vector<double> &vx, std::vector<double> &v2) const {
   for (int i = 0; i < grid_.nbins; ++i) {
-    const double *p = &raw_[8 * i];
+    const long long *r = &raw_[8 * i];
+    double p[8];
+    for (int k = 0; k < 8; ++k) p[k] = static_cast<double>(r[k]) / scale_of(k);
     volume[i] += p[0];
     count[i] += p[1];
     vx[i] += p[2];

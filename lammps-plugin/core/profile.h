@@ -19,6 +19,11 @@ struct ProfileGrid {
 };
 
 // One sample's sums: add each grain, then fold the velocity moments into temperature sums.
+// The sums are exact: every grain's terms are rounded once to fixed point (volume to 2^-40,
+// v and v^2 to 2^-32) and added as integers, so that partial samples from any number of ranks
+// add up, in any order, to the same bits as one rank's sum (fix chute/h5 on 1 and 2 ranks writes
+// identical profiles for one trajectory). A term or a sum beyond the integers' range throws
+// std::overflow_error (|v| above ~1400 sqrt(g d), or a bin's sum beyond 2^62), never wraps.
 class ProfileSample {
  public:
   explicit ProfileSample(const ProfileGrid &g);
@@ -27,14 +32,18 @@ class ProfileSample {
   // (v_a - mean_a)^2 for a = x, y, z (mean over the bin's grains in this sample).
   void finish(std::vector<double> &volume, std::vector<double> &count, std::vector<double> &vx,
               std::vector<double> &v2) const;
-  // Raw sums, so that partial samples from several ranks can be added before finish().
-  std::vector<double> &raw() { return raw_; }
-  const std::vector<double> &raw() const { return raw_; }
+  // Raw fixed-point sums, so that partial samples from several ranks can be added (as integers,
+  // MPI_INT64_T) before finish(); add_raw() adds another partial, checked like add().
+  std::vector<long long> &raw() { return raw_; }
+  const std::vector<long long> &raw() const { return raw_; }
+  void add_raw(const std::vector<long long> &other);
+  // the largest |sum| a rank's partial may hold so that NRANKS partials cannot overflow
+  static long long partial_limit(int nranks);
 
  private:
   ProfileGrid grid_;
-  // per bin: volume, count, sum v[3], sum v^2[3]
-  std::vector<double> raw_;
+  // per bin: volume, count, sum v[3], sum v^2[3], in fixed point
+  std::vector<long long> raw_;
 };
 
 }  // namespace chutecorr

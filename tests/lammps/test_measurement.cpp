@@ -171,8 +171,13 @@ TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
     expect_same_sums(b, a, 0.0);
     EXPECT_GT(a.corr_frames[2], 0);
     EXPECT_LT(a.corr_frames[2], a.corr_frames[0]) << "lag 500 should be ready only sometimes";
-    for (size_t i = 0; i < a.profile_volume.size(); ++i)
-      EXPECT_NEAR(a.profile_volume[i], b.profile_volume[i], 1e-9 * (1 + a.profile_volume[i]));
+    // the profiles too, bit for bit (exact fixed-point sums), and not empty
+    ASSERT_FALSE(a.profile_volume.empty());
+    EXPECT_GT(*std::max_element(a.profile_count.begin(), a.profile_count.end()), 0);
+    EXPECT_EQ(a.profile_volume, b.profile_volume);
+    EXPECT_EQ(a.profile_count, b.profile_count);
+    EXPECT_EQ(a.profile_vx, b.profile_vx);
+    EXPECT_EQ(a.profile_v2, b.profile_v2);
   }
 }
 
@@ -512,12 +517,14 @@ std::string tiny_chute_vars(const std::string &out, const std::string &extra = "
 // V = (2/3) I0 (tan theta - mus) / (mu2 - tan theta) sqrt(cos theta) h^1.5 for the constants given,
 // and an angle outside the law's range stops the script with a message naming it.
 TEST(InputScript, RheologyStartTakesTheMuIPredictedSpeed) {
-  const std::string law = " -var rheology 1 -var mus 0.35 -var mu2 0.67 -var I0 0.33 -var measure 0";
+  const std::string law =
+      " -var rheology 1 -var mus 0.35 -var mu2 0.67 -var I0 0.33 -var measure 0";
   LmpRun r = run_lmp("include SOURCE/inputs/chute.in\nprint \"RESULT V ${bagnold}\"\n", 1,
                      tiny_chute_vars("t", law, "10"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double t = std::tan(25.0 * M_PI / 180.0);
-  const double v = 2.0 / 3.0 * 0.33 * (t - 0.35) / (0.67 - t) * std::sqrt(std::cos(25.0 * M_PI / 180.0)) * 8.0;
+  const double v =
+      2.0 / 3.0 * 0.33 * (t - 0.35) / (0.67 - t) * std::sqrt(std::cos(25.0 * M_PI / 180.0)) * 8.0;
   EXPECT_NEAR(r.result("V"), v, 1e-9 * v);
   std::string steep_vars = tiny_chute_vars("t", law, "10");
   steep_vars.replace(steep_vars.find("-var theta 25"), 13, "-var theta 35");
