@@ -14,6 +14,11 @@
 # MEASURE steps (1 bulk layer, 6 components, 5 lags, every 100: the columns' replica), fitted.
 #   bench/protocols.sh run [PROTOCOL ...]   (resumable: a finished protocol is skipped)
 #   bench/protocols.sh table                 bench/results/protocols.tsv and protocols_final.tsv
+#   bench/protocols.sh extend [STEPS]        the two ends of the comparison run on (default 2e6
+#              steps each, then a measured replica): the mu(I) pile from its state after RUN steps
+#              (rheology.data), and the reference from its committed state after 4e6 steps
+#              (inputs/states/t25h20.data.gz); the table then gives each one's stationarity verdict
+#              (bench/validation/stationarity.py) over its whole series, steps counted from its start
 # "Within the reference's scatter": the reference level of h, <v_x> and the kinetic energy per
 # grain is the mean over its last 1e6 steps and its scatter the standard deviation of the ten
 # 1e5-step block means there; a run is within from the first step after which every 1e5-step
@@ -59,6 +64,24 @@ if [ "$mode" = run ]; then
   done
   exit 0
 fi
+if [ "$mode" = extend ]; then
+  ext=${1:-2000000}
+  common=(-in chute.in -var plugin "$runs/chuteplugin.so" -var theta 25 -var h 20 -var n 9089
+    -var thermo 10000 -screen none)
+  for p in rheology reference; do
+    [ -f "${p}_ext.done" ] && continue
+    from=rheology.data
+    [ $p = reference ] && from=$here/inputs/states/t25h20.data.gz
+    "$build/lmp" "${common[@]}" -var start "$from" -var run "$ext" -var restartevery "$ext" \
+      -var out "${p}_ext" -log "${p}_ext.log"
+    "$build/lmp" "${common[@]}" -var restart "${p}_ext.restart" -var measure 1 -var h5mode overwrite \
+      -var run "$measure" -var out "${p}_ext.rep" -log "${p}_ext.rep.log"
+    "$build/fitcorr" fit "${p}_ext.rep.h5" --format json > "${p}_ext.rep.fit.json"
+    rm -f "${p}_ext".restart* "${p}_ext.rep.restart"*
+    touch "${p}_ext.done"
+  done
+  exit 0
+fi
 # table
 val=$here/bench/validation
 thermo_series "$val"/logs/t25h20.equil.chunk{0..8}.log > reference.series
@@ -100,11 +123,51 @@ tsv=$res/protocols.tsv
   done
 } > "$tsv"
 cat "$tsv"
+# the extended series: one continuing series each (steps shifted to count from the start), the
+# registered verdict over it, and the first end step at which the verdict would have said stationary
+shifted_log() {  # OFFSET LOG...: a thermo log whose steps start at OFFSET
+  local off=$1; shift
+  echo "Step Atoms h n vx x ke y"
+  thermo_series "$@" | awk -v o="$off" '{ printf "%d 0 %s 0 %s 0 %s 0\n", $1 + o, $2, $3, $4 }'
+  echo "Loop time"
+}
+ver=$res/protocols_verdicts.tsv
+if [ -f rheology_ext.done ] && [ -f reference_ext.done ]; then
+  { shifted_log 0 rheology.log | sed '$d'; shifted_log "$run" rheology_ext.log | sed 1d; } > rheology_whole.log
+  { shifted_log 0 "$val"/logs/t25h20.equil.chunk{0..8}.log | sed '$d'; shifted_log 4000000 reference_ext.log | sed 1d; } > reference_whole.log
+  {
+    printf 'series	last_step	verdict	drift_h	drift_vx	drift_ke	first_stationary_end_step
+'
+    for p in rheology reference; do
+      python3 "$val/stationarity.py" --json "$p.verdict.json" "${p}_whole.log" > /dev/null
+      first=$(python3 - "${p}_whole.log" "$val" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[2])
+import stationarity as st
+rows = st.thermo_rows([sys.argv[1]])
+for end in range(2000000, int(rows[-1][0]) + 1, 100000):
+    sel = [r for r in rows if r[0] <= end]
+    first, last = sel[0][0], sel[-1][0]
+    window = max(2e6, 0.2 * (last - first))
+    w = [r for r in sel if r[0] >= last - window]
+    if all(abs(st.drift([r[0] for r in w], [r[c] for r in w])[0]) < st.LIMIT for c in st.COLUMNS.values()):
+        print(end)
+        break
+else:
+    print("none")
+PY
+)
+      jq -r --arg p "$p" --arg first "$first" '[$p, .last_step, .verdict, .h.drift, .vx.drift, .ke.drift, $first] | @tsv' "$p.verdict.json"
+    done
+  } > "$ver"
+  cat "$ver"
+fi
 # the end states' measured replicas against the reference production (bootstrap bars)
 fin=$res/protocols_final.tsv
 {
   printf 'protocol\tphi_bulk\tvx\tgammadot\tu2x\tu2y\tu2z\tlambda_yy\n'
-  for f in "$val/t25h20.fit.json" $(for p in rheology fast continue tile; do [ -f "$p.done" ] && echo "$p.rep.fit.json"; done); do
+  for f in "$val/t25h20.fit.json" $(for p in rheology fast continue tile rheology_ext reference_ext; do
+      [ -f "$p.done" ] && echo "$p.rep.fit.json"; done); do
     name=$(basename "$f" .fit.json); name=${name%.rep}; [ "$name" = t25h20 ] && name=reference
     jq -r --arg n "$name" 'def ve($x): "\($x.value) ± \($x.err)";
       [$n, ve(.phi_bulk), ve(.vx), ve(.gammadot),
