@@ -531,6 +531,15 @@ TEST(InputScript, RheologyStartTakesTheMuIPredictedSpeed) {
   LmpRun steep = run_lmp("include SOURCE/inputs/chute.in\n", 1, steep_vars);
   EXPECT_NE(steep.exit_code, 0);
   EXPECT_NE(steep.output.find("rheology 1 needs"), std::string::npos) << steep.output;
+  // bad constants: named, before any grain is made
+  for (auto [bad, named] : {std::pair{" -var I0 -1", "needs I0 > 0"},
+                            {" -var mu2 0.3", "mus < mu2"},
+                            {" -var mus abc", "mus_value"}}) {
+    LmpRun r2 = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                        tiny_chute_vars("t", std::string(bad) + law, "10"));
+    EXPECT_NE(r2.exit_code, 0) << bad;
+    EXPECT_NE(r2.output.find(named), std::string::npos) << bad << "\n" << r2.output;
+  }
 }
 
 // -var gammat: the tangential damping goes to gran/hertz/history with the same x 2/d as gamman
@@ -540,6 +549,11 @@ TEST(InputScript, TangentialDampingTakesTheContactLawsFactor) {
                      tiny_chute_vars("t", "-var gammat 25 -var measure 0", "10"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_DOUBLE_EQ(r.result("Gt"), 50.0);
+  // a negative damping would feed energy into every contact: refused, named
+  LmpRun bad = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                       tiny_chute_vars("t", "-var gammat -5 -var measure 0", "10"));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("gammat must not be negative"), std::string::npos) << bad.output;
 }
 
 // No silent data loss: a second run with the same -var out refuses to replace the run file (and
