@@ -556,6 +556,21 @@ TEST(InputScript, TangentialDampingTakesTheContactLawsFactor) {
   EXPECT_NE(bad.output.find("gammat must not be negative"), std::string::npos) << bad.output;
 }
 
+// The script's own numbers: LAMMPS runs a negative timestep backwards and a zero one not at all,
+// silently; chute.in stops first, naming the variable.
+TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
+  for (auto [bad, named] : {std::pair{"-var dt -1e-4", "dt must be positive"},
+                            {"-var dt 0", "dt must be positive"},
+                            {"-var fast -1", "fast and warm must not be negative"},
+                            {"-var warm -5", "fast and warm must not be negative"},
+                            {"-var replicate 1.5", "replicate must be a whole number"}}) {
+    LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                       std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
+    EXPECT_NE(r.exit_code, 0) << bad;
+    EXPECT_NE(r.output.find(named), std::string::npos) << bad << "\n" << r.output;
+  }
+}
+
 // No silent data loss: a second run with the same -var out refuses to replace the run file (and
 // names the variable that would allow it), and leaves the first file as it was.
 TEST(InputScript, ChuteInNeverReplacesARunFileUnasked) {
