@@ -162,6 +162,28 @@ PY
   } > "$ver"
   cat "$ver"
 fi
+# the series for the figure: <v_x> and the kinetic energy against the cost in 20 d x 20 d steps
+# (the tile's small-pile steps count a quarter; the fast stage's steps as steps)
+series=$res/protocols_series.tsv
+{
+  printf 'protocol\tsteps\tvx\tke\n'
+  awk '{ printf "bagnold\t%d\t%s\t%s\n", $1, $3, $4 }' reference.series
+  [ -f reference_ext.done ] && thermo_series reference_ext.log | awk '{ printf "bagnold\t%d\t%s\t%s\n", $1 + 4000000, $3, $4 }'
+  for p in rheology fast continue tile; do
+    [ -f "$p.done" ] || continue
+    off=0
+    if [ $p = tile ]; then
+      thermo_series tile_small.log | awk '{ printf "tile\t%d\t%s\t%s\n", $1 / 4, $3, $4 }'
+      off=$(( $(tail -1 <(thermo_series tile_small.log) | cut -d' ' -f1) / 4 ))
+    fi
+    thermo_series "$p.log" | awk -v p=$p -v o=$off '{ printf "%s\t%d\t%s\t%s\n", p, $1 + o, $3, $4 }'
+    [ $p = rheology ] && [ -f rheology_ext.done ] && thermo_series rheology_ext.log | awk -v o="$run" '{ printf "rheology\t%d\t%s\t%s\n", $1 + o, $3, $4 }'
+  done
+} > "$series"
+if [ -x "$build/bench/plot_table" ]; then
+  "$build/bench/plot_table" "$series" "$here/docs/figures/protocols_vx.svg" --x steps --y vx --group protocol \
+    --title "25°, h 20: the pile's <v_x> from five starts" --xlabel "steps (20 d x 20 d equivalent)" --ylabel "<v_x> (sqrt(g d))"
+fi
 # the end states' measured replicas against the reference production (bootstrap bars)
 fin=$res/protocols_final.tsv
 {
