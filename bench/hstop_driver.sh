@@ -17,7 +17,8 @@
 # counts the earlier run's time too. BASES="authors generated" (default) chooses the bases.
 # GAMMAT=G runs the piles with tangential damping G (inputs/chute.in -var gammat; Silbert et al.
 # 2003 used gamman/2 = 25), into tTHETA_gammatG.tsv, the piles named *_gtG.
-# Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends).
+# Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends)
+# and t${THETA}_series.tsv (each pile's <v_x> every 10 tau0).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 theta=${1:?usage: hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]}
@@ -67,6 +68,12 @@ for h in $heights; do
       END { out = st == 4 ? "stopped" : (ver == 1 ? "flows" : "undecided")
             printf "%s\t%s\t%s\t%s\t%.0f\t%s\t%s\t%s\t%s\n", base, h, n, step, (step + earlier) * 1e-4, vx, st, ver, out }' \
       "$log" >> "$tsv"
+    # the pile's <v_x> every 10 tau0 (tau counted from the first start), for the figure
+    series=${tsv%.tsv}_series.tsv
+    [ -f "$series" ] || printf 'pile\ttau\tvx\n' > "$series"
+    awk -v pile="${base}_h$h" -v earlier="$earlier" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
+      on && NF > 14 && $1 ~ /^[0-9]+$/ && $1 % 100000 == 0 { printf "%s\t%.0f\t%s\n", pile, ($1 + earlier) * 1e-4, $5 }' \
+      "$log" >> "$series"
   done
 done
 cat "$tsv"
