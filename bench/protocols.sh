@@ -40,19 +40,21 @@ thermo_series() {  # LOG...: step h vx ke, in the order given, one line per ther
 }
 if [ "$mode" = run ]; then
   [ -f chute.in ] || private_copies
-  common=(-in chute.in -var plugin "$runs/chuteplugin.so" -var theta 25 -var h 20 -var n 9089
-    -var thermo 10000 -screen none)
+  # (the grain count is not among the common words: LAMMPS keeps a variable's first -var, and
+  # the tile's small pile has its own)
+  common=(-in chute.in -var plugin "$runs/chuteplugin.so" -var theta 25 -var h 20 -var thermo 10000
+    -screen none)
   for p in "${protocols[@]}"; do
     [ -f "$p.done" ] && continue
     case $p in
-      rheology) "$build/lmp" "${common[@]}" -var rheology 1 -var run "$run" -var restartevery "$run" -var out "$p" -log "$p.log" ;;
-      fast) "$build/lmp" "${common[@]}" -var bagnold 9.2 -var fast 100 -var run "$run" -var restartevery "$run" -var out "$p" -log "$p.log" ;;
-      continue) "$build/lmp" "${common[@]}" -var start "$here/inputs/states/t26h20.data.gz" -var run "$run" \
+      rheology) "$build/lmp" "${common[@]}" -var n 9089 -var rheology 1 -var run "$run" -var restartevery "$run" -var out "$p" -log "$p.log" ;;
+      fast) "$build/lmp" "${common[@]}" -var n 9089 -var bagnold 9.2 -var fast 100 -var run "$run" -var restartevery "$run" -var out "$p" -log "$p.log" ;;
+      continue) "$build/lmp" "${common[@]}" -var n 9089 -var start "$here/inputs/states/t26h20.data.gz" -var run "$run" \
           -var restartevery "$run" -var out "$p" -log "$p.log" ;;
       tile)
         [ -f tile_small.data ] || "$build/lmp" "${common[@]}" -var lx 10 -var ly 10 -var n 2272 -var rheology 1 \
           -var run "$tile_steps" -var out tile_small -log tile_small.log
-        "$build/lmp" "${common[@]}" -var start tile_small.data -var replicate 2 -var run "$run" \
+        "$build/lmp" "${common[@]}" -var n 9088 -var start tile_small.data -var replicate 2 -var run "$run" \
           -var restartevery "$run" -var out "$p" -log "$p.log" ;;
       *) echo "protocols.sh: unknown protocol $p" >&2; exit 2 ;;
     esac
