@@ -14,6 +14,8 @@
 # MEASURE steps (1 bulk layer, 6 components, 5 lags, every 100: the columns' replica), fitted.
 #   bench/protocols.sh run [PROTOCOL ...]   (resumable: a finished protocol is skipped)
 #   bench/protocols.sh table                 bench/results/protocols.tsv and protocols_final.tsv
+#   bench/protocols.sh small                 10 d x 10 d piles from the mu(I) and the Bagnold start,
+#              SMALL_STEPS each (default 5e6): the slow mode at a quarter of the cost
 #   bench/protocols.sh extend [STEPS]        the two ends of the comparison run on (default 2e6
 #              steps each, then a measured replica): the mu(I) pile from its state after RUN steps
 #              (rheology.data), and the reference from its committed state after 4e6 steps
@@ -62,6 +64,22 @@ if [ "$mode" = run ]; then
       -var run "$measure" -var out "$p.rep" -log "$p.rep.log"
     "$build/fitcorr" fit "$p.rep.h5" --format json > "$p.rep.fit.json"
     rm -f "$p".restart* "$p.rep.restart"* "$p.rep.data"
+    touch "$p.done"
+  done
+  exit 0
+fi
+if [ "$mode" = small ]; then
+  # the slow mode on a quarter of the base: 10 d x 10 d (2272 grains, 4x cheaper a step), from the
+  # mu(I) start and from the reference's Bagnold start, SMALL_STEPS each (default 5e6), to see
+  # whether both reach one stationary state and when the registered verdict says so
+  small=${SMALL_STEPS:-5000000}
+  common=(-in chute.in -var plugin "$runs/chuteplugin.so" -var theta 25 -var h 20 -var thermo 10000
+    -screen none -var lx 10 -var ly 10 -var n 2272)
+  for p in small_rheology small_bagnold; do
+    [ -f "$p.done" ] && continue
+    start=(-var rheology 1)
+    [ $p = small_bagnold ] && start=(-var bagnold 9.2)
+    "$build/lmp" "${common[@]}" "${start[@]}" -var run "$small" -var out "$p" -log "$p.log"
     touch "$p.done"
   done
   exit 0
