@@ -151,14 +151,22 @@ shifted_log() {  # OFFSET LOG...: a thermo log whose steps start at OFFSET
   thermo_series "$@" | awk -v o="$off" '{ printf "%d 0 %s 0 %s 0 %s 0\n", $1 + o, $2, $3, $4 }'
   echo "Loop time"
 }
+last_levels() {  # LOG (shifted_log's): the means of h, vx, ke over its last 1e6 steps
+  awk '/^[0-9]/ { s[NR] = $1; h[NR] = $3; v[NR] = $5; k[NR] = $7; n = NR } END {
+    for (i = 1; i <= n; i++) if (s[i] > s[n] - 1e6) { m++; H += h[i]; V += v[i]; K += k[i] }
+    printf "%.4f\t%.4f\t%.3f", H / m, V / m, K / m }' "$1"
+}
 ver=$res/protocols_verdicts.tsv
 if [ -f rheology_ext.done ] && [ -f reference_ext.done ]; then
   { shifted_log 0 rheology.log | sed '$d'; shifted_log "$run" rheology_ext.log | sed 1d; } > rheology_whole.log
   { shifted_log 0 "$val"/logs/t25h20.equil.chunk{0..8}.log | sed '$d'; shifted_log 4000000 reference_ext.log | sed 1d; } > reference_whole.log
+  wholes=(rheology reference)
+  for p in small_rheology small_bagnold; do
+    [ -f "$p.done" ] && shifted_log 0 "$p.log" > "${p}_whole.log" && wholes+=("$p")
+  done
   {
-    printf 'series	last_step	verdict	drift_h	drift_vx	drift_ke	first_stationary_end_step
-'
-    for p in rheology reference; do
+    printf 'series\tlast_step\tverdict\tdrift_h\tdrift_vx\tdrift_ke\tfirst_stationary_end_step\tlast_1e6_h\tlast_1e6_vx\tlast_1e6_ke\n'
+    for p in "${wholes[@]}"; do
       python3 "$val/stationarity.py" --json "$p.verdict.json" "${p}_whole.log" > /dev/null
       first=$(python3 - "${p}_whole.log" "$val" <<'PY'
 import sys
@@ -177,7 +185,8 @@ else:
     print("none")
 PY
 )
-      jq -r --arg p "$p" --arg first "$first" '[$p, .last_step, .verdict, .h.drift, .vx.drift, .ke.drift, $first] | @tsv' "$p.verdict.json"
+      last=$(last_levels "${p}_whole.log")
+      jq -r --arg p "$p" --arg first "$first" --arg last "$last" '[$p, .last_step, .verdict, .h.drift, .vx.drift, .ke.drift, $first, $last] | @tsv' "$p.verdict.json"
     done
   } > "$ver"
   cat "$ver"
@@ -189,6 +198,9 @@ series=$res/protocols_series.tsv
   printf 'protocol\tsteps\tvx\tke\n'
   awk '{ printf "bagnold\t%d\t%s\t%s\n", $1, $3, $4 }' reference.series
   [ -f reference_ext.done ] && thermo_series reference_ext.log | awk '{ printf "bagnold\t%d\t%s\t%s\n", $1 + 4000000, $3, $4 }'
+  for p in small_rheology small_bagnold; do
+    [ -f "$p.done" ] && thermo_series "$p.log" | awk -v p=$p '{ printf "%s\t%d\t%s\t%s\n", p, $1 / 4, $3, $4 }'
+  done
   for p in rheology fast continue tile; do
     [ -f "$p.done" ] || continue
     off=0
