@@ -10,6 +10,7 @@
 #   continue   -var start inputs/states/t26h20.data.gz -var theta 25: the 26-degree state
 #   tile       -var replicate 2: a 10 d x 10 d pile (2272 grains, mu(I) start) run TILE_STEPS,
 #              then tiled 2 x 2 (9088 grains) and relaxed; its small-pile steps cost a quarter
+#   tile_stationary  the same from the 10 d x 10 d pile of "small" (after 5e6 steps), relaxed 2e5
 # Each runs RUN steps at dt (after the fast stage; after tiling), then a measured replica of
 # MEASURE steps (1 bulk layer, 6 components, 5 lags, every 100: the columns' replica), fitted.
 #   bench/protocols.sh run [PROTOCOL ...]   (resumable: a finished protocol is skipped)
@@ -58,6 +59,10 @@ if [ "$mode" = run ]; then
           -var run "$tile_steps" -var out tile_small -log tile_small.log
         "$build/lmp" "${common[@]}" -var n 9088 -var start tile_small.data -var replicate 2 -var run "$run" \
           -var restartevery "$run" -var out "$p" -log "$p.log" ;;
+      tile_stationary)
+        # the 10 d x 10 d mu(I) pile of "small" (stationary by the verdict), tiled and relaxed 2e5
+        "$build/lmp" "${common[@]}" -var n 9088 -var start small_rheology.data -var replicate 2 -var run 200000 \
+          -var restartevery 200000 -var out "$p" -log "$p.log" ;;
       *) echo "protocols.sh: unknown protocol $p" >&2; exit 2 ;;
     esac
     "$build/lmp" "${common[@]}" -var restart "$p.restart" -var measure 1 -var h5mode overwrite \
@@ -220,7 +225,7 @@ fi
 fin=$res/protocols_final.tsv
 {
   printf 'protocol\tphi_bulk\tvx\tgammadot\tu2x\tu2y\tu2z\tlambda_yy\n'
-  for f in "$val/t25h20.fit.json" $(for p in rheology fast continue tile rheology_ext reference_ext; do
+  for f in "$val/t25h20.fit.json" $(for p in rheology fast continue tile rheology_ext reference_ext tile_stationary; do
       [ -f "$p.done" ] && echo "$p.rep.fit.json"; done); do
     name=$(basename "$f" .fit.json); name=${name%.rep}; [ "$name" = t25h20 ] && name=reference
     jq -r --arg n "$name" 'def ve($x): "\($x.value) ± \($x.err)";
