@@ -191,7 +191,7 @@ else:
 PY
 )
       last=$(last_levels "${p}_whole.log")
-      jq -r --arg p "$p" --arg first "$first" --arg last "$last" '[$p, .last_step, .verdict, .h.drift, .vx.drift, .ke.drift, $first, $last] | @tsv' "$p.verdict.json"
+      jq -r --arg p "$p" --arg first "$first" --arg last "$last" '[$p, .last_step, .verdict, .h.drift, .vx.drift, .ke.drift, $first, $last] | @tsv' "$p.verdict.json" | sed 's/\\t/\t/g'  # (@tsv escapes the tabs of $last)
     done
   } > "$ver"
   cat "$ver"
@@ -219,7 +219,7 @@ series=$res/protocols_series.tsv
 } > "$series"
 if [ -x "$build/bench/plot_table" ]; then
   "$build/bench/plot_table" "$series" "$here/docs/figures/protocols_vx.svg" --x steps --y vx --group protocol \
-    --title "25°, h 20: the pile's <v_x> from five starts" --xlabel "steps (20 d x 20 d equivalent)" --ylabel "<v_x> (sqrt(g d))"
+    --title "25°, h 20: the pile's <v_x> from each start" --xlabel "steps (20 d x 20 d equivalent)" --ylabel "<v_x> (sqrt(g d))"
 fi
 # the end states' measured replicas against the reference production (bootstrap bars)
 fin=$res/protocols_final.tsv
