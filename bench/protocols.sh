@@ -41,6 +41,14 @@ thermo_series() {  # LOG...: step h vx ke, in the order given, one line per ther
     awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && NF > 8 && $1 ~ /^[0-9]+$/ { print $1, $3, $5, $7 }' "$f"
   done
 }
+# replica NAME: the measured replica from NAME.restart (the columns' request), fitted; NAME done
+replica() {
+  "$build/lmp" "${common[@]}" -var restart "$1.restart" -var measure 1 -var h5mode overwrite \
+    -var run "$measure" -var out "$1.rep" -log "$1.rep.log"
+  "$build/fitcorr" fit "$1.rep.h5" --format json > "$1.rep.fit.json"
+  rm -f "$1".restart* "$1.rep.restart"* "$1.rep.data"
+  touch "$1.done"
+}
 if [ "$mode" = run ]; then
   [ -f chute.in ] || private_copies
   # (the grain count is not among the common words: LAMMPS keeps a variable's first -var, and
@@ -65,11 +73,7 @@ if [ "$mode" = run ]; then
           -var restartevery 200000 -var out "$p" -log "$p.log" ;;
       *) echo "protocols.sh: unknown protocol $p" >&2; exit 2 ;;
     esac
-    "$build/lmp" "${common[@]}" -var restart "$p.restart" -var measure 1 -var h5mode overwrite \
-      -var run "$measure" -var out "$p.rep" -log "$p.rep.log"
-    "$build/fitcorr" fit "$p.rep.h5" --format json > "$p.rep.fit.json"
-    rm -f "$p".restart* "$p.rep.restart"* "$p.rep.data"
-    touch "$p.done"
+    replica "$p"
   done
   exit 0
 fi
@@ -99,11 +103,7 @@ if [ "$mode" = extend ]; then
     [ $p = reference ] && from=$here/inputs/states/t25h20.data.gz
     "$build/lmp" "${common[@]}" -var start "$from" -var run "$ext" -var restartevery "$ext" \
       -var out "${p}_ext" -log "${p}_ext.log"
-    "$build/lmp" "${common[@]}" -var restart "${p}_ext.restart" -var measure 1 -var h5mode overwrite \
-      -var run "$measure" -var out "${p}_ext.rep" -log "${p}_ext.rep.log"
-    "$build/fitcorr" fit "${p}_ext.rep.h5" --format json > "${p}_ext.rep.fit.json"
-    rm -f "${p}_ext".restart* "${p}_ext.rep.restart"*
-    touch "${p}_ext.done"
+    replica "${p}_ext"
   done
   exit 0
 fi
@@ -111,7 +111,7 @@ fi
 val=$here/bench/validation
 thermo_series "$val"/logs/t25h20.equil.chunk{0..8}.log > reference.series
 read -r level_h level_vx level_ke sc_h sc_vx sc_ke < <(awk '{ s[NR] = $1; h[NR] = $2; v[NR] = $3; k[NR] = $4 } END {
-  last = s[NR]; nb = 0
+  last = s[NR]
   for (b = 0; b < 10; b++) { lo = last - 1e6 + b * 1e5; hi = lo + 1e5; n = 0; H = V = K = 0
     for (i = 1; i <= NR; i++) if (s[i] > lo && s[i] <= hi) { n++; H += h[i]; V += v[i]; K += k[i] }
     bh[b] = H / n; bv[b] = V / n; bk[b] = K / n; mh += bh[b] / 10; mv += bv[b] / 10; mk += bk[b] / 10 }
@@ -142,7 +142,6 @@ tsv=$res/protocols.tsv
     small=0 secs=$(loop_time "$p.log")
     if [ "$p" = tile ]; then small=$(tail -1 <(thermo_series tile_small.log) | cut -d' ' -f1); secs=$(( secs + $(loop_time tile_small.log) )); fi
     steps=$(tail -1 "$p.series" | cut -d' ' -f1)
-    [ "$p" = continue ] || [ "$p" = tile ] || steps=$(( steps ))
     last=$(tail -10 "$p.series" | awk '{ H += $2; V += $3; K += $4 } END { printf "%.4f\t%.4f\t%.3f", H / NR, V / NR, K / NR }')
     printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$p" "$steps" "$small" "$(within "$p.series" 0)" "$last" "$secs"
   done
@@ -173,23 +172,7 @@ if [ -f rheology_ext.done ] && [ -f reference_ext.done ]; then
     printf 'series\tlast_step\tverdict\tdrift_h\tdrift_vx\tdrift_ke\tfirst_stationary_end_step\tlast_1e6_h\tlast_1e6_vx\tlast_1e6_ke\n'
     for p in "${wholes[@]}"; do
       python3 "$val/stationarity.py" --json "$p.verdict.json" "${p}_whole.log" > /dev/null
-      first=$(python3 - "${p}_whole.log" "$val" <<'PY'
-import sys
-sys.path.insert(0, sys.argv[2])
-import stationarity as st
-rows = st.thermo_rows([sys.argv[1]])
-for end in range(2000000, int(rows[-1][0]) + 1, 100000):
-    sel = [r for r in rows if r[0] <= end]
-    first, last = sel[0][0], sel[-1][0]
-    window = max(2e6, 0.2 * (last - first))
-    w = [r for r in sel if r[0] >= last - window]
-    if all(abs(st.drift([r[0] for r in w], [r[c] for r in w])[0]) < st.LIMIT for c in st.COLUMNS.values()):
-        print(end)
-        break
-else:
-    print("none")
-PY
-)
+      first=$(python3 "$val/stationarity.py" --first-stationary "${p}_whole.log")
       last=$(last_levels "${p}_whole.log")
       jq -r --arg p "$p" --arg first "$first" --arg last "$last" '[$p, .last_step, .verdict, .h.drift, .vx.drift, .ke.drift, $first, $last] | @tsv' "$p.verdict.json" | sed 's/\\t/\t/g'  # (@tsv escapes the tabs of $last)
     done

@@ -275,26 +275,23 @@ void FixChuteH5::sample() {
   }
   if (shape_.nz > 0) {
     // exact integer sums (ProfileSample): the profiles are the same bits on any number of ranks
+    // (a rank whose grains leave the range stops the run alone: error->one, no collective per
+    // sample for a case that only a blown-up flow reaches)
     chutecorr::ProfileSample p(grid_);
-    int in_range = 1;
+    const long long limit = chutecorr::ProfileSample::partial_limit(comm->nprocs);
     try {
       for (int i = 0; i < atom->nlocal; ++i)
         if (atom->mask[i] & groupbit)
           p.add(atom->x[i][2] - layer_->zbase(), atom->radius[i], atom->v[i]);
-      const long long limit = chutecorr::ProfileSample::partial_limit(comm->nprocs);
       for (long long r : p.raw())
-        if (r > limit || r < -limit) in_range = 0;
+        if (r > limit || r < -limit) throw std::overflow_error("partial sum");
     } catch (const std::overflow_error &) {
-      in_range = 0;
-    }
-    int all_in_range = 0;
-    MPI_Allreduce(&in_range, &all_in_range, 1, MPI_INT, MPI_MIN, world);
-    if (!all_in_range)
-      error->all(
+      error->one(
           FLERR,
           "Fix chute/h5: a grain's velocity (above ~1400 sqrt(g d)) or a profile bin's sum is "
           "beyond the profiles' exact fixed-point range; the flow has blown up (or use "
           "profile none)");
+    }
     std::vector<long long> total(p.raw().size());
     MPI_Reduce(p.raw().data(), total.data(), static_cast<int>(total.size()), MPI_LONG_LONG, MPI_SUM,
                0, world);

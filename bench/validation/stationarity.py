@@ -11,6 +11,7 @@ Verdict: "stationary" if every |drift| < 1 %; "relaxing" if one |drift| >= 1 % a
 standard errors; else "unknown".
 
   stationarity.py [--span STEPS] [--json OUT] LOG [LOG ...]
+  stationarity.py --first-stationary LOG [LOG ...]   the first end step it would have said so
 """
 import argparse
 import json
@@ -61,7 +62,20 @@ def drift(steps, values):
 
 
 def verdict(paths, span=0):
+    return verdict_of_rows(thermo_rows(paths), span)
+
+
+def first_stationary(paths, every=100000, span=0):
+    """The first end step (on a grid of EVERY steps from 2e6) at which the verdict over the rows
+    up to it would have said stationary, or None."""
     rows = thermo_rows(paths)
+    for end in range(2000000, int(rows[-1][0]) + 1, every):
+        if verdict_of_rows([r for r in rows if r[0] <= end], span)["verdict"] == "stationary":
+            return end
+    return None
+
+
+def verdict_of_rows(rows, span=0):
     if len(rows) < 2 * BLOCKS:
         return {"verdict": "unknown", "reason": "too few thermo rows"}
     first, last = rows[0][0], rows[-1][0]
@@ -85,8 +99,14 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--span", type=float, default=0)
     ap.add_argument("--json")
+    ap.add_argument("--first-stationary", action="store_true",
+                    help="print the first end step (every 1e5 from 2e6) with a stationary verdict")
     ap.add_argument("logs", nargs="+")
     a = ap.parse_args()
+    if a.first_stationary:
+        first = first_stationary(a.logs, span=a.span)
+        print(first if first is not None else "none")
+        return 0
     v = verdict(a.logs, a.span)
     text = json.dumps(v, indent=1)
     if a.json:
