@@ -95,6 +95,7 @@ class FixChuteBase : public Fix {
                     double density, bool bagnold, double zlo, double zhi);
   Diagnostics measure() const;
   void watch_breathing(double height);
+  void restart_monitors_after_a_time_jump();
 
   // scene
   double theta_deg_, g_ = 1.0;
@@ -124,6 +125,8 @@ class FixChuteBase : public Fix {
   chutecorr::StationarityOptions stationary_;
   bigint diag_step_ = -1;
   Diagnostics diag_;
+  double last_sample_step_ = -1;  // of the monitors (a gap other than nevery: a time jump)
+  bool time_jump_reported_ = false;
 
   // breathing-mode detector on the flow height
   chutecorr::BreathingOptions breathing_options_;

@@ -47,6 +47,7 @@ void FixChuteBase::end_of_step() {
   if (!d.finite) check_stability(NAN);
   diag_ = d;
   diag_step_ = update->ntimestep;
+  restart_monitors_after_a_time_jump();
   below_base_max_ = std::max(below_base_max_, d.below_base);
   if (d.below_base > 0 && !leak_reported_ && comm->me == 0)
     error->warning(FLERR,
@@ -71,6 +72,28 @@ void FixChuteBase::end_of_step() {
   if (stationarity_)
     stationarity_->add(update->ntimestep, {d.height, d.vx, d.ke});  // MonitorQuantity order
   watch_breathing(d.height);
+}
+
+// The monitors' windows hold samples every nevery steps of one time line. A sample that is not
+// nevery steps after the previous one means the timestep was reset (reset_timestep, or a restart
+// file's series followed by one): a drift per step across the jump would be meaningless, so the
+// windows start afresh, and the user is told once.
+void FixChuteBase::restart_monitors_after_a_time_jump() {
+  const double now = static_cast<double>(update->ntimestep);
+  const double last =
+      stationarity_ && !stationarity_->empty() ? stationarity_->last_step() : last_sample_step_;
+  last_sample_step_ = now;
+  if (last < 0 || (now > last && now - last <= nevery)) return;
+  if (stationarity_) stationarity_->clear();
+  monitor_->clear();
+  heights_.clear();
+  breathing_countdown_ = 0;
+  if (comm->me == 0 && !time_jump_reported_)
+    error->warning(FLERR,
+                   "Fix chute/base: step {} follows step {:.0f} (the timestep was reset): its "
+                   "stationarity verdict, flow-state and breathing windows start afresh",
+                   update->ntimestep, last);
+  time_jump_reported_ = true;
 }
 
 // The breathing mode: a periodic dilation of the whole pile, seen in the flow height sampled with

@@ -37,6 +37,9 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   path_ = arg[5];
   if (nevery <= 0) error->all(FLERR, "Fix chute/h5: N must be positive");
   if (per_block_ <= 0) error->all(FLERR, "Fix chute/h5: M (samples per block) must be positive");
+  // blocks are stamped with their steps and must follow each other in time: LAMMPS refuses
+  // reset_timestep while this fix exists (as for fix ave/time)
+  time_depend = 1;
   try {
     chutecorr::KeywordArgs a(narg, arg, 6);
     chutecorr::ProfileGrid profile;  // its bin, or 0 for none
@@ -118,7 +121,15 @@ FixChuteH5::~FixChuteH5() {
   if (writer_ && block_.samples > 0) {
     try {
       writer_->append(block_);
-    } catch (const chutecorr::RunFileError &) {
+    } catch (const chutecorr::RunFileError &e) {
+      // a destructor cannot stop LAMMPS; the loss is at least said (the earlier blocks are safe)
+      const std::string lost = fmt::format(
+          "WARNING: Fix chute/h5: the last, partial block ({:.0f} of {} samples) could not be "
+          "written "
+          "to {}: {}\n",
+          block_.samples, per_block_, path_, e.what());
+      if (screen) fputs(lost.c_str(), screen);
+      if (logfile) fputs(lost.c_str(), logfile);
     }
   }
 }
@@ -327,6 +338,14 @@ void FixChuteH5::write_block() {
           if (m.numbers.count(name)) writer_->set_number(name, m.numbers.at(name));
       }
       writer_->append(block_);
+      double grains = 0;
+      for (double c : block_.layer_count) grains += c;
+      if (grains == 0 && block_.samples > 0 && !empty_layer_reported_)
+        error->warning(FLERR,
+                       "Fix chute/h5: the layer held no grain in the block ending at step {}: its "
+                       "z range (compute chute/layer bulk or surface) lies outside the pile",
+                       update->ntimestep);
+      empty_layer_reported_ = empty_layer_reported_ || (grains == 0 && block_.samples > 0);
     } catch (const chutecorr::RunFileError &e) {
       ok = 0;
       message = e.what();

@@ -45,6 +45,7 @@ class FixChuteH5 : public Fix {
   chutecorr::HistogramSpec hist_;  // histogram of u / sqrt(<u^2>) over [-range, range)
   double profile_bin_ = 0.9;
   bool frames_ = false;
+  bool empty_layer_reported_ = false;
   chutecorr::ProfileGrid grid_;
   chutecorr::BlockShape shape_;
   chutecorr::Block block_;

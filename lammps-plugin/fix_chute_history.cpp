@@ -55,6 +55,11 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   // pack_exchange sends ncols_ values per migrating grain: LAMMPS sizes the exchange buffer's
   // slack from this (as src/fix_store_atom.cpp does); without it a long history overruns it.
   maxexchange = ncols_;
+  // the snapshots are stamped with their steps: a reset_timestep would let a stamp of the old
+  // time line match a step of the new one, and a lag velocity span another interval (seen: 1.5x
+  // the true velocity). LAMMPS refuses reset_timestep while such a fix exists (as for fix
+  // ave/correlate); rerun, which may step back, clears the stamps in advance().
+  time_depend = 1;
 
   restart_global = 1;
   restart_peratom = 1;
@@ -99,6 +104,8 @@ void FixChuteHistory::end_of_step() {
 
 void FixChuteHistory::advance(bigint now) {
   if (now == last_update_) return;
+  if (now < last_update_)
+    for (auto &stamps : stamp_) std::fill(stamps.begin(), stamps.end(), bigint(-1));
   double **x = atom->x;
   const int *mask = atom->mask;
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};

@@ -107,6 +107,14 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
   } catch (const chutecorr::RunFileError &e) {
     throw Failure{kBadFile, path + ": " + e.what()};
   }
+  // an empty layer (a bulk range above the pile, say) leaves C = 0: say so, not "no decay"
+  bool empty = !a.lags.empty();
+  for (const auto &l : a.lags) empty = empty && !(l.n_layer > 0);
+  if (empty)
+    throw Failure{kNoFit, path +
+                              ": the layer held no grain in any sample (N_layer = 0 at every "
+                              "lag): its z range (compute chute/layer bulk or surface) lies "
+                              "outside the pile"};
   bool any = false;
   for (const auto &l : a.lags)
     for (const auto &c : l.comps) {

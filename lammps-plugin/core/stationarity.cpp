@@ -52,6 +52,7 @@ StationarityMonitor::StationarityMonitor(double window_steps, int quantities, do
     : window_(window_steps), limit_(limit), nq_(quantities), values_(quantities) {}
 
 void StationarityMonitor::add(std::int64_t step, const std::vector<double> &values) {
+  if (!steps_.empty() && static_cast<double>(step) <= steps_.back()) clear();
   steps_.push_back(static_cast<double>(step));
   for (int q = 0; q < nq_; ++q) values_[q].push_back(values[q]);
   // keep one sample older than the window, so that a full window is recognised
@@ -61,6 +62,11 @@ void StationarityMonitor::add(std::int64_t step, const std::vector<double> &valu
     steps_.erase(steps_.begin(), steps_.begin() + drop);
     for (auto &v : values_) v.erase(v.begin(), v.begin() + drop);
   }
+}
+
+void StationarityMonitor::clear() {
+  steps_.clear();
+  for (auto &v : values_) v.clear();
 }
 
 bool StationarityMonitor::full() const {
@@ -97,8 +103,7 @@ std::vector<double> StationarityMonitor::pack() const {
 }
 
 void StationarityMonitor::unpack(const std::vector<double> &flat) {
-  steps_.clear();
-  for (auto &v : values_) v.clear();
+  clear();
   const size_t stride = 1 + nq_;
   for (size_t i = 0; i + stride <= flat.size(); i += stride) {
     steps_.push_back(flat[i]);

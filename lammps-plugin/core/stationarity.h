@@ -27,7 +27,12 @@ class StationarityMonitor {
  public:
   // `window_steps`: the window's length in steps; `quantities`: how many series are watched.
   StationarityMonitor(double window_steps, int quantities, double limit = 0.01);
+  // A step not after the newest sample's (the timestep was reset) starts the window afresh:
+  // samples of two time lines would make the drift per step meaningless.
   void add(std::int64_t step, const std::vector<double> &values);
+  void clear();
+  bool empty() const { return steps_.empty(); }
+  double last_step() const { return steps_.empty() ? -1.0 : steps_.back(); }
   // Samples older than the window are dropped; the window is full once the samples span it.
   bool full() const;
   Drift drift(int q) const;

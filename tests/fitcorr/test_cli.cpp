@@ -238,6 +238,14 @@ TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   EXPECT_NE(n.code, 0);
   EXPECT_NE(n.err.find("non-positive"), std::string::npos) << n.err;
 
+  SyntheticRun empty;  // a layer above the pile: no grain, C = 0
+  empty.layer_grains = 0;
+  empty.c0 = 0;
+  empty.write(dir + "/empty.h5");
+  Result e = run("fit " + dir + "/empty.h5");
+  EXPECT_NE(e.code, 0);
+  EXPECT_NE(e.err.find("the layer held no grain in any sample"), std::string::npos) << e.err;
+
   // --mean time on a file without the time-mean sums: says what is missing
   Result tm = run("fit " + file + " --mean time");
   EXPECT_NE(tm.code, 0);

@@ -256,15 +256,16 @@ TEST(ChuteBase, FarAboveReposeTheIndicatorSaysAccelerating) {
 // itself: 912 grains on 40 x 20 are 456 per 20 x 20, centres in [0, 1.18]; the flowing grains
 // start above the base and none of them overlaps it (brute force over the written data file).
 TEST(ChuteBase, AuthorsBaseFromTheBenchmarkDataFile) {
-  LmpRun r = run_lmp(chute_preamble(20, 20, 30) +
-                     "fix s all chute/base 25 btype 2 seed 4 fill 1500 count all bfile "
-                     CHUTECORR_DATA_CHUTE " 2 btile 20 10\n"
-                     "group b type 2\ngroup f type 1\n"
-                     "variable zmin equal bound(b,zmin)\nvariable zmax equal bound(b,zmax)\n"
-                     "variable fmin equal bound(f,zmin)\n"
-                     "print \"RESULT nbase $(count(b))\"\nprint \"RESULT nflow $(count(f))\"\n"
-                     "print \"RESULT zmin ${zmin}\"\nprint \"RESULT zmax ${zmax}\"\n"
-                     "print \"RESULT fmin ${fmin}\"\nwrite_data scene.data\n");
+  LmpRun r = run_lmp(
+      chute_preamble(20, 20, 30) +
+      "fix s all chute/base 25 btype 2 seed 4 fill 1500 count all bfile " CHUTECORR_DATA_CHUTE
+      " 2 btile 20 10\n"
+      "group b type 2\ngroup f type 1\n"
+      "variable zmin equal bound(b,zmin)\nvariable zmax equal bound(b,zmax)\n"
+      "variable fmin equal bound(f,zmin)\n"
+      "print \"RESULT nbase $(count(b))\"\nprint \"RESULT nflow $(count(f))\"\n"
+      "print \"RESULT zmin ${zmin}\"\nprint \"RESULT zmax ${zmax}\"\n"
+      "print \"RESULT fmin ${fmin}\"\nwrite_data scene.data\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.result("nbase"), 456);
   EXPECT_EQ(r.result("nbase") + r.result("nflow"), 1500);
@@ -277,7 +278,10 @@ TEST(ChuteBase, AuthorsBaseFromTheBenchmarkDataFile) {
   std::vector<std::array<double, 4>> base, flow;
   bool atoms = false;
   while (std::getline(in, line)) {
-    if (line.rfind("Atoms", 0) == 0) { atoms = true; continue; }
+    if (line.rfind("Atoms", 0) == 0) {
+      atoms = true;
+      continue;
+    }
     if (line.rfind("Velocities", 0) == 0) break;
     std::istringstream w(line);
     double id, type, d, rho, x, y, z;
@@ -309,14 +313,30 @@ TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
   EXPECT_GT(r.result("vxdrift"), 0);
   EXPECT_GT(r.result("vxdrift"), 2 * r.result("vxerr"));
   // from the restart file: the window is there at once (100 more steps, one new sample)
-  LmpRun next = run_lmp(
-      "plugin load PLUGIN\nread_restart " + r.dir + "/s.restart\ngroup flow type 1\n"
-      "fix scene flow chute/base 25 btype 2 steady 100 8 0.02 stationary 2500 0.01\n"
-      "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
-      "neigh_modify exclude type 2 2\ntimestep 1.0e-4\nfix integrate flow nve/sphere\n"
-      "run 100\nprint \"RESULT verdict $(f_scene[13])\"\n");
+  LmpRun next =
+      run_lmp("plugin load PLUGIN\nread_restart " + r.dir +
+              "/s.restart\ngroup flow type 1\n"
+              "fix scene flow chute/base 25 btype 2 steady 100 8 0.02 stationary 2500 0.01\n"
+              "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+              "neigh_modify exclude type 2 2\ntimestep 1.0e-4\nfix integrate flow nve/sphere\n"
+              "run 100\nprint \"RESULT verdict $(f_scene[13])\"\n");
   ASSERT_EQ(next.exit_code, 0) << next.output;
   EXPECT_NE(next.result("verdict"), 0);
+}
+
+// reset_timestep between runs: the verdict's window held samples of the old time line, and a
+// drift across the jump would be meaningless; the windows start afresh, with a warning.
+TEST(ChuteBase, AResetTimestepStartsTheVerdictAfresh) {
+  LmpRun r = run_lmp(small_scene(25, "steady 100 8 0.02 stationary 2500 0.01") +
+                     "thermo 500\nrun 3000\nprint \"RESULT before $(f_scene[13])\"\n"
+                     "reset_timestep 0\nrun 1000\nprint \"RESULT after $(f_scene[13])\"\n"
+                     "run 2000\nprint \"RESULT later $(f_scene[13])\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("before"), 2);  // relaxing, as in the test above
+  EXPECT_EQ(r.result("after"), 0);   // 1000 steps of the new time line: the window not full
+  EXPECT_NE(r.result("later"), 0);   // 3000: full again
+  EXPECT_NE(r.output.find("step 100 follows step 3000 (the timestep was reset)"), std::string::npos)
+      << r.output;
 }
 
 // A new fill starts loose (its height about three times the settled one): the verdict's window
@@ -324,11 +344,13 @@ TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
 TEST(ChuteBase, AFreshFillGetsAVerdictWithinTheSettledPilesWindow) {
   // 200 grains on 8 d x 8 d settle to h ~ 3 d: window 200 tau0 (3/20)^2 = 4.5 tau0; the loose
   // fill's h ~ 15 d would give 110 tau0
-  LmpRun r = run_lmp(small_scene(25) + "thermo_style custom step f_scene[1] f_scene[13]\n"
-                                       "thermo 10000\nrun 150000\n"
-                                       "print \"RESULT h $(f_scene[1])\"\n"
-                                       "print \"RESULT verdict $(f_scene[13])\"\n");
+  LmpRun r = run_lmp(small_scene(25) +
+                     "thermo_style custom step f_scene[1] f_scene[13]\n"
+                     "thermo 10000\nrun 150000\n"
+                     "print \"RESULT h $(f_scene[1])\"\n"
+                     "print \"RESULT verdict $(f_scene[13])\"\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_LT(r.result("h"), 6);
-  EXPECT_NE(r.result("verdict"), 0) << "no verdict after 15 tau0: the window kept the loose fill's h";
+  EXPECT_NE(r.result("verdict"), 0)
+      << "no verdict after 15 tau0: the window kept the loose fill's h";
 }

@@ -182,6 +182,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"PeratomMaybe", layer("every 10 lags 10 peratom maybe"), "peratom must be yes"},
         BadInput{"HistoryUnfixed", streaming(kLayer + "unfix L_CHUTE_HISTORY\n"),
                  "its history fix L_CHUTE_HISTORY was deleted"},
+        // a lag velocity would span another interval than the lag (1.5x the true one, seen)
+        BadInput{"ResetTimestepUnderLags", streaming(kLayer + "run 20\nreset_timestep 10\n"),
+                 "Cannot reset timestep with"},
         BadInput{"HistoryByHandBadLag", streaming("fix h all chute/history 10 15 snapshots 3\n"),
                  "must be a positive multiple of every"},
         BadInput{"HistoryByHandHuge",

@@ -314,6 +314,25 @@ TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
   EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
 }
 
+// The last, partial block is written when the fix goes (end of input or unfix); if the file is
+// gone by then the loss is said, not swallowed; an empty layer is said when its block is written.
+TEST(RunFileFromLammps, APartialBlockThatCannotBeWrittenAndAnEmptyLayerAreSaid) {
+  LmpRun r = run_lmp(free_streaming() + kMeasure +
+                     "fix H all chute/h5 10 5 run.h5 corr C\nrun 260\nshell rm run.h5\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(
+      r.output.find("the last, partial block (1 of 5 samples) could not be written to run.h5"),
+      std::string::npos)
+      << r.output;
+  LmpRun e = run_lmp(free_streaming() +
+                     "compute L all chute/layer every 10 lags 10 200 bulk 500 1.1\n"
+                     "compute C all chute/corr L\nfix H all chute/h5 10 5 run.h5 corr C\n"
+                     "run 300\n");
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_NE(e.output.find("the layer held no grain in the block ending at step"), std::string::npos)
+      << e.output;
+}
+
 TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations) {
   // the same sums through fix ave/time (averages, text) and through fix chute/h5 (sums, HDF5);
   // the shear flow gives non-trivial C(r)

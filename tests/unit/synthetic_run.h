@@ -25,7 +25,8 @@ struct SyntheticRun {
   std::vector<double> lambda0{0.9, 1.0, 1.1, 1.2, 1.3, 1.4};
   double lambda_slope = 0.1;
   double c0 = 0.2;
-  double noise = 0;  // relative noise of C per block and r point
+  double layer_grains = 420;  // N_layer per sample
+  double noise = 0;           // relative noise of C per block and r point
   // the layer's <v_x> per block: 7 (1 + x_b), x_b an AR(1) series of coefficient vx_ar1 and
   // stationary standard deviation vx_sigma (correlated blocks, the mean of the process is 7)
   double vx_ar1 = 0, vx_sigma = 0;
@@ -74,7 +75,7 @@ struct SyntheticRun {
       for (size_t l = 0; l < lags_tau.size(); ++l) {
         blk.corr_frames[l] = samples_per_block;
         blk.layer_samples[l] = samples_per_block;
-        blk.layer_count[l] = 420 * samples_per_block;
+        blk.layer_count[l] = layer_grains * samples_per_block;
         blk.vbar(l, 0) = 7.0 * (1 + x) * samples_per_block;
         for (int a = 0; a < 3; ++a) blk.u2(l, a) = (0.1 + 0.01 * a) * samples_per_block;
         for (int a = 0; a < 3; ++a) blk.layer_u2_inst[a] = (0.2 + 0.01 * a) * samples_per_block;

@@ -53,6 +53,22 @@ TEST(Stationarity, UnknownUntilTheWindowIsFullThenOnlyTheWindowCounts) {
   EXPECT_NEAR(m.drift(0).drift, 0.0, 1e-12);
 }
 
+TEST(Stationarity, ASampleFromAnEarlierStepStartsTheWindowAfresh) {
+  // a flat series over steps 0..400, then the timestep reset to 0 and a steep rise: mixed, the
+  // two time lines would give a window "full" at once and a drift of neither
+  StationarityMonitor m(100, 1);
+  for (int i = 0; i <= 400; ++i) m.add(i, {1000.0});
+  ASSERT_EQ(m.verdict(), Stationarity::stationary);
+  for (int i = 0; i < 100; ++i) m.add(i, {1.0 + i});
+  EXPECT_FALSE(m.full());
+  EXPECT_EQ(m.verdict(), Stationarity::unknown);
+  EXPECT_DOUBLE_EQ(m.last_step(), 99.0);
+  for (int i = 100; i <= 130; ++i) m.add(i, {1.0 + i});
+  ASSERT_TRUE(m.full());
+  EXPECT_EQ(m.verdict(), Stationarity::relaxing);  // the rise alone: +120 % of the mean
+  EXPECT_GT(m.drift(0).drift, 1.0);
+}
+
 TEST(Stationarity, RestartRoundTripKeepsTheWindow) {
   StationarityMonitor a(500, 3), b(500, 3);
   for (int i = 0; i < 800; ++i) a.add(i * 3, {1.0 + 1e-4 * i, 2.0, 3.0 - 1e-5 * i});
