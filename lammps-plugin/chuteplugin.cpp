@@ -1,4 +1,6 @@
 // Registers chutecorr's styles with LAMMPS: `plugin load chuteplugin.so`.
+#include <string>
+
 #include "chutecorr_version.h"
 #include "compute.h"
 #include "compute_chute_corr.h"
@@ -10,8 +12,6 @@
 #include "lammpsplugin.h"
 #include "library.h"
 #include "version.h"
-
-#include <string>
 
 #ifndef CHUTECORR_LAMMPS_VERSION_NUMBER
 #error "CHUTECORR_LAMMPS_VERSION_NUMBER (YYYYMMDD of the host LAMMPS) must be defined by CMake"

@@ -92,6 +92,12 @@ void ComputeChuteCorr::init() {
   layer_ = dynamic_cast<ComputeChuteLayer *>(modify->compute[ilayer]);
   if (!layer_)
     error->all(FLERR, "Compute chute/corr: compute {} is not of style chute/layer", layer_id_);
+  // C(r) is taken over the layer as a periodic plane: minimum-image pairs, the fft kernel's
+  // periodic grid; with a wall in x or y both would pair grains across it
+  if (!domain->xperiodic || !domain->yperiodic)
+    error->all(FLERR,
+               "Compute chute/corr requires periodic x and y boundaries (C(r) is taken "
+               "over the layer as a periodic plane)");
   if (std::fabs(domain->xprd - spec_.plane.lx) > 1e-12 * spec_.plane.lx ||
       std::fabs(domain->yprd - spec_.plane.ly) > 1e-12 * spec_.plane.ly)
     error->all(FLERR,

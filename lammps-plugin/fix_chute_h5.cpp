@@ -37,9 +37,6 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   path_ = arg[5];
   if (nevery <= 0) error->all(FLERR, "Fix chute/h5: N must be positive");
   if (per_block_ <= 0) error->all(FLERR, "Fix chute/h5: M (samples per block) must be positive");
-  // blocks are stamped with their steps and must follow each other in time: LAMMPS refuses
-  // reset_timestep while this fix exists (as for fix ave/time)
-  time_depend = 1;
   try {
     chutecorr::KeywordArgs a(narg, arg, 6);
     chutecorr::ProfileGrid profile;  // its bin, or 0 for none
@@ -112,6 +109,11 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
     shape_.map_ny = g.ny();
   }
   block_.resize(shape_);
+  // the volume-fraction profile weighs each grain by its volume: atom_style sphere's radius
+  if (shape_.nz > 0 && !atom->radius_flag)
+    error->all(FLERR,
+               "Fix chute/h5: the profiles need each grain's radius (atom_style sphere); "
+               "without it use profile none");
   dt_at_open_ = update->dt;
   open_file();
 }

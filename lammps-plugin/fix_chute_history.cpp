@@ -55,11 +55,6 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   // pack_exchange sends ncols_ values per migrating grain: LAMMPS sizes the exchange buffer's
   // slack from this (as src/fix_store_atom.cpp does); without it a long history overruns it.
   maxexchange = ncols_;
-  // the snapshots are stamped with their steps: a reset_timestep would let a stamp of the old
-  // time line match a step of the new one, and a lag velocity span another interval (seen: 1.5x
-  // the true velocity). LAMMPS refuses reset_timestep while such a fix exists (as for fix
-  // ave/correlate); rerun, which may step back, clears the stamps in advance().
-  time_depend = 1;
 
   restart_global = 1;
   restart_peratom = 1;
@@ -95,7 +90,40 @@ void FixChuteHistory::set_arrays(int i) {
 }
 
 void FixChuteHistory::setup(int) {
-  if (update->ntimestep % every_ == 0) advance(update->ntimestep);
+  // a run goes on from where the last one ended (or from a restart file's step, at most
+  // every - 1 steps after its last snapshot); a setup elsewhere means the time line was reset
+  // (reset_timestep). Checked once per run: rerun's frames each call setup, and may skip steps.
+  const bigint now = update->ntimestep;
+  if (expected_from_ >= 0 && (now < expected_from_ || now > expected_to_))
+    forget_snapshots(
+        fmt::format("step {} does not follow step {} of its history (the timestep "
+                    "was reset)",
+                    now, last_update_));
+  // a lag spanning a change of timestep would not be lag x dt long
+  if (dt_ > 0 && std::fabs(update->dt - dt_) > 1e-12 * dt_)
+    forget_snapshots(fmt::format(
+        "the timestep changed from {} to {} since its snapshots were taken", dt_, update->dt));
+  dt_ = update->dt;
+  expected_from_ = expected_to_ = -1;
+  if (now % every_ == 0) advance(now);
+}
+
+void FixChuteHistory::post_run() {
+  expected_from_ = expected_to_ = update->ntimestep;
+}
+
+// The snapshots are stamped with their steps. After a jump of the time line a stamp of the old one
+// could match a step of the new one, and a lag velocity would span another interval than the lag
+// (seen: 1.5x the true velocity after reset_timestep). The positions go on; the snapshots start
+// afresh, so each lag is ready again one lag after the jump. LAMMPS 2021 cannot be told to refuse
+// reset_timestep (time_depend also stops rerun there), so the history handles it.
+void FixChuteHistory::forget_snapshots(const std::string &why) {
+  for (auto &stamps : stamp_) std::fill(stamps.begin(), stamps.end(), bigint(-1));
+  // the unwrapped positions start anew from the image flags too (a rerun may jump anywhere)
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+  if (comm->me == 0)
+    error->warning(FLERR, "Compute chute/layer: {}: the lag snapshots start afresh", why);
+  last_update_ = -1;
 }
 
 void FixChuteHistory::end_of_step() {
@@ -104,8 +132,13 @@ void FixChuteHistory::end_of_step() {
 
 void FixChuteHistory::advance(bigint now) {
   if (now == last_update_) return;
-  if (now < last_update_)
-    for (auto &stamps : stamp_) std::fill(stamps.begin(), stamps.end(), bigint(-1));
+  if (now < last_update_)  // a rerun stepping back
+    forget_snapshots(fmt::format("step {} comes before step {} of its history", now, last_update_));
+  if (dt_ > 0 && std::fabs(update->dt - dt_) > 1e-12 * dt_)
+    error->all(FLERR,
+               "Compute chute/layer: the timestep changed during a run, from {} to {} (fix "
+               "dt/reset?); its lags are steps of one timestep",
+               dt_, update->dt);
   double **x = atom->x;
   const int *mask = atom->mask;
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
@@ -243,6 +276,8 @@ void FixChuteHistory::restart(char *raw) {
     return;
   }
   last_update_ = last;
+  expected_from_ = last;
+  expected_to_ = last + every_ - 1;
 }
 
 double FixChuteHistory::memory_usage() {

@@ -25,6 +25,7 @@ class FixChuteHistory : public Fix {
   ~FixChuteHistory() override;
   int setmask() override;
   void setup(int) override;
+  void post_run() override;
   void end_of_step() override;
 
   void grow_arrays(int) override;
@@ -62,6 +63,7 @@ class FixChuteHistory : public Fix {
 
  private:
   void advance(bigint now);
+  void forget_snapshots(const std::string &why);
   int column(int l, int slot) const { return 3 + 3 * (offset_[l] + slot); }
 
   int every_;
@@ -70,6 +72,8 @@ class FixChuteHistory : public Fix {
   std::vector<std::vector<bigint> > stamp_;  // time stamp of each slot, -1 if empty
   int ncols_;
   bigint last_update_ = -1;
+  double dt_ = -1;                                // the timestep of the snapshots
+  bigint expected_from_ = -1, expected_to_ = -1;  // where the next run's setup should be
   double **store_ = nullptr;
 };
 

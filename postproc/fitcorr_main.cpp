@@ -82,13 +82,15 @@ void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
       ->check(CLI::NonNegativeNumber);
 }
 
-chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOptions &opt) {
+chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOptions &opt,
+                            chutecorr::RunMetadata *meta = nullptr) {
   chutecorr::RunFile run;
   try {
     run = chutecorr::read_run_file(path);
   } catch (const chutecorr::RunFileError &e) {
     throw Failure{kBadFile, e.what()};
   }
+  if (meta) *meta = run.meta;
   if (opt.first_blocks > 0 && static_cast<long>(run.blocks.size()) > opt.first_blocks)
     run.blocks.resize(opt.first_blocks);
   int stride = 1;
@@ -248,7 +250,21 @@ int main(int argc, char **argv) {
         std::cout << fitcorr::fit_text(files[0], a);
     } else if (tab->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
-      for (const auto &f : files) runs.push_back(load(f, opt));
+      std::vector<chutecorr::RunMetadata> metas(files.size());
+      for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));
+      // replicas of one state measure the same thing (their block sizes may differ)
+      for (size_t i = 1; replicas && i < files.size(); ++i) {
+        auto d = chutecorr::measurement_difference(metas[0], metas[i], {"samples_per_block"});
+        const double h0 = chutecorr::RunDescription::from_metadata(metas[0]).user_number("h");
+        const double hi = chutecorr::RunDescription::from_metadata(metas[i]).user_number("h");
+        if (!d && std::isfinite(h0) && std::isfinite(hi) && h0 != hi)
+          d = {"h", std::to_string(h0), std::to_string(hi), false};
+        if (d)
+          throw Failure{kUsage,
+                        "--replicas: " + files[0] + " and " + files[i] +
+                            " are not replicas of one measurement: " + d.name +
+                            (d.is_array ? " differs" : " " + d.first + " against " + d.second)};
+      }
       std::string text;
       try {
         text = replicas ? fitcorr::replicas_table(files, runs, table_format)
@@ -262,7 +278,21 @@ int main(int argc, char **argv) {
         fitcorr::write_atomically(output, text);
     } else if (plt->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
-      for (const auto &f : files) runs.push_back(load(f, opt));
+      std::vector<chutecorr::RunMetadata> metas(files.size());
+      for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));
+      // replicas of one state measure the same thing (their block sizes may differ)
+      for (size_t i = 1; replicas && i < files.size(); ++i) {
+        auto d = chutecorr::measurement_difference(metas[0], metas[i], {"samples_per_block"});
+        const double h0 = chutecorr::RunDescription::from_metadata(metas[0]).user_number("h");
+        const double hi = chutecorr::RunDescription::from_metadata(metas[i]).user_number("h");
+        if (!d && std::isfinite(h0) && std::isfinite(hi) && h0 != hi)
+          d = {"h", std::to_string(h0), std::to_string(hi), false};
+        if (d)
+          throw Failure{kUsage,
+                        "--replicas: " + files[0] + " and " + files[i] +
+                            " are not replicas of one measurement: " + d.name +
+                            (d.is_array ? " differs" : " " + d.first + " against " + d.second)};
+      }
       mkdir(output.c_str(), 0755);
       struct stat st;
       if (stat(output.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))

@@ -1,5 +1,6 @@
 #include "run_description.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace chutecorr {
@@ -59,6 +60,24 @@ const std::vector<std::string> &RunDescription::measurement_names() {
     return n;
   }();
   return names;
+}
+
+MeasurementDifference measurement_difference(const RunMetadata &first, const RunMetadata &second,
+                                             const std::vector<std::string> &except) {
+  for (const std::string &k : RunDescription::measurement_names()) {
+    if (std::find(except.begin(), except.end(), k) != except.end()) continue;
+    auto a = first.numbers.find(k), b = second.numbers.find(k);
+    if (a != first.numbers.end() && b != second.numbers.end() &&
+        std::fabs(a->second - b->second) > 1e-12 * std::max(1.0, std::fabs(a->second)))
+      return {k, std::to_string(a->second), std::to_string(b->second), false};
+    auto sa = first.strings.find(k), sb = second.strings.find(k);
+    if (sa != first.strings.end() && sb != second.strings.end() && sa->second != sb->second)
+      return {k, sa->second, sb->second, false};
+    auto aa = first.arrays.find(k), ab = second.arrays.find(k);
+    if (aa != first.arrays.end() && ab != second.arrays.end() && aa->second != ab->second)
+      return {k, "", "", true};
+  }
+  return {};
 }
 
 const std::vector<std::string> &RunDescription::per_block_names() {

@@ -51,6 +51,18 @@ struct RunDescription {
   static const std::vector<std::string> &per_block_names();
 };
 
+// The first measurement attribute (RunDescription::measurement_names(), less `except`) on which
+// two files' attributes differ; an attribute that either lacks is not compared. Appending to a
+// run file and fitcorr's --replicas both refuse on one.
+struct MeasurementDifference {
+  std::string name;           // empty: none
+  std::string first, second;  // the two values as text (arrays: empty)
+  bool is_array = false;
+  explicit operator bool() const { return !name.empty(); }
+};
+MeasurementDifference measurement_difference(const RunMetadata &first, const RunMetadata &second,
+                                             const std::vector<std::string> &except = {});
+
 // The table behind to_metadata and from_metadata: a new attribute is a member above and a row
 // here (this file), plus its line in docs/run-file.md and the code that sets it.
 namespace run_description_detail {

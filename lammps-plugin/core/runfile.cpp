@@ -211,26 +211,15 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
       throw RunFileError("run file " + path + " holds blocks of another shape; cannot append");
     // the blocks of one file must measure the same thing: the description that the analysis
     // reads from the file's attributes must hold for the new blocks too
-    for (const std::string &k : RunDescription::measurement_names()) {
-      const auto &on = old.meta.numbers;
-      auto a = on.find(k), b = meta.numbers.find(k);
-      if (a != on.end() && b != meta.numbers.end() &&
-          std::fabs(a->second - b->second) > 1e-12 * std::max(1.0, std::fabs(a->second)))
-        throw RunFileError("run file " + path + " was written with " + k + " = " +
-                           std::to_string(a->second) + ", this run has " +
-                           std::to_string(b->second) +
-                           "; cannot append (a new file, or the "
-                           "same settings)");
-      const auto &os = old.meta.strings;
-      auto sa = os.find(k), sb = meta.strings.find(k);
-      if (sa != os.end() && sb != meta.strings.end() && sa->second != sb->second)
-        throw RunFileError("run file " + path + " was written with " + k + " '" + sa->second +
-                           "', this run has '" + sb->second + "'; cannot append");
-      const auto &oa = old.meta.arrays;
-      auto aa = oa.find(k), ab = meta.arrays.find(k);
-      if (aa != oa.end() && ab != meta.arrays.end() && aa->second != ab->second)
-        throw RunFileError("run file " + path + " was written with other " + k +
-                           (k == "lags_steps" ? " (other lags)" : "") + "; cannot append");
+    if (MeasurementDifference d = measurement_difference(old.meta, meta)) {
+      if (d.is_array)
+        throw RunFileError("run file " + path + " was written with other " + d.name +
+                           (d.name == "lags_steps" ? " (other lags)" : "") + "; cannot append");
+      const bool text = old.meta.strings.count(d.name) > 0;
+      const std::string q = text ? "'" : "";
+      throw RunFileError("run file " + path + " was written with " + d.name + (text ? " " : " = ") +
+                         q + d.first + q + ", this run has " + q + d.second + q +
+                         "; cannot append (a new file, or the same settings)");
     }
     if (!old.has_u2_inst)
       throw RunFileError("run file " + path +

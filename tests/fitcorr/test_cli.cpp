@@ -301,6 +301,18 @@ TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
   EXPECT_EQ(run("table" + args + " --replicas --format csv").code, 0);
   EXPECT_EQ(run("table " + files[0] + " --replicas").code, 1);
   EXPECT_EQ(run("table" + args + " --replicas --format tex").code, 1);
+  // files of another state are not replicas: refused, naming what differs (they were averaged)
+  SyntheticRun other;
+  other.theta = 22;
+  other.write(dir + "/other.h5");
+  Result mixed = run("table" + args + " " + dir + "/other.h5 --replicas");
+  EXPECT_EQ(mixed.code, 1);
+  EXPECT_NE(mixed.err.find("are not replicas of one measurement: theta"), std::string::npos)
+      << mixed.err;
+  SyntheticRun bigger;  // another block size alone: still a replica
+  bigger.samples_per_block = 80;
+  bigger.write(dir + "/bigger.h5");
+  EXPECT_EQ(run("table" + args + " " + dir + "/bigger.h5 --replicas").code, 0);
 }
 
 // Hostile options (issue #14): every bad value of every analysis option is a usage error (exit 1)

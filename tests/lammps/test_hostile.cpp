@@ -20,10 +20,14 @@ std::string scene_run(const std::string &extra_fix_args, const std::string &afte
          "timestep 1e-4\nfix i all nve/sphere\n" +
          after;
 }
-// A free-streaming 4 x 4 x 10 lattice (no chute/base), for the measurement styles.
-std::string streaming(const std::string &lines) {
-  return "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p f\n"
-         "lattice sc 1.0\nregion box block 0 4 0 4 0 10\ncreate_box 1 box\ncreate_atoms 1 box\n"
+// A free-streaming 4 x 4 x 10 lattice (no chute/base), for the measurement styles; `head` may
+// replace the atom style and boundaries.
+std::string streaming(const std::string &lines,
+                      const std::string &head = "atom_style sphere\nboundary p p f\n",
+                      const std::string &after_box = "") {
+  return "plugin load PLUGIN\nunits lj\n" + head +
+         "lattice sc 1.0\nregion box block 0 4 0 4 0 10\ncreate_box 1 box\ncreate_atoms 1 box\n" +
+         after_box +
          "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
          "velocity all set 1.0 0.0 0.0\ntimestep 0.01\nfix nve all nve\n" +
          lines + "run 20\n";
@@ -182,9 +186,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"PeratomMaybe", layer("every 10 lags 10 peratom maybe"), "peratom must be yes"},
         BadInput{"HistoryUnfixed", streaming(kLayer + "unfix L_CHUTE_HISTORY\n"),
                  "its history fix L_CHUTE_HISTORY was deleted"},
-        // a lag velocity would span another interval than the lag (1.5x the true one, seen)
-        BadInput{"ResetTimestepUnderLags", streaming(kLayer + "run 20\nreset_timestep 10\n"),
-                 "Cannot reset timestep with"},
+        // fix dt/reset changes the timestep within a run: a lag of steps is no fixed time
+        BadInput{"TimestepChangedWithinARun",
+                 streaming(kLayer + "fix dtr all dt/reset 1 NULL 0.02 0.5 units box\n"),
+                 "the timestep changed during a run"},
         BadInput{"HistoryByHandBadLag", streaming("fix h all chute/history 10 15 snapshots 3\n"),
                  "must be a positive multiple of every"},
         BadInput{"HistoryByHandHuge",
@@ -218,6 +223,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"MapWithTheDirectKernel", corr("map 2 method direct"), "map needs method fft"},
         BadInput{"MapTooFine", corr("map 2 width 0.003 fftol 1e-4"), "values per sample"},
         BadInput{"UnknownKeyword", corr("kernel gauss"), "unknown keyword kernel"},
+        // C(r) over a plane with a wall would pair grains across it (minimum image, fft grid)
+        BadInput{"WallInX",
+                 streaming(kLayer + "compute C all chute/corr L\n",
+                           "atom_style sphere\nboundary f p f\n"),
+                 "requires periodic x and y boundaries"},
         BadInput{"LayerRemoved",
                  streaming(kLayer + "compute C all chute/corr L\nthermo_style custom step "
                                     "c_C[1][2]\nthermo 10\nuncompute L\n"),
@@ -235,6 +245,12 @@ INSTANTIATE_TEST_SUITE_P(
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 0 x.h5 corr "
                                     "C\n"),
                  "M (samples per block) must be positive"},
+        // was a segmentation fault: the profiles read atom->radius
+        BadInput{"ProfilesWithoutRadii",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\n",
+                           "atom_style atomic\nboundary p p f\n", "mass * 1.0\n"),
+                 "the profiles need each grain's radius"},
         BadInput{"HistHuge", h5("hist 2000000000 6"), "hist needs 0..100000 bins"},
         BadInput{"HistNegative", h5("hist -1 6"), "hist needs 0..100000 bins"},
         BadInput{"HistRangeNaN", h5("hist 10 nan"),

@@ -314,6 +314,45 @@ TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
   EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
 }
 
+// reset_timestep between runs: a snapshot of the old time line must not serve the new one (a
+// lag-20 velocity at the new step 20 was taken from the old step 0, 30 steps back: 1.5x the true
+// velocity). The history starts afresh, says so, and each lag is ready one lag after the jump.
+TEST(RunFileFromLammps, ALagVelocityNeverSpansTwoTimeLines) {
+  LmpRun r = run_lmp(free_streaming() + kMeasure +
+                     "compute L2 all chute/layer every 10 lags 10 20 bulk 5 1.1\n"
+                     "variable lag10 equal c_L2[1][2]\nvariable lag20 equal c_L2[2][2]\n"
+                     "variable valid20 equal c_L2[2][8]\n"
+                     "thermo_style custom step v_lag10 v_lag20 v_valid20\nthermo 10\n"
+                     "run 20\nreset_timestep 10\nrun 10\n"
+                     "print \"RESULT valid20 $(v_valid20)\"\nrun 10\n"
+                     "print \"RESULT valid30 $(v_valid20)\"\nprint \"RESULT lag10 $(v_lag10)\"\n"
+                     "print \"RESULT lag20 $(v_lag20)\"\n"
+                     // forward by one sampling interval: the step-30 snapshot was taken 0
+                     // steps before step 40, not 10 (its "velocity" would be 0)
+                     "variable valid10 equal c_L2[1][8]\n"
+                     "thermo_style custom step v_lag10 v_valid10\n"
+                     "reset_timestep 40\nrun 0\nprint \"RESULT forward $(v_valid10)\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.result("valid20"), 0);  // its snapshot would be of the old time line
+  EXPECT_EQ(r.result("valid30"), 1);
+  // free streaming at constant velocity: every lag's layer velocity is the same
+  EXPECT_NEAR(r.result("lag20"), r.result("lag10"), 1e-9 * r.result("lag10"));
+  EXPECT_EQ(r.result("forward"), 0);
+  // a new timestep between runs: a lag spanning the change would not be lag x dt long
+  LmpRun dt = run_lmp(free_streaming() +
+                      "compute L2 all chute/layer every 10 lags 10 20 bulk 5 1.1\n"
+                      "variable valid20 equal c_L2[2][8]\nthermo_style custom step v_valid20\n"
+                      "thermo 10\nrun 30\ntimestep 0.02\nrun 10\n"
+                      "print \"RESULT valid $(v_valid20)\"\n");
+  ASSERT_EQ(dt.exit_code, 0) << dt.output;
+  EXPECT_EQ(dt.result("valid"), 0);
+  EXPECT_NE(dt.output.find("the timestep changed from 0.01 to 0.02"), std::string::npos)
+      << dt.output;
+  EXPECT_NE(r.output.find("does not follow step 20 of its history (the timestep was reset)"),
+            std::string::npos)
+      << r.output;
+}
+
 // The last, partial block is written when the fix goes (end of input or unfix); if the file is
 // gone by then the loss is said, not swallowed; an empty layer is said when its block is written.
 TEST(RunFileFromLammps, APartialBlockThatCannotBeWrittenAndAnEmptyLayerAreSaid) {
@@ -582,7 +621,14 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
                             {"-var dt 0", "dt must be positive"},
                             {"-var fast -1", "fast and warm must not be negative"},
                             {"-var warm -5", "fast and warm must not be negative"},
-                            {"-var replicate 1.5", "replicate must be a whole number"}}) {
+                            {"-var replicate 1.5", "replicate must be a whole number"},
+                            {"-var lx 0", "lx and ly must be positive"},
+                            {"-var n -5", "n must be a whole number >= 0"},
+                            {"-var h -5 -var n 0", "h must be positive"},
+                            {"-var kn 0", "kn must be positive"},
+                            {"-var mu -1", "gamman and mu must not be negative"},
+                            {"-var restartevery -5", "restartevery must be a whole number"},
+                            {"-var layer sideways", "layer must be bulk or surface"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                        std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
     EXPECT_NE(r.exit_code, 0) << bad;

@@ -48,6 +48,7 @@ struct SyntheticRun {
     RunDescription d;
     for (size_t c = 0; c < comps.size(); ++c) d.components += (c ? "," : "") + comps[c];
     d.dr = dr;
+    d.samples_per_block = samples_per_block;
     d.area = area;
     d.profile_bin = bin;
     d.profile_zlo = 0;
