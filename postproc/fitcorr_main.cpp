@@ -189,6 +189,8 @@ int main(int argc, char **argv) {
       ->check(CLI::Range(3, 1000));
   imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(kPositive);
   imp->add_option("-o,--output", output, "the run file to write")->required();
+  bool overwrite = false;
+  imp->add_flag("--overwrite", overwrite, "replace the output file if it exists (else an error)");
   imp->add_option("--format", format, "text or json (what was written)")
       ->check(CLI::IsMember({"text", "json"}));
 
@@ -216,6 +218,9 @@ int main(int argc, char **argv) {
                                     "from 1 to 1e12)"};
         text.lags_steps.push_back(v);
       }
+      // never replace a file unasked: the output may be a run file of fix chute/h5
+      if (!overwrite && std::ifstream(output).good())
+        throw Failure{kUsage, output + " exists; --overwrite replaces it"};
       chutecorr::RunFile rf;
       try {
         rf = fitcorr::import_text(text);

@@ -382,6 +382,15 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
   std::string imp = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
                     "/corr.txt --lags 10,200 -o " + r.dir + "/imported.h5 --area 16 > /dev/null";
   ASSERT_EQ(std::system(imp.c_str()), 0);
+  // an import onto an existing file (here a copy of fix chute/h5's run file) is refused unless
+  // asked, and leaves the file as it was
+  ASSERT_EQ(std::system(("cp " + r.dir + "/run.h5 " + r.dir + "/kept.h5").c_str()), 0);
+  const std::string onto = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
+                           "/corr.txt --lags 10,200 --area 16 -o " + r.dir + "/kept.h5";
+  EXPECT_NE(std::system((onto + " > /dev/null 2>&1").c_str()), 0);
+  EXPECT_EQ(chutecorr::read_run_file(r.dir + "/kept.h5").total().corr_numerator,
+            chutecorr::read_run_file(r.dir + "/run.h5").total().corr_numerator);
+  EXPECT_EQ(std::system((onto + " --overwrite > /dev/null 2>&1").c_str()), 0);
   chutecorr::RunFile a = chutecorr::read_run_file(r.dir + "/run.h5");
   chutecorr::RunFile b = chutecorr::read_run_file(r.dir + "/imported.h5");
   chutecorr::Block ta = a.total(), tb = b.total();
