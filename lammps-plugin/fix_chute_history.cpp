@@ -52,6 +52,7 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
     stamp_.emplace_back(k + 1, -1);
   }
   ncols_ = 3 + 3 * total;
+  arrays_.resize(1 + total);
   // pack_exchange sends ncols_ values per migrating grain: LAMMPS sizes the exchange buffer's
   // slack from this (as src/fix_store_atom.cpp does); without it a long history overruns it.
   maxexchange = ncols_;
@@ -76,7 +77,6 @@ double FixChuteHistory::values_per_grain(const std::vector<bigint> &lags, bigint
 FixChuteHistory::~FixChuteHistory() {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(store_);
 }
 
 int FixChuteHistory::setmask() {
@@ -85,8 +85,10 @@ int FixChuteHistory::setmask() {
 
 void FixChuteHistory::set_arrays(int i) {
   // a new atom: its unwrapped position starts from its image-unwrapped one; no snapshots yet
-  domain->unmap(atom->x[i], atom->image[i], store_[i]);
-  for (int c = 3; c < ncols_; ++c) store_[i][c] = NAN;
+  const size_t at = 3 * static_cast<size_t>(i);
+  domain->unmap(atom->x[i], atom->image[i], &arrays_[0][at]);
+  for (size_t k = 1; k < arrays_.size(); ++k)
+    arrays_[k][at] = arrays_[k][at + 1] = arrays_[k][at + 2] = NAN;
 }
 
 void FixChuteHistory::setup(int) {
@@ -148,29 +150,28 @@ void FixChuteHistory::advance(bigint now) {
   for (int l = 0; l < nlags(); ++l) {
     if (now % stride_[l]) continue;
     const int slot = static_cast<int>((now / stride_[l]) % slots_[l]);
-    due.push_back(column(l, slot));
+    due.push_back(slot_array(l, slot));
     stamp_[l][slot] = now;
   }
-  // one pass over the grains (a grain's row is 3 + 3 sum_l (K_l + 1) doubles: a pass per lag
-  // would fetch every row again)
+  // the positions, one streaming pass; then each due slot is a copy of them (NaN for grains
+  // outside the group, which have no snapshot)
+  const int n = atom->nlocal;
+  double *pos = arrays_[0].data();
   int too_far = 0;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    double *row = store_[i];
-    if (!(mask[i] & groupbit)) {
-      for (int c : due) row[c] = row[c + 1] = row[c + 2] = NAN;
-      continue;
-    }
+  for (int i = 0; i < n; ++i) {
+    if (!(mask[i] & groupbit)) continue;
     for (int a = 0; a < 3; ++a) {
-      double d = x[i][a] - row[a];
+      double d = x[i][a] - pos[3 * i + a];
       if (periodic[a]) d -= prd[a] * std::nearbyint(d / prd[a]);
       if (std::fabs(d) > 0.25 * prd[a]) too_far = 1;
-      row[a] += d;
+      pos[3 * i + a] += d;
     }
-    for (int c : due) {
-      row[c] = row[0];
-      row[c + 1] = row[1];
-      row[c + 2] = row[2];
-    }
+  }
+  for (int k : due) {
+    double *snap = arrays_[k].data();
+    std::memcpy(snap, pos, 3 * sizeof(double) * static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+      if (!(mask[i] & groupbit)) snap[3 * i] = snap[3 * i + 1] = snap[3 * i + 2] = NAN;
   }
   int any = 0;
   MPI_Allreduce(&too_far, &any, 1, MPI_INT, MPI_MAX, world);
@@ -190,31 +191,42 @@ bool FixChuteHistory::lag_ready(int l, bigint now) const {
 
 const double *FixChuteHistory::snapshot_before(int i, int l, bigint now) const {
   int slot = static_cast<int>(((now - lags_[l]) / stride_[l]) % slots_[l]);
-  const double *s = &store_[i][column(l, slot)];
+  const double *s = &arrays_[slot_array(l, slot)][3 * static_cast<size_t>(i)];
   return std::isnan(s[0]) ? nullptr : s;
 }
 
+void FixChuteHistory::gather(int i, double *out) const {
+  for (size_t k = 0; k < arrays_.size(); ++k)
+    std::memcpy(out + 3 * k, &arrays_[k][3 * static_cast<size_t>(i)], 3 * sizeof(double));
+}
+
+void FixChuteHistory::scatter(int i, const double *in) {
+  for (size_t k = 0; k < arrays_.size(); ++k)
+    std::memcpy(&arrays_[k][3 * static_cast<size_t>(i)], in + 3 * k, 3 * sizeof(double));
+}
+
 void FixChuteHistory::grow_arrays(int nmax) {
-  memory->grow(store_, nmax, ncols_, "chute/history:store");
+  for (auto &a : arrays_) a.resize(3 * static_cast<size_t>(nmax));
 }
 
 void FixChuteHistory::copy_arrays(int i, int j, int) {
-  std::memcpy(store_[j], store_[i], sizeof(double) * ncols_);
+  for (auto &a : arrays_)
+    std::memcpy(&a[3 * static_cast<size_t>(j)], &a[3 * static_cast<size_t>(i)], 3 * sizeof(double));
 }
 
 int FixChuteHistory::pack_exchange(int i, double *buf) {
-  std::memcpy(buf, store_[i], sizeof(double) * ncols_);
+  gather(i, buf);
   return ncols_;
 }
 
 int FixChuteHistory::unpack_exchange(int nlocal, double *buf) {
-  std::memcpy(store_[nlocal], buf, sizeof(double) * ncols_);
+  scatter(nlocal, buf);
   return ncols_;
 }
 
 int FixChuteHistory::pack_restart(int i, double *buf) {
   buf[0] = ncols_ + 1;  // other fixes skip our values by this count
-  std::memcpy(buf + 1, store_[i], sizeof(double) * ncols_);
+  gather(i, buf + 1);
   return ncols_ + 1;
 }
 
@@ -228,7 +240,7 @@ void FixChuteHistory::unpack_restart(int nlocal, int nth) {
     set_arrays(nlocal);
     return;
   }
-  std::memcpy(store_[nlocal], &extra[nlocal][m + 1], sizeof(double) * ncols_);
+  scatter(nlocal, &extra[nlocal][m + 1]);
 }
 
 int FixChuteHistory::size_restart(int) {

@@ -2,7 +2,9 @@
    Keeps, for every atom of the group, its exactly unwrapped position (advanced by minimum-image
    increments every N steps, so it never depends on image flags, which wrap after 512 box
    lengths) and, for each lag dt_l, a ring of K_l + 1 snapshots taken every dt_l / K_l steps.
-   Arrays migrate with their atoms between ranks and go into restart files. */
+   Arrays migrate with their atoms between ranks and go into restart files. Stored slot-major:
+   one array of xyz per snapshot slot (and one of the positions), so that a snapshot is a
+   streaming copy of the positions, not a write into every grain's scattered row. */
 #ifdef FIX_CLASS
 // clang-format off
 FixStyle(chute/history,FixChuteHistory);
@@ -54,7 +56,7 @@ class FixChuteHistory : public Fix {
   int slots(int l) const { return slots_[l]; }
   bigint stride(int l) const { return stride_[l]; }
   // Unwrapped position of local atom i now (as of the last update).
-  const double *unwrapped(int i) const { return &store_[i][0]; }
+  const double *unwrapped(int i) const { return &arrays_[0][3 * static_cast<size_t>(i)]; }
   // Snapshot of local atom i taken lag(l) steps before `now`, or nullptr if none was taken then
   // (the atom did not exist yet, or the run is younger than the lag). Valid only when
   // now % stride(l) == 0.
@@ -64,7 +66,10 @@ class FixChuteHistory : public Fix {
  private:
   void advance(bigint now);
   void forget_snapshots(const std::string &why);
-  int column(int l, int slot) const { return 3 + 3 * (offset_[l] + slot); }
+  // the array of lag l's snapshot slot (array 0 holds the unwrapped positions)
+  int slot_array(int l, int slot) const { return 1 + offset_[l] + slot; }
+  void gather(int i, double *out) const;  // atom i's ncols_ values, positions first
+  void scatter(int i, const double *in);  // the inverse
 
   int every_;
   std::vector<bigint> lags_, stride_;
@@ -74,7 +79,7 @@ class FixChuteHistory : public Fix {
   bigint last_update_ = -1;
   double dt_ = -1;                                // the timestep of the snapshots
   bigint expected_from_ = -1, expected_to_ = -1;  // where the next run's setup should be
-  double **store_ = nullptr;
+  std::vector<std::vector<double> > arrays_;      // [array][3 i + a]
 };
 
 }  // namespace LAMMPS_NS
