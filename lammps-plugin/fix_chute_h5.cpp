@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -299,11 +300,15 @@ void FixChuteH5::sample() {
       for (long long r : p.raw())
         if (r > limit || r < -limit) throw std::overflow_error("partial sum");
     } catch (const std::overflow_error &) {
-      error->one(
-          FLERR,
+      const std::string message =
           "Fix chute/h5: a grain's velocity (above ~1400 sqrt(g d)) or a profile bin's sum is "
           "beyond the profiles' exact fixed-point range; the flow has blown up (or use "
-          "profile none)");
+          "profile none)";
+      // error->one ends in MPI_Abort; with LAMMPS_EXCEPTIONS (as setup.sh builds LAMMPS) main()
+      // aborts without flushing, and a piped screen and the log file lose the message (seen):
+      // it goes to the unbuffered standard error first
+      std::fprintf(stderr, "ERROR on proc %d: %s\n", comm->me, message.c_str());
+      error->one(FLERR, message);
     }
     std::vector<long long> total(p.raw().size());
     MPI_Reduce(p.raw().data(), total.data(), static_cast<int>(total.size()), MPI_LONG_LONG, MPI_SUM,

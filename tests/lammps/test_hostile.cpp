@@ -251,6 +251,11 @@ INSTANTIATE_TEST_SUITE_P(
                                     "corr C\n",
                            "atom_style atomic\nboundary p p f\n", "mass * 1.0\n"),
                  "the profiles need each grain's radius"},
+        // one rank's error (MPI_Abort): its message was lost when the output is a pipe
+        BadInput{"BlownUpFlowInTheProfiles",
+                 streaming("velocity all set 1e5 0 0\ntimestep 1e-7\n" + kLayer +
+                           "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\n"),
+                 "beyond the profiles' exact fixed-point range"},
         BadInput{"HistHuge", h5("hist 2000000000 6"), "hist needs 0..100000 bins"},
         BadInput{"HistNegative", h5("hist -1 6"), "hist needs 0..100000 bins"},
         BadInput{"HistRangeNaN", h5("hist 10 nan"),
