@@ -11,6 +11,8 @@
 #   tile       -var replicate 2: a 10 d x 10 d pile (2272 grains, mu(I) start) run TILE_STEPS,
 #              then tiled 2 x 2 (9088 grains) and relaxed; its small-pile steps cost a quarter
 #   tile_stationary  the same from the 10 d x 10 d pile of "small" (after 5e6 steps), relaxed 2e5
+#   tile_long  that tiled pile after its 2e5-step relaxation, relaxed 6e5 more (8e5 = 80 tau0 in
+#              all, the columns' replica spacing): a too-short relaxation or the small box
 # Each runs RUN steps at dt (after the fast stage; after tiling), then a measured replica of
 # MEASURE steps (1 bulk layer, 6 components, 5 lags, every 100: the columns' replica), fitted.
 #   bench/protocols.sh run [PROTOCOL ...]   (resumable: a finished protocol is skipped)
@@ -71,6 +73,10 @@ if [ "$mode" = run ]; then
         # the 10 d x 10 d mu(I) pile of "small" (stationary by the verdict), tiled and relaxed 2e5
         "$build/lmp" "${common[@]}" -var n 9088 -var start small_rheology.data -var replicate 2 -var run 200000 \
           -var restartevery 200000 -var out "$p" -log "$p.log" ;;
+      tile_long)
+        # tile_stationary's state at the end of its relaxation (before its replica), 6e5 more
+        "$build/lmp" "${common[@]}" -var n 9088 -var start tile_stationary.data -var run 600000 \
+          -var restartevery 600000 -var out "$p" -log "$p.log" ;;
       *) echo "protocols.sh: unknown protocol $p" >&2; exit 2 ;;
     esac
     replica "$p"
@@ -208,7 +214,7 @@ fi
 fin=$res/protocols_final.tsv
 {
   printf 'protocol\tphi_bulk\tvx\tgammadot\tu2x\tu2y\tu2z\tlambda_yy\n'
-  for f in "$val/t25h20.fit.json" $(for p in rheology fast continue tile rheology_ext reference_ext tile_stationary; do
+  for f in "$val/t25h20.fit.json" $(for p in rheology fast continue tile rheology_ext reference_ext tile_stationary tile_long; do
       [ -f "$p.done" ] && echo "$p.rep.fit.json"; done); do
     name=$(basename "$f" .fit.json); name=${name%.rep}; [ "$name" = t25h20 ] && name=reference
     jq -r --arg n "$name" 'def ve($x): "\($x.value) ± \($x.err)";
