@@ -16,7 +16,8 @@
 # in the run folder; contact histories start anew), into tTHETA_continued.tsv, whose tau column
 # counts the earlier run's time too. BASES="authors generated" (default) chooses the bases.
 # GAMMAT=G runs the piles with tangential damping G (inputs/chute.in -var gammat; Silbert et al.
-# 2003 used gamman/2 = 25), into tTHETA_gammatG.tsv, the piles named *_gtG.
+# 2003 used gamman/2 = 25), into tTHETA_gammatG.tsv, the piles named *_gtG. LX, LY other than the
+# one tile 20 x 10 go into tTHETA_tileLXxLY.tsv, the piles named *_tileLXxLY.
 # Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends)
 # and t${THETA}_series.tsv (each pile's <v_x> every 10 tau0).
 set -euo pipefail
@@ -28,8 +29,10 @@ lx=${LX:-20} ly=${LY:-10}  # the authors' tile is 20 d x 10 d
 run_folder bench/hstop_driver
 private_copies
 cp "$build/data.chute" data.chute
-tag="" contact=()
-if [ -n "${GAMMAT:-}" ]; then tag=_gammat$GAMMAT contact=(-var gammat "$GAMMAT"); fi
+tag="" suffix="" contact=()
+if [ -n "${GAMMAT:-}" ]; then tag=_gammat$GAMMAT suffix=_gt$GAMMAT contact=(-var gammat "$GAMMAT"); fi
+# another base than one 20 d x 10 d tile: its own results and pile names
+if [ "$lx" != 20 ] || [ "$ly" != 10 ]; then tag+=_tile${lx}x$ly suffix+=_tile${lx}x$ly; fi
 first_tsv=t$theta$tag.tsv
 tsv=$first_tsv
 [ "${CONTINUE:-0}" = 1 ] && tsv=t$theta${tag}_continued.tsv
@@ -48,7 +51,7 @@ HALT
 for h in $heights; do
   v=$(awk -v h="$h" 'BEGIN { printf "%.3f", 9.2 * (h / 20) ^ 1.5 }')
   for base in ${BASES:-authors generated}; do
-    name=${base}_h$h${tag:+_gt$GAMMAT}
+    name=${base}_h$h$suffix
     grep -q "^$base	$h	" "$tsv" && continue  # done before (resumable)
     file=(); [ $base = authors ] && file=(-var bfile data.chute -var btilex 20 -var btiley 10)
     from=(-var seed 12345 -var bagnold "$v") log=$name.log out=$name earlier=0
