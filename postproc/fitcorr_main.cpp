@@ -13,6 +13,7 @@
 #include "analysis.h"
 #include "chutecorr_version.h"
 #include "import_text.h"
+#include "keyword_args.h"
 #include "replicas.h"
 #include "report.h"
 #include "run_description.h"
@@ -132,6 +133,23 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
         kNoFit,
         path + ": no correlation function could be fitted (non-positive C or too few points)"};
   return a;
+}
+
+// Replicas of one state measure the same thing (their block sizes may differ) at the same h:
+// files of another measurement averaged as replicas would be a silently wrong mean.
+void check_replicas(const std::vector<std::string> &files,
+                    const std::vector<chutecorr::RunMetadata> &metas) {
+  for (size_t i = 1; i < files.size(); ++i) {
+    auto d = chutecorr::measurement_difference(metas[0], metas[i], {"samples_per_block"});
+    const double h0 = chutecorr::RunDescription::from_metadata(metas[0]).user_number("h");
+    const double hi = chutecorr::RunDescription::from_metadata(metas[i]).user_number("h");
+    if (!d && std::isfinite(h0) && std::isfinite(hi) && h0 != hi)
+      d = {"h", chutecorr::KeywordArgs::show(h0), chutecorr::KeywordArgs::show(hi), false};
+    if (d)
+      throw Failure{kUsage, "--replicas: " + files[0] + " and " + files[i] +
+                                " are not replicas of one measurement: " + d.name +
+                                (d.is_array ? " differs" : " " + d.first + " against " + d.second)};
+  }
 }
 
 }  // namespace
@@ -257,19 +275,7 @@ int main(int argc, char **argv) {
       std::vector<chutecorr::RunAnalysis> runs;
       std::vector<chutecorr::RunMetadata> metas(files.size());
       for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));
-      // replicas of one state measure the same thing (their block sizes may differ)
-      for (size_t i = 1; replicas && i < files.size(); ++i) {
-        auto d = chutecorr::measurement_difference(metas[0], metas[i], {"samples_per_block"});
-        const double h0 = chutecorr::RunDescription::from_metadata(metas[0]).user_number("h");
-        const double hi = chutecorr::RunDescription::from_metadata(metas[i]).user_number("h");
-        if (!d && std::isfinite(h0) && std::isfinite(hi) && h0 != hi)
-          d = {"h", std::to_string(h0), std::to_string(hi), false};
-        if (d)
-          throw Failure{kUsage,
-                        "--replicas: " + files[0] + " and " + files[i] +
-                            " are not replicas of one measurement: " + d.name +
-                            (d.is_array ? " differs" : " " + d.first + " against " + d.second)};
-      }
+      if (replicas) check_replicas(files, metas);
       std::string text;
       try {
         text = replicas ? fitcorr::replicas_table(files, runs, table_format)
@@ -283,21 +289,7 @@ int main(int argc, char **argv) {
         fitcorr::write_atomically(output, text);
     } else if (plt->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
-      std::vector<chutecorr::RunMetadata> metas(files.size());
-      for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));
-      // replicas of one state measure the same thing (their block sizes may differ)
-      for (size_t i = 1; replicas && i < files.size(); ++i) {
-        auto d = chutecorr::measurement_difference(metas[0], metas[i], {"samples_per_block"});
-        const double h0 = chutecorr::RunDescription::from_metadata(metas[0]).user_number("h");
-        const double hi = chutecorr::RunDescription::from_metadata(metas[i]).user_number("h");
-        if (!d && std::isfinite(h0) && std::isfinite(hi) && h0 != hi)
-          d = {"h", std::to_string(h0), std::to_string(hi), false};
-        if (d)
-          throw Failure{kUsage,
-                        "--replicas: " + files[0] + " and " + files[i] +
-                            " are not replicas of one measurement: " + d.name +
-                            (d.is_array ? " differs" : " " + d.first + " against " + d.second)};
-      }
+      for (const auto &f : files) runs.push_back(load(f, opt));
       mkdir(output.c_str(), 0755);
       struct stat st;
       if (stat(output.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))

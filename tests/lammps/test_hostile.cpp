@@ -275,7 +275,7 @@ INSTANTIATE_TEST_SUITE_P(
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C\nrun 20\nunfix H\ntimestep 0.02\n"
                                     "fix H2 all chute/h5 10 5 x.h5 corr C mode append\n"),
-                 "was written with dt = 0.010000, this run has 0.020000"},
+                 "was written with dt = 0.01, this run has 0.02"},
         BadInput{"AppendWithOtherLags",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C\nrun 20\nunfix H\nuncompute C\nuncompute L\n"
