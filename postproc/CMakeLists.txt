@@ -1,6 +1,6 @@
 # What only fitcorr uses: the analysis of a run file (fits, error bars, the blocking analysis).
 # The plugin builds without it.
-add_library(fitcorr_analysis STATIC analysis.cpp fit.cpp blocking.cpp pdf_shape.cpp)
+add_library(fitcorr_analysis STATIC analysis.cpp fit.cpp blocking.cpp pdf_shape.cpp hstop.cpp)
 target_include_directories(fitcorr_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fitcorr_analysis PUBLIC chutecorr_core Eigen3::Eigen)
 target_compile_options(fitcorr_analysis PRIVATE -Wall -Wextra)

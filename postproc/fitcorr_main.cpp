@@ -12,6 +12,7 @@
 
 #include "analysis.h"
 #include "chutecorr_version.h"
+#include "hstop.h"
 #include "import_text.h"
 #include "keyword_args.h"
 #include "replicas.h"
@@ -152,6 +153,47 @@ void check_replicas(const std::vector<std::string> &files,
   }
 }
 
+auto number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json hstop_json(const std::vector<fitcorr::HstopBracket> &brackets, double theta,
+                          double paper) {
+  nlohmann::json j{{"theta", number_or_null(theta)}, {"paper_hstop", number_or_null(paper)}};
+  for (const auto &b : brackets)
+    j["bases"].push_back({{"base", b.base},
+                          {"stopped_max", number_or_null(b.stopped_max)},
+                          {"flows_min", number_or_null(b.flows_min)},
+                          {"undecided", b.undecided},
+                          {"consistent", b.consistent},
+                          {"hstop", b.text()}});
+  return j;
+}
+
+std::string hstop_text(const std::vector<fitcorr::HstopBracket> &brackets, double theta,
+                       double paper) {
+  auto list = [](const std::vector<double> &v) {
+    std::ostringstream o;
+    for (size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+    return v.empty() ? std::string("–") : o.str();
+  };
+  auto one = [](double v) {
+    std::ostringstream o;
+    o << v;
+    return std::isfinite(v) ? o.str() : std::string("–");
+  };
+  std::ostringstream o;
+  o << "h_stop (d)";
+  if (std::isfinite(theta)) o << " at " << theta << " degrees";
+  if (std::isfinite(paper)) o << "; the paper (Silbert et al. 2003): " << paper;
+  o << "\n\n| base | thickest stopped | thinnest flowing | undecided at the limit | h_stop |\n"
+       "|---|---|---|---|---|\n";
+  for (const auto &b : brackets)
+    o << "| " << b.base << " | " << one(b.stopped_max) << " | " << one(b.flows_min) << " | "
+      << list(b.undecided) << " | " << b.text() << " |\n";
+  return o.str();
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -211,6 +253,19 @@ int main(int argc, char **argv) {
   imp->add_flag("--overwrite", overwrite, "replace the output file if it exists (else an error)");
   imp->add_option("--format", format, "text or json (what was written)")
       ->check(CLI::IsMember({"text", "json"}));
+
+  auto *hst = app.add_subcommand(
+      "hstop",
+      "h_stop from bench/hstop_driver.sh's results: per base, the thinnest pile that "
+      "flows and the thickest that stopped");
+  hst->add_option("files", files,
+                  "result files (tTHETA.tsv; a later file's pile replaces an "
+                  "earlier one's: a continued run)")
+      ->required();
+  double hstop_theta = NAN;
+  hst->add_option("--theta", hstop_theta, "the piles' angle (degrees), for the paper's h_stop")
+      ->check(finite_number(0, 90, false, "an angle in [0, 90)"));
+  hst->add_option("--format", format, "text or json")->check(CLI::IsMember({"text", "json"}));
 
   try {
     app.parse(argc, argv);
@@ -287,6 +342,11 @@ int main(int argc, char **argv) {
         std::cout << text;
       else
         fitcorr::write_atomically(output, text);
+    } else if (hst->parsed()) {
+      const auto brackets = fitcorr::hstop_brackets(fitcorr::read_pile_outcomes(files));
+      const double paper = fitcorr::paper_hstop(hstop_theta);
+      std::cout << (format == "json" ? hstop_json(brackets, hstop_theta, paper).dump(2) + "\n"
+                                     : hstop_text(brackets, hstop_theta, paper));
     } else if (plt->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
       for (const auto &f : files) runs.push_back(load(f, opt));

@@ -16,6 +16,7 @@ add_executable(core_tests
   unit/test_blocking.cpp
   unit/test_pdf_shape.cpp
   unit/test_profile.cpp
+  unit/test_hstop.cpp
 )
 target_link_libraries(core_tests PRIVATE chutecorr_core fitcorr_analysis GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
@@ -62,6 +63,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
     COMMAND bash -c "set -e; for f in '${PROJECT_SOURCE_DIR}'/bench/*.sh '${PROJECT_SOURCE_DIR}'/bench/validation/*.sh; do bash -n \"$f\"; done; for np in 1 2; do PREP=200 CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/overhead_ratio.sh' $np 1 200 | grep -q \"NP $np: median ratio\"; done")
   set_tests_properties(BenchScriptsRunOnTheSharedPreamble PROPERTIES TIMEOUT 300)
 endif()
+
+# docs/validation.md's h_stop bracket is fitcorr hstop's output on the committed 25-degree results.
+add_test(NAME HstopTableIsRegenerated
+  COMMAND bash -c "out=$('${CMAKE_BINARY_DIR}/fitcorr' hstop '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t25.tsv' '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t25_continued.tsv' --theta 25) && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
 
 # The results of the pre-registered columns in docs/validation.md are columns_table.sh's rendering
 # of the committed results.json (whose column objects the next test holds to the column logs).

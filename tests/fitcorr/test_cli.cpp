@@ -398,3 +398,26 @@ TEST_F(FitcorrCli, LOverLambdaOfAnExponentialIsLnOfOneOverTheFraction) {
     }
   EXPECT_GT(checked, 0);
 }
+
+// fitcorr hstop: the bracket per base in text and JSON, the paper's value for the angle; a file
+// that is not the driver's is a bad file (exit 2) naming itself.
+TEST_F(FitcorrCli, HstopGivesTheBracketPerBase) {
+  const std::string tsv = dir + "/t25.tsv";
+  std::ofstream(tsv) << "base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\toutcome\n"
+                        "generated\t3\t682\t580000\t156\t0.0096\t4\t0\tstopped\n"
+                        "generated\t4\t909\t4610000\t661\t0.16\t3\t1\tflows\n";
+  Result t = run("hstop " + tsv + " --theta 25");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.out.find("| generated | 3 | 4 | – | 3 < h_stop <= 4 |"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("Silbert et al. 2003): 5"), std::string::npos) << t.out;
+  Result j = run("hstop " + tsv + " --theta 25 --format json");
+  ASSERT_EQ(j.code, 0) << j.err;
+  auto js = nlohmann::json::parse(j.out);
+  EXPECT_EQ(js["paper_hstop"], 5.0);
+  EXPECT_EQ(js["bases"][0]["stopped_max"], 3.0);
+  EXPECT_EQ(js["bases"][0]["flows_min"], 4.0);
+  Result bad = run("hstop " + dir + "/nope.tsv");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("nope.tsv"), std::string::npos) << bad.err;
+  EXPECT_EQ(run("hstop " + tsv + " --theta 95").code, 1);
+}

@@ -1,0 +1,106 @@
+#include "hstop.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fitcorr {
+
+namespace {
+
+std::string show(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<PileOutcome> read_pile_outcomes(const std::vector<std::string> &paths) {
+  std::vector<PileOutcome> piles;
+  for (const std::string &path : paths) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot read it");
+    std::string line;
+    int number = 0;
+    bool header = false;
+    while (std::getline(in, line)) {
+      ++number;
+      if (line.empty()) continue;
+      if (!header) {
+        if (line.rfind("base\th\t", 0) != 0)
+          throw std::runtime_error(path +
+                                   ": line 1 is not bench/hstop_driver.sh's header "
+                                   "(base h grains steps tau vx_end flow_state verdict "
+                                   "outcome)");
+        header = true;
+        continue;
+      }
+      std::istringstream w(line);
+      PileOutcome p;
+      std::string grains, steps, flow_state, verdict;
+      if (!(w >> p.base >> p.h >> grains >> steps >> p.tau >> p.vx_end >> flow_state >> verdict >>
+            p.outcome) ||
+          !std::isfinite(p.h) || p.h <= 0 ||
+          (p.outcome != "stopped" && p.outcome != "flows" && p.outcome != "undecided"))
+        throw std::runtime_error(path + ": line " + std::to_string(number) +
+                                 " is not a pile (base, h > 0, ..., outcome stopped, flows or "
+                                 "undecided)");
+      auto same = std::find_if(piles.begin(), piles.end(), [&](const PileOutcome &q) {
+        return q.base == p.base && q.h == p.h;
+      });
+      if (same != piles.end())
+        *same = p;
+      else
+        piles.push_back(p);
+    }
+    if (!header) throw std::runtime_error(path + ": empty (no header)");
+  }
+  return piles;
+}
+
+std::string HstopBracket::text() const {
+  const bool s = std::isfinite(stopped_max), f = std::isfinite(flows_min);
+  if (!consistent)
+    return "inconsistent (stopped at " + show(stopped_max) + ", flows at " + show(flows_min) + ")";
+  if (s && f) return show(stopped_max) + " < h_stop <= " + show(flows_min);
+  if (f) return "h_stop <= " + show(flows_min);
+  if (s) return "h_stop > " + show(stopped_max);
+  return "no bracket";
+}
+
+std::vector<HstopBracket> hstop_brackets(const std::vector<PileOutcome> &piles) {
+  std::vector<HstopBracket> out;
+  for (const PileOutcome &p : piles) {
+    auto b = std::find_if(out.begin(), out.end(),
+                          [&](const HstopBracket &x) { return x.base == p.base; });
+    if (b == out.end()) {
+      out.push_back(HstopBracket{});
+      out.back().base = p.base;
+      b = out.end() - 1;
+    }
+    if (p.outcome == "stopped")
+      b->stopped_max = std::isfinite(b->stopped_max) ? std::max(b->stopped_max, p.h) : p.h;
+    else if (p.outcome == "flows")
+      b->flows_min = std::isfinite(b->flows_min) ? std::min(b->flows_min, p.h) : p.h;
+    else
+      b->undecided.push_back(p.h);
+  }
+  for (HstopBracket &b : out) {
+    std::sort(b.undecided.begin(), b.undecided.end());
+    b.consistent = !(std::isfinite(b.stopped_max) && std::isfinite(b.flows_min)) ||
+                   b.stopped_max < b.flows_min;
+  }
+  return out;
+}
+
+double paper_hstop(double theta) {
+  static const double table[][2] = {{20.5, 19.6}, {21, 16.4}, {22, 12.1},
+                                    {23, 9.0},    {25, 5.0},  {26, 3.6}};
+  for (const auto &row : table)
+    if (std::fabs(row[0] - theta) < 0.01) return row[1];
+  return NAN;
+}
+
+}  // namespace fitcorr
