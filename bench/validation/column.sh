@@ -8,7 +8,8 @@
 #
 # NAME e.g. a25h20; H 20 or 40 (9089 or 17 889 grains in all, z_layer 11.5 or 25.0); PARENT a
 # data file: a state on fix chute/base's own base (its base is replaced: rebase_state.py) or a
-# state of another column (a*.data.gz, already on the authors' base: continued at THETA).
+# state of another column (a*.data.gz, already on the authors' base: continued at THETA), or
+# the word rheology: a new fill on the authors' base from the mu(I) start (-var rheology 1).
 # Every chunk is CHUNK steps (default 1e6): MEASURE steps (default 2e5) measured into repK.h5,
 # then the rest unmeasured; after it stationarity.py judges the logs so far (span: the last
 # three replicas). It stops once the verdict is "stationary" with three replicas in the window,
@@ -35,7 +36,7 @@ if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   # the LAMMPS binary itself, resolved now: build/lmp may later point at another LAMMPS version
   [ -f "$runs/lmp.path" ] || readlink -f "$here/build/lmp" > "$runs/lmp.path"
   [ -f "$runs/data.chute" ] || cp "$here/build/data.chute" "$runs/data.chute"
-  case $parent in /*) ;; *) parent=$PWD/$parent ;; esac
+  case $parent in /* | rheology) ;; *) parent=$PWD/$parent ;; esac
   CHUTECORR_PRIVATE=1 CHUTECORR_HERE="$here" exec bash "$runs/column.sh" "$name" "$theta" "$h" "$parent" "$np"
 fi
 cd "$runs"
@@ -53,6 +54,14 @@ common=(-in chute.in -var plugin "$runs/chuteplugin.so" -var theta "$theta" -var
   -var zlayer "$zlayer" -var thermo 10000 -screen none)
 echo "$(date -u +%FT%TZ) column $name theta $theta h $h: $nflow flowing + $nbase base grains, parent $parent" >> progress.log
 count_type() { zcat -f "$1" | awk -v t="$2" '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == t { n++ } END { print n + 0 }'; }
+if [ ! -f start.data ] && [ "$parent" = rheology ]; then
+  # PARENT rheology: a new fill on the authors' base started at the mu(I) law's speed (inputs/
+  # chute.in -var rheology 1; the protocol study at h = 40, issue #12), not a continuation
+  "${lmp[@]}" "${common[@]}" -var bfile data.chute -var btilex 20 -var btiley 10 -var n "$nflow" \
+    -var rheology 1 -var run 0 -var out fresh -log log.fresh
+  mv fresh.data start.data
+  echo "a new fill, mu(I) start (rheology 1)" >> progress.log
+fi
 if [ ! -f start.data ]; then
   if [ "$(count_type "$parent" 2)" = "$nbase" ] && [ "$(count_type "$parent" 1)" = "$nflow" ]; then
     zcat -f "$parent" > start.data   # a state of another column: already on the authors' base
