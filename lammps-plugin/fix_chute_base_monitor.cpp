@@ -64,6 +64,12 @@ void FixChuteBase::end_of_step() {
     const double w = stationary_.window > 0
                          ? stationary_.window
                          : chutecorr::stationarity_window_steps(d.height, update->dt);
+    if (w / nevery > chutecorr::kMaxStationaritySamples)
+      error->all(FLERR,
+                 "Fix chute/base: the stationarity window for h = {:.4g} ({:.4g} steps of this "
+                 "timestep) sampled every {} steps would keep {:.3g} samples, more than {:.0e}: "
+                 "give keyword stationary a shorter window, or steady a larger N",
+                 d.height, w, nevery, w / nevery, chutecorr::kMaxStationaritySamples);
     if (!stationarity_)
       stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
     else if (std::fabs(w - stationarity_->window_steps()) > 0.1 * stationarity_->window_steps())

@@ -128,6 +128,12 @@ void FixChuteBase::check_combinations() {
           probe, voxels, kMaxProbeVoxels, probe * std::cbrt(voxels / kMaxProbeVoxels),
           2 * generated_.diameter));
   }
+  if (stationary_.window / nevery > chutecorr::kMaxStationaritySamples)
+    KeywordArgs::fail(fmt::format(
+        "stationary: a window of {:.4g} steps sampled every {} steps (keyword steady) keeps "
+        "{:.3g} samples, more than {:.0e}: a shorter window or a larger steady N",
+        stationary_.window, nevery, stationary_.window / nevery,
+        chutecorr::kMaxStationaritySamples));
   fill_.resolve(domain->xprd * domain->yprd,
                 MathConst::MY_PI / 6.0 * diameter_ * diameter_ * diameter_);
 }

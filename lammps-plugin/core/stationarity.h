@@ -56,6 +56,10 @@ class StationarityMonitor {
 // (the relaxation time of a chute pile grows as h^2), in steps of dt.
 double stationarity_window_steps(double height, double dt);
 
+// The samples a window keeps (window / sampling interval) are bounded: 4 doubles each, 320 MB at
+// the bound (a window of 1e12 steps sampled every 1000 would be 32 GB).
+constexpr double kMaxStationaritySamples = 1e7;
+
 // fix chute/base's "stationary W limit": the verdict's window in steps (0: from h) and the
 // relative drift per window below which it says stationary.
 struct StationarityOptions {

@@ -113,6 +113,17 @@ INSTANTIATE_TEST_SUITE_P(
                            "group flowers type 1\nunfix s\nfix s all chute/base 25 btype 2 "
                            "bgroup flowers\nrun 0\n"),
                  "bgroup flowers holds"},
+        BadInput{"StationaryWindowNaN", base_line(kBase + "stationary nan 0.01"),
+                 "instead of 'nan' || stationary needs a window"},
+        BadInput{"StationaryWindowNegative", base_line(kBase + "stationary -5 0.01"),
+                 "stationary needs a window"},
+        BadInput{"StationaryLimitOne", base_line(kBase + "stationary 2000000 1"),
+                 "stationary needs a window"},
+        // samples kept grow with the window: 1e12 steps every 1000 would be 32 GB
+        BadInput{"StationaryWindowTooManySamples", base_line(kBase + "stationary 1e12 0.01"),
+                 "keeps 1e+09 samples, more than 1e+07"},
+        BadInput{"StationaryAutoWindowTooManySamples",
+                 scene_run("steady 1 50 0.02", "timestep 1e-9\nrun 2\n"), "would keep"},
         BadInput{"SteadyEveryZero", base_line(kBase + "steady 0 50 0.02"), "steady needs"},
         BadInput{"SteadyWindowOne", base_line(kBase + "steady 1000 1 0.02"), "steady needs"},
         BadInput{"SteadyWindowHuge", base_line(kBase + "steady 1000 2000000 0.02"), "steady needs"},
