@@ -133,6 +133,15 @@ void ComputeChuteLayer::init() {
   history_ = dynamic_cast<FixChuteHistory *>(modify->fix[i]);
   if (!history_)
     error->all(FLERR, "Compute chute/layer: fix {} is no longer its history fix", history_id_);
+  // a "surface layer" of at least every grain of the group is the whole pile, not its surface
+  if (layer_.kind == chutecorr::LayerSpec::Kind::surface) {
+    const bigint grains = group->count(igroup);
+    if (layer_.surface_count >= static_cast<double>(grains))
+      error->all(FLERR,
+                 "Compute chute/layer: surface {} asks for at least all {} grains of group "
+                 "{}: that layer is the whole pile, not its surface",
+                 layer_.surface_count, grains, group->names[igroup]);
+  }
 }
 
 void ComputeChuteLayer::ensure_current() {

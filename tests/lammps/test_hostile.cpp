@@ -193,6 +193,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ZbaseNaN", layer("every 10 lags 10 zbase nan"),
                  "instead of 'nan' || zbase must be finite"},
         BadInput{"SurfaceZero", layer("every 10 lags 10 surface 0"), "surface count must be"},
+        // the 4 x 4 x 10 lattice holds 160 grains: their "top 5000" is all of them
+        BadInput{"SurfaceBeyondTheGroup",
+                 streaming("compute L all chute/layer every 10 lags 10 "
+                           "surface 5000\n"),
+                 "surface 5000 asks for at least all 160 grains of group all"},
         BadInput{"SurfaceNegative", layer("every 10 lags 10 surface -3"), "surface count must be"},
         BadInput{"PeratomMaybe", layer("every 10 lags 10 peratom maybe"), "peratom must be yes"},
         BadInput{"HistoryUnfixed", streaming(kLayer + "unfix L_CHUTE_HISTORY\n"),
