@@ -74,7 +74,7 @@ for h in $heights; do
     # the pile's <v_x> every 10 tau0 (tau counted from the first start), for the figure
     series=${tsv%.tsv}_series.tsv
     [ -f "$series" ] || printf 'pile\ttau\tvx\n' > "$series"
-    awk -v pile="${base}_h$h" -v earlier="$earlier" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
+    awk -v pile="$name" -v earlier="$earlier" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
       on && NF > 14 && $1 ~ /^[0-9]+$/ && $1 % 100000 == 0 { printf "%s\t%.0f\t%s\n", pile, ($1 + earlier) * 1e-4, $5 }' \
       "$log" >> "$series"
   done
