@@ -139,7 +139,18 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
 // Replicas of one state measure the same thing (their block sizes may differ) at the same h:
 // files of another measurement averaged as replicas would be a silently wrong mean.
 void check_replicas(const std::vector<std::string> &files,
-                    const std::vector<chutecorr::RunMetadata> &metas) {
+                    const std::vector<chutecorr::RunMetadata> &metas,
+                    const std::vector<chutecorr::RunAnalysis> &runs) {
+  // one file twice (or a copy) is no independent replica: its scatter of zero would shrink the bar
+  for (size_t i = 0; i < files.size(); ++i)
+    for (size_t j = i + 1; j < files.size(); ++j) {
+      const auto &a = runs[i], &b = runs[j];
+      if (a.samples == b.samples && a.vx == b.vx && a.gammadot == b.gammadot &&
+          a.lambda_yy_eps == b.lambda_yy_eps && a.u2[0] == b.u2[0])
+        throw Failure{kUsage, "--replicas: " + files[i] + " and " + files[j] +
+                                  " hold the same data (one file twice, or a copy): not "
+                                  "independent replicas"};
+    }
   for (size_t i = 1; i < files.size(); ++i) {
     auto d = chutecorr::measurement_difference(metas[0], metas[i], {"samples_per_block"});
     const double h0 = chutecorr::RunDescription::from_metadata(metas[0]).user_number("h");
@@ -330,7 +341,7 @@ int main(int argc, char **argv) {
       std::vector<chutecorr::RunAnalysis> runs;
       std::vector<chutecorr::RunMetadata> metas(files.size());
       for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));
-      if (replicas) check_replicas(files, metas);
+      if (replicas) check_replicas(files, metas, runs);
       std::string text;
       try {
         text = replicas ? fitcorr::replicas_table(files, runs, table_format)

@@ -309,6 +309,12 @@ TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
   EXPECT_EQ(mixed.code, 1);
   EXPECT_NE(mixed.err.find("are not replicas of one measurement: theta"), std::string::npos)
       << mixed.err;
+  // one file twice, or a copy of it: not independent (a zero scatter would shrink the bar)
+  Result twice = run("table" + args + " " + files[0] + " --replicas");
+  EXPECT_EQ(twice.code, 1);
+  EXPECT_NE(twice.err.find("hold the same data"), std::string::npos) << twice.err;
+  ASSERT_EQ(std::system(("cp " + files[1] + " " + dir + "/copy.h5").c_str()), 0);
+  EXPECT_EQ(run("table " + files[0] + " " + files[1] + " " + dir + "/copy.h5 --replicas").code, 1);
   SyntheticRun bigger;  // another block size alone: still a replica
   bigger.samples_per_block = 80;
   bigger.write(dir + "/bigger.h5");
