@@ -1,5 +1,6 @@
 // Fits of the paper (Baran et al. 2006): correlation lengths from the log-linear decay of
-// C(r)/C(0) (Sec. II.B, Eq. (9)), Pouliquen's L at C = 0.07 C(0), and the local shear rate of a profile.
+// C(r)/C(0) (Sec. II.B, Eq. (9)), Pouliquen's L at C = 0.07 C(0), and the local shear rate of a
+// profile.
 #pragma once
 #include <vector>
 

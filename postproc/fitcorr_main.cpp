@@ -164,17 +164,14 @@ void check_replicas(const std::vector<std::string> &files,
   }
 }
 
-auto number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 nlohmann::json hstop_json(const std::vector<fitcorr::HstopBracket> &brackets, double theta,
                           double paper) {
-  nlohmann::json j{{"theta", number_or_null(theta)}, {"paper_hstop", number_or_null(paper)}};
+  nlohmann::json j{{"theta", fitcorr::json_number(theta)},
+                   {"paper_hstop", fitcorr::json_number(paper)}};
   for (const auto &b : brackets)
     j["bases"].push_back({{"base", b.base},
-                          {"stopped_max", number_or_null(b.stopped_max)},
-                          {"flows_min", number_or_null(b.flows_min)},
+                          {"stopped_max", fitcorr::json_number(b.stopped_max)},
+                          {"flows_min", fitcorr::json_number(b.flows_min)},
                           {"undecided", b.undecided},
                           {"consistent", b.consistent},
                           {"hstop", b.text()}});
@@ -189,9 +186,7 @@ std::string hstop_text(const std::vector<fitcorr::HstopBracket> &brackets, doubl
     return v.empty() ? std::string("–") : o.str();
   };
   auto one = [](double v) {
-    std::ostringstream o;
-    o << v;
-    return std::isfinite(v) ? o.str() : std::string("–");
+    return std::isfinite(v) ? chutecorr::KeywordArgs::show(v) : std::string("–");
   };
   std::ostringstream o;
   o << "h_stop (d)";

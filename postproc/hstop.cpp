@@ -5,17 +5,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "keyword_args.h"
+
 namespace fitcorr {
 
-namespace {
-
-std::string show(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-}  // namespace
+using chutecorr::KeywordArgs;
 
 std::vector<PileOutcome> read_pile_outcomes(const std::vector<std::string> &paths) {
   std::vector<PileOutcome> piles;
@@ -63,10 +57,12 @@ std::vector<PileOutcome> read_pile_outcomes(const std::vector<std::string> &path
 std::string HstopBracket::text() const {
   const bool s = std::isfinite(stopped_max), f = std::isfinite(flows_min);
   if (!consistent)
-    return "inconsistent (stopped at " + show(stopped_max) + ", flows at " + show(flows_min) + ")";
-  if (s && f) return show(stopped_max) + " < h_stop <= " + show(flows_min);
-  if (f) return "h_stop <= " + show(flows_min);
-  if (s) return "h_stop > " + show(stopped_max);
+    return "inconsistent (stopped at " + KeywordArgs::show(stopped_max) + ", flows at " +
+           KeywordArgs::show(flows_min) + ")";
+  if (s && f)
+    return KeywordArgs::show(stopped_max) + " < h_stop <= " + KeywordArgs::show(flows_min);
+  if (f) return "h_stop <= " + KeywordArgs::show(flows_min);
+  if (s) return "h_stop > " + KeywordArgs::show(stopped_max);
   return "no bracket";
 }
 

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "report.h"
+
 namespace fitcorr {
 
 namespace {
@@ -18,7 +20,7 @@ std::string fixed(double v, int digits) {
 }
 
 nlohmann::json number(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  return json_number(v);
 }
 
 }  // namespace

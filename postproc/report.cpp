@@ -17,10 +17,14 @@ using nlohmann::json;
 
 namespace fitcorr {
 
+json json_number(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
 namespace {
 
 json number(double v) {
-  return std::isfinite(v) ? json(v) : json(nullptr);
+  return json_number(v);
 }
 json value_err(double v, double e) {
   return {{"value", number(v)}, {"err", number(e)}};

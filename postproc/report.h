@@ -9,6 +9,9 @@
 
 namespace fitcorr {
 
+// A number for JSON, null where it is not finite (NaN: not measured).
+nlohmann::json json_number(double v);
+
 nlohmann::json fit_json(const std::string &file, const chutecorr::RunAnalysis &a);
 std::string fit_text(const std::string &file, const chutecorr::RunAnalysis &a);
 

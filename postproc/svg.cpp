@@ -34,7 +34,7 @@ std::vector<double> ticks(double lo, double hi) {
 // axis spans up to three decades, 1-3 up to six, decades beyond; labelled with the plain values.
 std::vector<double> log_ticks(double lo, double hi) {
   const double span = hi - lo;
-  std::vector<double> mantissas = span <= 3 ? std::vector<double>{1, 2, 5}
+  std::vector<double> mantissas = span <= 3   ? std::vector<double>{1, 2, 5}
                                   : span <= 6 ? std::vector<double>{1, 3}
                                               : std::vector<double>{1};
   std::vector<double> t;
@@ -172,8 +172,8 @@ void Plot::save(const std::string &path) const {
     double ly = top + 10 + 18 * (legend_row++);
     o << "<path d=\"M" << W - right + 24 << "," << ly - 6 << " L" << W - right + 30 << "," << ly
       << " L" << W - right + 24 << "," << ly + 6 << " L" << W - right + 18 << "," << ly
-      << " Z\" fill=\"none\" stroke=\"black\"/><text x=\"" << W - right + 42 << "\" y=\""
-      << ly + 4 << "\">" << escape(r.label) << "</text>\n";
+      << " Z\" fill=\"none\" stroke=\"black\"/><text x=\"" << W - right + 42 << "\" y=\"" << ly + 4
+      << "\">" << escape(r.label) << "</text>\n";
   }
   o << "</svg>\n";
   std::ofstream f(path);
@@ -201,8 +201,7 @@ void Plot::save_csv(const std::string &path) const {
       if (i < s.err.size() && std::isfinite(s.err[i])) o << s.err[i];
       o << "\n";
     }
-  for (const Reference &r : references)
-    o << quoted(r.label) << "," << r.x << "," << r.y << ",\n";
+  for (const Reference &r : references) o << quoted(r.label) << "," << r.x << "," << r.y << ",\n";
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << o.str();

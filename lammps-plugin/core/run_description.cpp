@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
+
+#include "keyword_args.h"
 
 namespace chutecorr {
 
@@ -64,14 +64,6 @@ const std::vector<std::string> &RunDescription::measurement_names() {
   return names;
 }
 
-namespace {
-std::string shortest(double v) {  // 0.01, not to_string's 0.010000
-  std::ostringstream o;
-  o << std::setprecision(12) << v;
-  return o.str();
-}
-}  // namespace
-
 MeasurementDifference measurement_difference(const RunMetadata &first, const RunMetadata &second,
                                              const std::vector<std::string> &except) {
   for (const std::string &k : RunDescription::measurement_names()) {
@@ -79,7 +71,7 @@ MeasurementDifference measurement_difference(const RunMetadata &first, const Run
     auto a = first.numbers.find(k), b = second.numbers.find(k);
     if (a != first.numbers.end() && b != second.numbers.end() &&
         std::fabs(a->second - b->second) > 1e-12 * std::max(1.0, std::fabs(a->second)))
-      return {k, shortest(a->second), shortest(b->second), false};
+      return {k, KeywordArgs::show(a->second), KeywordArgs::show(b->second), false};
     auto sa = first.strings.find(k), sb = second.strings.find(k);
     if (sa != first.strings.end() && sb != second.strings.end() && sa->second != sb->second)
       return {k, sa->second, sb->second, false};
