@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -183,6 +184,7 @@ int fft_size(int n) {
 class Fft : public Correlator {
  public:
   static constexpr size_t kShareBytes = CHUTECORR_FFT_SHARE_BYTES;
+  static constexpr int kLanes = 4;  // doubles per SIMD vector (AVX2; two per AVX-512 vector)
   explicit Fft(const CorrelationSpec &spec) : spec_(spec) {
     map_ = map_grid(spec);
     mx_ = map_.mx;
@@ -261,15 +263,21 @@ class Fft : public Correlator {
     const int nr = spec_.nr;
     for (int a = 0; a < 2; ++a) {
       if (!spec_.alphas_used()[a]) continue;
-      std::vector<double> den(nr, 0.0);
-      add_along(power_, 0, a, scale, den.data());
+      along(power_, a, along_power_);
+      if (spec_.mixed_sums) along(cross_, a, along_cross_);
+      // the density's sums, scaled once and shared by every set
+      den_.resize(nr);
+      for (int k = 0; k < nr; ++k) den_[k] = scale * along_power_[k * nfields];
       for (int s = 0; s < nsets; ++s) {
-        for (int k = 0; k < nr; ++k) sums[s]->denominator[a * nr + k] += den[k];
+        for (int k = 0; k < nr; ++k) sums[s]->denominator[a * nr + k] += den_[k];
         for (size_t c = 0; c < spec_.components.size(); ++c)
           if (spec_.components[c].alpha == a) {
             const int field = 1 + s * nbeta_ + slot_of_beta_[spec_.components[c].beta];
-            add_along(power_, field, a, scale, &sums[s]->numerator[c * nr]);
-            if (spec_.mixed_sums) add_along(cross_, field, a, scale, &sums[s]->mixed[c * nr]);
+            for (int k = 0; k < nr; ++k) {
+              sums[s]->numerator[c * nr + k] += scale * along_power_[k * nfields + field];
+              if (spec_.mixed_sums)
+                sums[s]->mixed[c * nr + k] += scale * along_cross_[k * nfields + field];
+            }
           }
       }
     }
@@ -377,11 +385,13 @@ class Fft : public Correlator {
   void deposit(const std::vector<double> &xs, const std::vector<double> &ys,
                const std::vector<const std::vector<Vec3> *> &us) {
     const int nf = t_->stride;
+    const GrainAdder add_grain = grain_adder(nf);
     double *const real = t_->real;
     std::fill(real, real + static_cast<size_t>(mx_) * my_ * nf, 0.0);
     const int sx = static_cast<int>(std::ceil(support_ / hx_)),
               sy = static_cast<int>(std::ceil(support_ / hy_));
     wx_.resize(2 * sx + 1);
+    ix_.resize(2 * sx + 1);
     wy_.resize(2 * sy + 1);
     iy_.resize(2 * sy + 1);
     values_.assign(nf, 0.0);
@@ -404,36 +414,101 @@ class Fft : public Correlator {
       for (size_t s = 0; s < us.size(); ++s)
         for (int b = 0; b < 3; ++b)
           if (beta_used_[b]) values_[1 + s * nbeta_ + slot_of_beta_[b]] = (*us[s])[p][b];
-      const double *__restrict v = values_.data();
-      for (int o = -sx; o <= sx; ++o) {
-        int ix = ((cx + o) % mx_ + mx_) % mx_;
-        double *row = real + static_cast<size_t>(ix) * my_ * nf;
-        const double wxo = wx_[o + sx];
-        for (int q = 0; q < 2 * sy + 1; ++q) {
-          double *__restrict cell = row + static_cast<size_t>(iy_[q]) * nf;
-          const double w = wxo * wy_[q];
-          for (int f = 0; f < nf; f += kLanes)  // whole vectors (nf is padded)
-            for (int g = 0; g < kLanes; ++g) cell[f + g] += w * v[f + g];
+      for (int o = -sx; o <= sx; ++o) ix_[o + sx] = ((cx + o) % mx_ + mx_) % mx_;
+      add_grain(real, static_cast<size_t>(my_) * nf, {ix_.data(), wx_.data(), 2 * sx + 1},
+                {iy_.data(), wy_.data(), 2 * sy + 1}, values_.data(), nf);
+    }
+  }
+
+  // A grain's cells along one axis: their grid indices and Gaussian weights.
+  struct Footprint {
+    const int *index;
+    const double *weight;
+    int count;
+  };
+  using GrainAdder = void (*)(double *, size_t, Footprint, Footprint, const double *, int);
+
+  // One grain's deposit: cell (ix[o], iy[q]) gets w_x[o] w_y[q] times each of the grain's values.
+  // The stride is a template constant for the common field counts: the field loop is then a
+  // few whole vector operations, without the run-time alias checks and remainder loops of a
+  // loop over a variable count (that overhead was a third of the deposit, issue #12). The same
+  // multiply-adds in the same order as the generic loop: the same bits.
+  typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
+  template <int Stride>
+  static void add_grain_fixed(double *real, size_t row_stride, Footprint x, Footprint y,
+                              const double *values, int) {
+    constexpr int kVectors = Stride / kLanes;
+    Lanes v[kVectors];
+    std::memcpy(v, values, sizeof v);
+    for (int o = 0; o < x.count; ++o) {
+      double *row = real + x.index[o] * row_stride;
+      for (int q = 0; q < y.count; ++q) {
+        double *cell = row + static_cast<size_t>(y.index[q]) * Stride;
+        const double w = x.weight[o] * y.weight[q];
+        for (int k = 0; k < kVectors; ++k) {
+          Lanes c;
+          std::memcpy(&c, cell + kLanes * k, sizeof c);
+          c += w * v[k];
+          std::memcpy(cell + kLanes * k, &c, sizeof c);
         }
       }
     }
   }
+  static void add_grain_any(double *real, size_t row_stride, Footprint x, Footprint y,
+                            const double *values, int stride) {
+    for (int o = 0; o < x.count; ++o) {
+      double *row = real + x.index[o] * row_stride;
+      for (int q = 0; q < y.count; ++q) {
+        double *__restrict cell = row + static_cast<size_t>(y.index[q]) * stride;
+        const double w = x.weight[o] * y.weight[q];
+        for (int f = 0; f < stride; f += kLanes)  // whole vectors (the stride is padded)
+          for (int g = 0; g < kLanes; ++g) cell[f + g] += w * values[f + g];
+      }
+    }
+  }
+  static GrainAdder grain_adder(int stride) {
+    switch (stride) {
+      case 4:
+        return add_grain_fixed<4>;
+      case 8:
+        return add_grain_fixed<8>;
+      case 12:
+        return add_grain_fixed<12>;
+      case 16:
+        return add_grain_fixed<16>;
+      case 20:
+        return add_grain_fixed<20>;
+      case 24:
+        return add_grain_fixed<24>;
+      default:
+        return add_grain_any;
+    }
+  }
 
-  // sum over modes of spectrum(field) * cos(q_a r_k), for r along direction a (spectrum: the
-  // power of each field, or its cross spectrum with the density)
-  void add_along(const std::vector<double> &spectrum, int field, int a, double scale, double *out) {
+  // out[k][f]: the sum over modes of spectrum(field f) * cos(q_a r_k), r along direction a, for
+  // every field at once (spectrum: the power of each field, or its cross spectrum with the
+  // density). The marginal over the other axis, then the cosine sums, each field's additions in
+  // the order of a loop over that field alone, but every loop runs across the fields in whole
+  // vectors (one field at a time, these strided sums were a sixth of the kernel, issue #12).
+  void along(const std::vector<double> &spectrum, int a, std::vector<double> &out) {
     const int count = a == 0 ? mx_ : myc_, nfields = t_->fields;
-    marginal_.assign(count, 0.0);
+    marginal_.assign(static_cast<size_t>(count) * nfields, 0.0);
     for (int i = 0; i < mx_; ++i)
       for (int j = 0; j < myc_; ++j) {
-        double v = spectrum[(static_cast<size_t>(i) * myc_ + j) * nfields + field];
-        marginal_[a == 0 ? i : j] += v;  // only j <= my/2 stored; the weight holds the mirror
+        const double *v = &spectrum[(static_cast<size_t>(i) * myc_ + j) * nfields];
+        double *m = &marginal_[static_cast<size_t>(a == 0 ? i : j) * nfields];
+        for (int f = 0; f < nfields; ++f)
+          m[f] += v[f];  // j <= my/2 only: the weight holds the mirror
       }
     const double *table = cos_[a].data();
+    out.assign(static_cast<size_t>(spec_.nr) * nfields, 0.0);
     for (int k = 0; k < spec_.nr; ++k) {
-      double total = 0;
-      for (int i = 0; i < count; ++i) total += marginal_[i] * table[k * count + i];
-      out[k] += scale * total;
+      double *total = &out[static_cast<size_t>(k) * nfields];
+      for (int i = 0; i < count; ++i) {
+        const double *m = &marginal_[static_cast<size_t>(i) * nfields];
+        const double c = table[k * count + i];
+        for (int f = 0; f < nfields; ++f) total[f] += m[f] * c;
+      }
     }
   }
 
@@ -452,7 +527,6 @@ class Fft : public Correlator {
   }
 
   CorrelationSpec spec_;
-  static constexpr int kLanes = 4;  // doubles per SIMD vector (AVX2; two per AVX-512 vector)
   static constexpr size_t kKeptTransforms = 4;
   int mx_, my_, myc_, nbeta_ = 0;
   double hx_, hy_, sigma_, support_;
@@ -462,8 +536,9 @@ class Fft : public Correlator {
   Transform *t_ = nullptr;  // the one in use
   long uses_ = 0;
   MapGrid map_;
-  std::vector<double> power_, cross_, weight_, marginal_, wx_, wy_, values_, cos_[2];
-  std::vector<int> iy_;
+  std::vector<double> power_, cross_, along_power_, along_cross_, den_, weight_, marginal_, wx_,
+      wy_, values_, cos_[2];
+  std::vector<int> ix_, iy_;
 };
 
 }  // namespace
