@@ -37,15 +37,16 @@ std::size_t BlockArray::size() const {
 
 std::vector<BlockArray> Block::arrays(const BlockShape &s) {
   auto n = [](int v) { return static_cast<std::size_t>(v); };
+  constexpr bool kOptional = true, kRequired = false, kNonNegative = true;
   std::vector<BlockArray> f = {
       {"corr/numerator", {n(s.nlags), n(s.ncomp), n(s.nr)}, &Block::corr_numerator},
       {"corr/denominator", {n(s.nlags), 2, n(s.nr)}, &Block::corr_denominator},
-      {"corr/frames", {n(s.nlags)}, &Block::corr_frames},
-      {"layer/samples", {n(s.nlags)}, &Block::layer_samples},
-      {"layer/count", {n(s.nlags)}, &Block::layer_count},
+      {"corr/frames", {n(s.nlags)}, &Block::corr_frames, kRequired, kNonNegative},
+      {"layer/samples", {n(s.nlags)}, &Block::layer_samples, kRequired, kNonNegative},
+      {"layer/count", {n(s.nlags)}, &Block::layer_count, kRequired, kNonNegative},
       {"layer/vbar", {n(s.nlags), 3}, &Block::layer_vbar},
-      {"layer/u2", {n(s.nlags), 3}, &Block::layer_u2},
-      {"layer/u2_inst", {4}, &Block::layer_u2_inst, true},
+      {"layer/u2", {n(s.nlags), 3}, &Block::layer_u2, kRequired, kNonNegative},
+      {"layer/u2_inst", {4}, &Block::layer_u2_inst, kOptional, kNonNegative},
   };
   if (s.time_mean)
     for (auto [name, member] : {std::pair{"corr/mixed", &Block::corr_mixed},
@@ -61,10 +62,11 @@ std::vector<BlockArray> Block::arrays(const BlockShape &s) {
                  {n(s.nlags), n(s.map_nx), n(s.map_ny)},
                  &Block::corr_map_denominator});
   }
-  if (s.nhist > 0) f.push_back({"hist/u", {n(s.nlags), 3, n(s.nhist)}, &Block::hist});
+  if (s.nhist > 0)
+    f.push_back({"hist/u", {n(s.nlags), 3, n(s.nhist)}, &Block::hist, kRequired, kNonNegative});
   if (s.nz > 0) {
-    f.push_back({"profile/volume", {n(s.nz)}, &Block::profile_volume});
-    f.push_back({"profile/count", {n(s.nz)}, &Block::profile_count});
+    f.push_back({"profile/volume", {n(s.nz)}, &Block::profile_volume, kRequired, kNonNegative});
+    f.push_back({"profile/count", {n(s.nz)}, &Block::profile_count, kRequired, kNonNegative});
     f.push_back({"profile/vx", {n(s.nz)}, &Block::profile_vx});
     f.push_back({"profile/v2", {n(s.nz), 3}, &Block::profile_v2});
   }

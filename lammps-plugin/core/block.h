@@ -53,6 +53,8 @@ struct BlockArray {
   std::vector<std::size_t> dims;
   std::vector<double> Block::*member;
   bool optional = false;  // older files may lack it: read as zeros
+  // counts, volumes and sums of squares: a negative value is a damaged file (the reader refuses)
+  bool non_negative = false;
   std::size_t size() const;
 };
 

@@ -82,6 +82,53 @@ MeasurementDifference measurement_difference(const RunMetadata &first, const Run
   return {};
 }
 
+void check_description(const RunMetadata &m, const BlockShape &shape) {
+  static const char *const kinds[] = {"a number", "a string", "an array of numbers"};
+  for (const Field &f : fields()) {
+    const bool as_number = m.numbers.count(f.name) > 0, as_string = m.strings.count(f.name) > 0,
+               as_array = m.arrays.count(f.name) > 0;
+    const bool right = f.kind == Kind::number   ? as_number
+                       : f.kind == Kind::string ? as_string
+                                                : as_array;
+    if ((as_number || as_string || as_array) && !right)
+      throw RunFileError("attribute " + std::string(f.name) + " must be " +
+                         kinds[static_cast<int>(f.kind)]);
+  }
+  auto fail = [](const std::string &name, const std::string &what, double v) {
+    throw RunFileError("attribute " + name + " must be " + what + ", got " + KeywordArgs::show(v));
+  };
+  auto positive = [&](const char *name) {
+    auto it = m.numbers.find(name);
+    if (it != m.numbers.end() && !(it->second > 0 && std::isfinite(it->second)))
+      fail(name, "positive", it->second);
+  };
+  for (const char *name : {"dt", "every", "samples_per_block", "dr", "width", "area", "g",
+                           "hist_range", "tolerance", "fft_tolerance", "map_dx", "map_dy", "h"})
+    positive(name);
+  if (shape.nz > 0) positive("profile_bin");
+  for (const char *name : {"layer_half", "snapshots", "frames", "grains_below_base_max"}) {
+    auto it = m.numbers.find(name);
+    if (it != m.numbers.end() && !(it->second >= 0 && std::isfinite(it->second)))
+      fail(name, "zero or positive", it->second);
+  }
+  auto theta = m.numbers.find("theta");
+  if (theta != m.numbers.end() && !(std::fabs(theta->second) < 90))
+    fail("theta", "an angle in (-90, 90) degrees", theta->second);
+  auto nr = m.numbers.find("nr");
+  if (nr != m.numbers.end() && nr->second != shape.nr)
+    fail("nr", "the shape's " + std::to_string(shape.nr) + " r points", nr->second);
+  for (const char *name : {"lags_steps", "lags_tau"}) {
+    auto it = m.arrays.find(name);
+    if (it == m.arrays.end()) continue;
+    if (static_cast<int>(it->second.size()) != shape.nlags)
+      throw RunFileError("attribute " + std::string(name) + " has " +
+                         std::to_string(it->second.size()) + " entries for the shape's " +
+                         std::to_string(shape.nlags) + " lags");
+    for (double v : it->second)
+      if (!(v > 0 && std::isfinite(v))) fail(name, "positive lags", v);
+  }
+}
+
 const std::vector<std::string> &RunDescription::per_block_names() {
   static const std::vector<std::string> names = {
       "grains_below_base_max", "stationarity_verdict", "drift_per_1e6_h",  "drift_per_1e6_h_err",

@@ -51,6 +51,13 @@ struct RunDescription {
   static const std::vector<std::string> &per_block_names();
 };
 
+// Throws RunFileError naming the first root attribute that cannot describe blocks of `shape`:
+// a reserved name of the wrong kind (a string theta), lags_steps or lags_tau not one entry per
+// lag, an nr other than the shape's, a size, time or length that is not positive (dt, every,
+// dr, width, area, g, ...), a theta outside (-90, 90). Absent attributes are not checked (the
+// analysis says what it lacks). read_run_file calls it: no reader sees such a file.
+void check_description(const RunMetadata &m, const BlockShape &shape);
+
 // The first measurement attribute (RunDescription::measurement_names(), less `except`) on which
 // two files' attributes differ; an attribute that either lacks is not compared. Appending to a
 // run file and fitcorr's --replicas both refuse on one.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "keyword_args.h"
 #include "run_description.h"
 
 namespace chutecorr {
@@ -329,56 +330,106 @@ void RunFileWriter::write_frame(long file, const LayerFrameRecord &f) {
   ++nframes_;
 }
 
-std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
-  QuietHdf5 quiet;
-  std::vector<LayerFrameRecord> out;
-  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-  if (file < 0) file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (file < 0) throw RunFileError("cannot open run file " + path);
-  auto read2d = [&](const char *name, hsize_t cols, std::vector<double> &v) -> hsize_t {
-    hid_t d = H5Dopen2(file, name, H5P_DEFAULT);
-    if (d < 0) return 0;
-    hid_t space = H5Dget_space(d);
-    hsize_t dims[2] = {0, 0};
-    H5Sget_simple_extent_dims(space, dims, nullptr);
-    v.resize(dims[0] * cols);
-    if (dims[0] && dims[1] == cols)
-      H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-    H5Sclose(space);
-    H5Dclose(d);
-    return dims[1] == cols ? dims[0] : 0;
-  };
-  std::vector<double> index, data;
-  hsize_t nf = read2d("frames/index", 4, index);
-  hsize_t nrows = read2d("frames/data", 6, data);
-  for (hsize_t k = 0; k < nf; ++k) {
-    LayerFrameRecord f;
-    f.step = static_cast<std::int64_t>(index[4 * k]);
-    f.lag = static_cast<int>(index[4 * k + 1]);
-    hsize_t first = static_cast<hsize_t>(index[4 * k + 2]),
-            n = static_cast<hsize_t>(index[4 * k + 3]);
-    if (first + n > nrows) break;  // a frame whose rows were not all flushed
-    for (hsize_t i = first; i < first + n; ++i) {
-      const double *r = &data[6 * i];
-      f.ids.push_back(r[0]);
-      f.x.push_back(r[1]);
-      f.y.push_back(r[2]);
-      f.ux.push_back(r[3]);
-      f.uy.push_back(r[4]);
-      f.uz.push_back(r[5]);
-    }
-    out.push_back(std::move(f));
-  }
-  H5Fclose(file);
-  return out;
-}
-
 Block RunFile::total() const {
   Block t;
   t.resize(shape);
   for (const Block &b : blocks) t.add(b);
   return t;
 }
+
+namespace {
+
+// The largest entry of the shape attribute, and of the values of one block: sizes are checked
+// as doubles before any is cast or allocated (a NaN, a negative or a 1e30 is undefined in the
+// cast; a product beyond 2^40 doubles is no block fix chute/h5 writes).
+constexpr double kMaxShapeEntry = 1e9;
+constexpr double kMaxBlockValues = 1099511627776.0;  // 2^40
+
+// A dataset of a run file: its rows of `per_row` values (per_row as a double, so that no
+// product of the shape's entries wraps), checked before anything is allocated: floating point,
+// the row length, and no more rows than the file stores (a crafted extent of 10^11 rows would
+// otherwise be read as terabytes of fill values; our writer never compresses, 1000x leaves room
+// for a file repacked with compression); then every value finite.
+struct Rows {
+  long count = 0;
+  std::vector<double> values;
+};
+Rows read_rows(hid_t file, const std::string &path, const std::string &name, double per_row) {
+  const std::string what = path + ": dataset " + name;
+  hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  if (d < 0) throw RunFileError(what + " is missing");
+  Rows out;
+  try {
+    hid_t type = H5Dget_type(d);
+    const H5T_class_t type_class = H5Tget_class(type);
+    H5Tclose(type);
+    if (type_class != H5T_FLOAT) throw RunFileError(what + " is not floating point");
+    hid_t space = H5Dget_space(d);
+    int rank = H5Sget_simple_extent_ndims(space);
+    std::vector<hsize_t> dims(std::max(rank, 1), 0);
+    if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    H5Sclose(space);
+    double row = 1;
+    for (int i = 1; i < rank; ++i) row *= static_cast<double>(dims[i]);
+    if (rank < 1 || row != per_row)
+      throw RunFileError(what + " does not match the shape attribute");
+    const double bytes = static_cast<double>(dims[0]) * row * sizeof(double);
+    const double stored = static_cast<double>(H5Dget_storage_size(d));
+    if (bytes > 1000 * stored + (64 << 20))
+      throw RunFileError(what + " claims " + std::to_string(dims[0]) + " rows, but the file " +
+                         "stores " + std::to_string(static_cast<long long>(stored)) +
+                         " bytes of it: the file is damaged");
+    out.count = static_cast<long>(dims[0]);
+    out.values.resize(static_cast<size_t>(dims[0]) * static_cast<size_t>(row));
+    if (!out.values.empty())
+      check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()),
+            "read " + name);
+  } catch (...) {
+    H5Dclose(d);
+    throw;
+  }
+  H5Dclose(d);
+  for (size_t i = 0; i < out.values.size(); ++i)
+    if (!std::isfinite(out.values[i]))
+      throw RunFileError(what + " holds a non-finite value (row " +
+                         std::to_string(i / static_cast<size_t>(per_row)) +
+                         "): the file is damaged");
+  return out;
+}
+
+// The shape attribute as a BlockShape, every entry checked first.
+BlockShape shape_of(const std::vector<double> &sh, const std::string &path) {
+  if (sh.size() != 5 && sh.size() != 6 && sh.size() != 8)
+    throw RunFileError(path + ": attribute shape must have 5, 6 or 8 entries");
+  static const char *const names[] = {"lags",           "components",   "r points",
+                                      "histogram bins", "profile bins", "time-mean flag",
+                                      "map nx",         "map ny"};
+  for (size_t i = 0; i < sh.size(); ++i) {
+    const double lo = i < 3 ? 1 : 0, hi = i == 5 ? 1 : kMaxShapeEntry;
+    if (!(sh[i] >= lo && sh[i] <= hi && sh[i] == std::floor(sh[i])))
+      throw RunFileError(path + ": attribute shape: " + names[i] + " must be a whole number in " +
+                         KeywordArgs::show(lo) + " .. " + KeywordArgs::show(hi) + ", got " +
+                         KeywordArgs::show(sh[i]));
+  }
+  BlockShape shape{int(sh[0]), int(sh[1]), int(sh[2]),
+                   int(sh[3]), int(sh[4]), sh.size() >= 6 && sh[5] != 0};
+  if (sh.size() == 8) {
+    shape.map_nx = int(sh[6]);
+    shape.map_ny = int(sh[7]);
+  }
+  double values = 0;
+  for (const BlockArray &f : Block::arrays(shape)) {
+    double n = 1;
+    for (size_t d : f.dims) n *= static_cast<double>(d);
+    values += n;
+  }
+  if (values > kMaxBlockValues)
+    throw RunFileError(path + ": attribute shape asks for " + KeywordArgs::show(values) +
+                       " values per block, more than any run writes: the file is damaged");
+  return shape;
+}
+
+}  // namespace
 
 RunFile read_run_file(const std::string &path) {
   QuietHdf5 quiet;
@@ -398,63 +449,63 @@ RunFile read_run_file(const std::string &path) {
     auto it = rf.meta.numbers.find("schema_version");
     if (it == rf.meta.numbers.end())
       throw RunFileError(path + " is not a chutecorr run file (no schema_version)");
-    rf.schema = static_cast<int>(it->second);
-    if (rf.schema != kRunFileSchema)
-      throw RunFileError(path + " has run-file schema version " + std::to_string(rf.schema) +
+    if (it->second != kRunFileSchema)
+      throw RunFileError(path + " has run-file schema version " + KeywordArgs::show(it->second) +
                          "; this fitcorr reads version " + std::to_string(kRunFileSchema));
-    const auto &sh = rf.meta.array("shape");
-    if (sh.size() != 5 && sh.size() != 6 && sh.size() != 8)
-      throw RunFileError(path + ": attribute shape must have 5, 6 or 8 entries");
-    rf.shape = {int(sh[0]), int(sh[1]), int(sh[2]),
-                int(sh[3]), int(sh[4]), sh.size() >= 6 && sh[5] != 0};
-    if (sh.size() == 8) {
-      rf.shape.map_nx = int(sh[6]);
-      rf.shape.map_ny = int(sh[7]);
+    rf.schema = kRunFileSchema;
+    rf.shape = shape_of(rf.meta.array("shape"), path);
+    try {
+      check_description(rf.meta, rf.shape);
+    } catch (const RunFileError &e) {
+      throw RunFileError(path + ": " + e.what());
     }
-    auto read_all = [&](const std::string &name, size_t per_row, std::vector<double> &out) -> long {
-      hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-      if (d < 0) throw RunFileError(path + ": dataset " + name + " is missing");
-      hid_t space = H5Dget_space(d);
-      int rank = H5Sget_simple_extent_ndims(space);
-      std::vector<hsize_t> dims(rank);
-      H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-      size_t row = 1;
-      for (int i = 1; i < rank; ++i) row *= dims[i];
-      if (row != per_row)
-        throw RunFileError(path + ": dataset " + name + " does not match the shape attribute");
-      out.resize(dims[0] * row);
-      if (!out.empty())
-        check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
-              "read " + name);
-      H5Sclose(space);
-      H5Dclose(d);
-      return static_cast<long>(dims[0]);
-    };
-    std::vector<double> last, first, samples;
-    long nb = read_all("blocks/step_last", 1, last);
-    read_all("blocks/step_first", 1, first);
-    read_all("blocks/samples", 1, samples);
-    nb = std::min<long>({nb, static_cast<long>(first.size()), static_cast<long>(samples.size())});
-    rf.blocks.resize(nb);
+    // the block index (its last dataset is written last: a block is complete once it is there)
+    Rows last = read_rows(file, path, "blocks/step_last", 1);
+    Rows first = read_rows(file, path, "blocks/step_first", 1);
+    Rows samples = read_rows(file, path, "blocks/samples", 1);
+    const long nb = std::min({last.count, first.count, samples.count});
     for (long b = 0; b < nb; ++b) {
-      rf.blocks[b].resize(rf.shape);
-      rf.blocks[b].step_first = static_cast<std::int64_t>(first[b]);
-      rf.blocks[b].step_last = static_cast<std::int64_t>(last[b]);
-      rf.blocks[b].samples = samples[b];
+      if (samples.values[b] < 0)
+        throw RunFileError(path + ": dataset blocks/samples is negative (row " + std::to_string(b) +
+                           "): the file is damaged");
+      for (const Rows *steps : {&first, &last})  // steps are cast to 64-bit integers
+        if (!(std::fabs(steps->values[b]) < 4.6e18))
+          throw RunFileError(path + ": a block's step is beyond 64-bit range (row " +
+                             std::to_string(b) + "): the file is damaged");
     }
-    for (const BlockArray &f : Block::arrays(rf.shape)) {
+    // every array read (and checked) before the blocks are allocated
+    std::vector<Rows> arrays;
+    const std::vector<BlockArray> fields = Block::arrays(rf.shape);
+    for (const BlockArray &f : fields) {
       if (f.optional && H5Lexists(file, f.name, H5P_DEFAULT) <= 0) {
         rf.has_u2_inst = false;  // the only optional field so far
+        arrays.emplace_back();
         continue;
       }
-      std::vector<double> all;
-      size_t per = f.size();
-      long rows = read_all(f.name, per, all);
-      if (rows < nb)
+      arrays.push_back(read_rows(file, path, f.name, static_cast<double>(f.size())));
+      const Rows &r = arrays.back();
+      if (r.count < nb)
         throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
-      for (long b = 0; b < nb; ++b)
-        std::copy(all.begin() + b * per, all.begin() + (b + 1) * per,
-                  (rf.blocks[b].*f.member).begin());
+      if (f.non_negative)
+        for (size_t i = 0; i < static_cast<size_t>(nb) * f.size(); ++i)
+          if (r.values[i] < 0)
+            throw RunFileError(path + ": dataset " + f.name + " holds a negative count or sum " +
+                               "of squares (row " + std::to_string(i / f.size()) +
+                               "): the file is damaged");
+    }
+    rf.blocks.resize(nb);
+    for (long b = 0; b < nb; ++b) {
+      Block &block = rf.blocks[b];
+      block.resize(rf.shape);
+      block.step_first = static_cast<std::int64_t>(first.values[b]);
+      block.step_last = static_cast<std::int64_t>(last.values[b]);
+      block.samples = samples.values[b];
+      for (size_t k = 0; k < fields.size(); ++k) {
+        if (arrays[k].values.empty()) continue;  // an optional field the file lacks: zeros
+        const size_t per = fields[k].size();
+        std::copy(arrays[k].values.begin() + b * per, arrays[k].values.begin() + (b + 1) * per,
+                  (block.*fields[k].member).begin());
+      }
     }
   } catch (...) {
     H5Fclose(file);
@@ -462,6 +513,49 @@ RunFile read_run_file(const std::string &path) {
   }
   H5Fclose(file);
   return rf;
+}
+
+std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
+  QuietHdf5 quiet;
+  std::vector<LayerFrameRecord> out;
+  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+  if (file < 0) file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw RunFileError("cannot open run file " + path);
+  try {
+    if (H5Lexists(file, "frames", H5P_DEFAULT) <= 0) {  // a run file without raw frames
+      H5Fclose(file);
+      return out;
+    }
+    const Rows index = read_rows(file, path, "frames/index", 4);
+    const Rows data = read_rows(file, path, "frames/data", 6);
+    for (long k = 0; k < index.count; ++k) {
+      const double *e = &index.values[4 * k];
+      // step, lag, first row, rows: whole numbers, the rows inside frames/data
+      for (int i = 0; i < 4; ++i)
+        if (!(e[i] >= 0 && e[i] < 4.6e18 && e[i] == std::floor(e[i])))
+          throw RunFileError(path + ": dataset frames/index holds an entry that is no row or " +
+                             "step (row " + std::to_string(k) + "): the file is damaged");
+      if (e[2] + e[3] > static_cast<double>(data.count)) break;  // rows not all flushed
+      LayerFrameRecord f;
+      f.step = static_cast<std::int64_t>(e[0]);
+      f.lag = static_cast<int>(std::min(e[1], 1e9));
+      for (auto i = static_cast<size_t>(e[2]); i < static_cast<size_t>(e[2] + e[3]); ++i) {
+        const double *r = &data.values[6 * i];
+        f.ids.push_back(r[0]);
+        f.x.push_back(r[1]);
+        f.y.push_back(r[2]);
+        f.ux.push_back(r[3]);
+        f.uy.push_back(r[4]);
+        f.uz.push_back(r[5]);
+      }
+      out.push_back(std::move(f));
+    }
+  } catch (...) {
+    H5Fclose(file);
+    throw;
+  }
+  H5Fclose(file);
+  return out;
 }
 
 }  // namespace chutecorr

@@ -1,12 +1,15 @@
 // fitcorr as a user runs it: every output format parses, bad files end in a message and a
 // non-zero exit, and nothing half-written is left.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -257,6 +260,203 @@ TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   EXPECT_FALSE(std::ifstream(dir + "/table.md").good());
   EXPECT_FALSE(std::ifstream(dir + "/table.md.tmp").good());
 }
+
+// A run file damaged or crafted after it was written (by h5py, a crashed copy, a foreign
+// tool): fitcorr refuses it with exit 2 and a message naming what is wrong, before anything is
+// allocated from its sizes. Each case changes one thing in a file the writer made; the
+// unchanged file is read (the control). Without the reader's checks these ran to the end with
+// exit 0 (wrong lags read past an array, an inf or NaN block averaged in, an int dataset
+// truncated, a theta string shown as "-"), or ended in std::bad_alloc.
+namespace damage {
+void set_number(hid_t f, const char *name, double v) {
+  if (H5Aexists(f, name) > 0) H5Adelete(f, name);
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(f, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  H5Sclose(sp);
+}
+void set_array(hid_t f, const char *name, const std::vector<double> &v) {
+  if (H5Aexists(f, name) > 0) H5Adelete(f, name);
+  hsize_t n = v.size();
+  hid_t sp = H5Screate_simple(1, &n, nullptr);
+  hid_t a = H5Acreate2(f, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());
+  H5Aclose(a);
+  H5Sclose(sp);
+}
+std::vector<double> array(hid_t f, const char *name) {
+  hid_t a = H5Aopen(f, name, H5P_DEFAULT);
+  hid_t sp = H5Aget_space(a);
+  std::vector<double> v(H5Sget_simple_extent_npoints(sp));
+  H5Aread(a, H5T_NATIVE_DOUBLE, v.data());
+  H5Sclose(sp);
+  H5Aclose(a);
+  return v;
+}
+void set_string(hid_t f, const char *name, const std::string &v) {
+  if (H5Aexists(f, name) > 0) H5Adelete(f, name);
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, v.size());
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(f, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, t, v.c_str());
+  H5Aclose(a);
+  H5Sclose(sp);
+  H5Tclose(t);
+}
+// the first value of a dataset replaced
+void set_first_value(hid_t f, const char *name, double v) {
+  hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  hid_t sp = H5Dget_space(d);
+  std::vector<double> all(H5Sget_simple_extent_npoints(sp));
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data());
+  all[0] = v;
+  H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data());
+  H5Sclose(sp);
+  H5Dclose(d);
+}
+// a dataset rewritten as 32-bit integers of the same extent
+void as_integers(hid_t f, const char *name) {
+  hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  hid_t sp = H5Dget_space(d);
+  std::vector<int> all(H5Sget_simple_extent_npoints(sp));
+  H5Dread(d, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data());
+  H5Dclose(d);
+  std::vector<hsize_t> dims(H5Sget_simple_extent_ndims(sp));
+  H5Sget_simple_extent_dims(sp, dims.data(), nullptr);
+  H5Sclose(sp);
+  H5Ldelete(f, name, H5P_DEFAULT);
+  sp = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);  // fixed extent
+  d = H5Dcreate2(f, name, H5T_NATIVE_INT, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data());
+  H5Dclose(d);
+  H5Sclose(sp);
+}
+}  // namespace damage
+
+struct DamageCase {
+  const char *name;
+  std::function<void(hid_t)> damage;
+  const char *message;
+};
+
+void PrintTo(const DamageCase &c, std::ostream *os) {
+  *os << c.name;
+}
+
+class FitcorrDamaged : public FitcorrCli, public ::testing::WithParamInterface<DamageCase> {};
+
+TEST_P(FitcorrDamaged, RefusedWithExit2NamingWhatIsWrong) {
+  const DamageCase &c = GetParam();
+  Result control = run("table " + file);
+  ASSERT_EQ(control.code, 0) << control.err;
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  c.damage(f);
+  H5Fclose(f);
+  for (const char *sub : {"table ", "fit "}) {
+    Result r = run(sub + file);
+    EXPECT_EQ(r.code, 2) << sub << r.out << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  }
+}
+
+using namespace damage;
+INSTANTIATE_TEST_SUITE_P(
+    Hostile, FitcorrDamaged,
+    ::testing::Values(
+        DamageCase{"LagsTauShort",
+                   [](hid_t f) {
+                     auto v = array(f, "lags_tau");
+                     v.pop_back();
+                     set_array(f, "lags_tau", v);
+                   },
+                   "attribute lags_tau has 3 entries for the shape's 4 lags"},
+        DamageCase{"LagsStepsLong",
+                   [](hid_t f) {
+                     auto v = array(f, "lags_steps");
+                     v.push_back(1e5);
+                     set_array(f, "lags_steps", v);
+                   },
+                   "attribute lags_steps has 5 entries"},
+        DamageCase{"LagNegative",
+                   [](hid_t f) {
+                     set_array(f, "lags_tau", {0.1, -0.3, 1, 3});
+                   },
+                   "attribute lags_tau must be positive lags"},
+        DamageCase{"NrOtherThanTheShape", [](hid_t f) { set_number(f, "nr", 7); },
+                   "attribute nr must be the shape's"},
+        DamageCase{"DtZero", [](hid_t f) { set_number(f, "dt", 0); },
+                   "attribute dt must be positive, got 0"},
+        DamageCase{"DrNaN", [](hid_t f) { set_number(f, "dr", NAN); },
+                   "attribute dr must be positive, got nan"},
+        DamageCase{"AreaZero", [](hid_t f) { set_number(f, "area", 0); },
+                   "attribute area must be positive"},
+        DamageCase{"HNegative", [](hid_t f) { set_number(f, "h", -20); },
+                   "attribute h must be positive"},
+        DamageCase{"ThetaBeyond90", [](hid_t f) { set_number(f, "theta", 120); },
+                   "attribute theta must be an angle"},
+        DamageCase{"ThetaAString", [](hid_t f) { set_string(f, "theta", "steep"); },
+                   "attribute theta must be a number"},
+        DamageCase{"ComponentsANumber", [](hid_t f) { set_number(f, "components", 6); },
+                   "attribute components must be a string"},
+        DamageCase{"ShapeNaN",
+                   [](hid_t f) {
+                     auto v = array(f, "shape");
+                     v[1] = NAN;
+                     set_array(f, "shape", v);
+                   },
+                   "attribute shape: components must be a whole number"},
+        DamageCase{"ShapeNegative",
+                   [](hid_t f) {
+                     auto v = array(f, "shape");
+                     v[0] = -5;
+                     set_array(f, "shape", v);
+                   },
+                   "attribute shape: lags must be a whole number"},
+        DamageCase{"ShapeHuge",
+                   [](hid_t f) {
+                     auto v = array(f, "shape");
+                     v[3] = 1e30;
+                     set_array(f, "shape", v);
+                   },
+                   "attribute shape: histogram bins must be a whole number"},
+        DamageCase{"ShapeBeyondAnyBlock",
+                   [](hid_t f) {
+                     auto v = array(f, "shape");
+                     v[0] = v[1] = v[2] = 1e6;
+                     set_array(f, "shape", v);
+                     H5Adelete(f, "lags_tau");
+                     H5Adelete(f, "lags_steps");
+                     H5Adelete(f, "nr");
+                   },
+                   "values per block"},
+        DamageCase{"SchemaNaN", [](hid_t f) { set_number(f, "schema_version", NAN); },
+                   "run-file schema version nan"},
+        DamageCase{"InfiniteDenominator",
+                   [](hid_t f) { set_first_value(f, "corr/denominator", INFINITY); },
+                   "dataset corr/denominator holds a non-finite value (row 0)"},
+        DamageCase{"NaNLayerVelocity", [](hid_t f) { set_first_value(f, "layer/vbar", NAN); },
+                   "dataset layer/vbar holds a non-finite value"},
+        DamageCase{"NegativeCount", [](hid_t f) { set_first_value(f, "layer/count", -3); },
+                   "dataset layer/count holds a negative count"},
+        DamageCase{"NegativeSamples", [](hid_t f) { set_first_value(f, "blocks/samples", -1); },
+                   "dataset blocks/samples is negative"},
+        DamageCase{"StepBeyond64Bits",
+                   [](hid_t f) { set_first_value(f, "blocks/step_first", 1e300); },
+                   "beyond 64-bit range"},
+        DamageCase{"IntegerNumerator", [](hid_t f) { as_integers(f, "corr/numerator"); },
+                   "dataset corr/numerator is not floating point"},
+        DamageCase{"ExtentBeyondItsStorage",
+                   [](hid_t f) {
+                     hid_t d = H5Dopen2(f, "blocks/step_last", H5P_DEFAULT);
+                     hsize_t n = 100000000000ULL;
+                     H5Dset_extent(d, &n);
+                     H5Dclose(d);
+                   },
+                   "dataset blocks/step_last claims 100000000000 rows"}),
+    [](const ::testing::TestParamInfo<DamageCase> &i) { return std::string(i.param.name); });
 
 // --replicas: the mean and standard error across files equal those computed from each file's own
 // fit (fitcorr fit --format json, an independent path), and the bootstrap bar is sqrt(sum e^2)/n.
