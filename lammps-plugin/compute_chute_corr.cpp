@@ -98,10 +98,18 @@ void ComputeChuteCorr::init() {
     error->all(FLERR,
                "Compute chute/corr requires periodic x and y boundaries (C(r) is taken "
                "over the layer as a periodic plane)");
+  check_plane();
+}
+
+// The plane (its lengths: the minimum image, the fft grid) is the box's when the compute was
+// defined; a change_box between runs, or a fix deform during one, would leave C(r) wrapped on
+// the old lengths without a word: checked at init and at every invocation.
+void ComputeChuteCorr::check_plane() const {
   if (std::fabs(domain->xprd - spec_.plane.lx) > 1e-12 * spec_.plane.lx ||
       std::fabs(domain->yprd - spec_.plane.ly) > 1e-12 * spec_.plane.ly)
     error->all(FLERR,
-               "Compute chute/corr: the box changed in x or y since the compute was defined");
+               "Compute chute/corr: the box changed in x or y since the compute was defined "
+               "(change_box, fix deform): C(r) needs the plane it was set up on");
 }
 
 std::string ComputeChuteCorr::mean_name() const {
@@ -160,6 +168,7 @@ void ComputeChuteCorr::ensure_current() {
 
 void ComputeChuteCorr::compute_array() {
   invoked_array = update->ntimestep;
+  check_plane();
   layer_->ensure_current();
   const int nlags = layer_->nlags();
   // Lags are shared out over the ranks; every rank holds the whole layer (gathered by the layer

@@ -42,6 +42,7 @@ class ComputeChuteCorr : public Compute {
 
  private:
   chutecorr::Correlator &correlator(int lag, long n);
+  void check_plane() const;  // the box's x and y lengths still those of the spec
   void deal_lags();          // this sample's valid lags over the ranks (owner_)
   bool owns(int lag) const;  // is this rank the lag's owner this sample?
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 #include "atom.h"
@@ -116,7 +117,23 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
                "Fix chute/h5: the profiles need each grain's radius (atom_style sphere); "
                "without it use profile none");
   dt_at_open_ = update->dt;
+  refuse_a_file_in_use();
   open_file();
+}
+
+// Two fix chute/h5 on one file would each write their blocks at their own row count: the second
+// replaced the first's file (mode overwrite) or wrote over its rows (mode append), exit 0.
+void FixChuteH5::refuse_a_file_in_use() const {
+  std::error_code ec;
+  const std::filesystem::path mine = std::filesystem::weakly_canonical(path_, ec);
+  for (int i = 0; i < modify->nfix; ++i) {
+    auto *other = dynamic_cast<FixChuteH5 *>(modify->fix[i]);
+    if (!other || other == this || std::strcmp(other->id, id) == 0) continue;
+    if (other->path_ == path_ ||
+        (!ec && std::filesystem::weakly_canonical(other->path_, ec) == mine))
+      error->all(FLERR, "Fix chute/h5: fix {} writes {} already: give each fix its own file",
+                 other->id, path_);
+  }
 }
 
 FixChuteH5::~FixChuteH5() {

@@ -29,6 +29,7 @@ class FixChuteH5 : public Fix {
   void end_of_step() override;
 
  private:
+  void refuse_a_file_in_use() const;
   void open_file();
   void sample();
   void write_block();

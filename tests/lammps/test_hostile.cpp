@@ -244,6 +244,12 @@ INSTANTIATE_TEST_SUITE_P(
                  streaming(kLayer + "compute C all chute/corr L\n",
                            "atom_style sphere\nboundary f p f\n"),
                  "requires periodic x and y boundaries"},
+        // the plane's lengths are the box's when the compute was defined: a fix deform during
+        // the run left C(r) wrapped on the old ones, exit 0
+        BadInput{"BoxDeformedDuringTheRun",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\nfix D all deform 1 x final 0 6 remap x\n"),
+                 "the box changed in x or y since the compute was defined"},
         BadInput{"LayerRemoved",
                  streaming(kLayer + "compute C all chute/corr L\nthermo_style custom step "
                                     "c_C[1][2]\nthermo 10\nuncompute L\n"),
@@ -299,6 +305,13 @@ INSTANTIATE_TEST_SUITE_P(
                                     "compute C2 all chute/corr L2\n"
                                     "fix H2 all chute/h5 10 5 x.h5 corr C2 mode append\n"),
                  "was written with other lags"},
+        // each fix counted its own rows: the second replaced the first's file (overwrite) or
+        // wrote over its blocks (append), exit 0
+        BadInput{"TwoFixesOnOneFile",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C mode overwrite\nfix H2 all chute/h5 10 5 ./x.h5 corr "
+                                    "C mode overwrite\n"),
+                 "fix H writes ./x.h5 already: give each fix its own file"},
         BadInput{"TimestepChangedMidFile",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C\nrun 20\ntimestep 0.02\n"),
