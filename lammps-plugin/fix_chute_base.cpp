@@ -38,6 +38,8 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
 
   density_ = 6.0 / MathConst::MY_PI;                  // m = 1 for d = 1
   box_height_ = domain->boxhi[2] - domain->boxlo[2];  // as defined: a shrink-wrapped top grows
+  plane_lx_ = domain->xprd;
+  plane_ly_ = domain->yprd;
   parse(narg, arg);
 
   const double rad = theta_deg_ * MathConst::MY_PI / 180.0;
@@ -93,7 +95,19 @@ void FixChuteBase::init() {
                modify->fix[ifreeze]->id);
 }
 
+// The base tiles the plane of the box the fix was defined in; a change_box between runs or a fix
+// deform during one stretched the frozen base (gaps the flow leaks through) without a word.
+void FixChuteBase::check_plane() const {
+  if (std::fabs(domain->xprd - plane_lx_) > 1e-12 * plane_lx_ ||
+      std::fabs(domain->yprd - plane_ly_) > 1e-12 * plane_ly_)
+    error->all(FLERR,
+               "Fix chute/base: the box changed in x or y since the fix was defined (change_box, "
+               "fix deform): its base no longer tiles the plane. Change the box before defining "
+               "the fix");
+}
+
 void FixChuteBase::setup(int vflag) {
+  check_plane();
   // The base group freezes what it holds: it must hold base grains only (bgroup names a group
   // that may have been given other members).
   bigint strangers = 0, all_strangers = 0;
@@ -120,6 +134,7 @@ void FixChuteBase::setup(int vflag) {
 }
 
 void FixChuteBase::post_force(int /*vflag*/) {
+  if (domain->deform_flag) check_plane();  // a fix deform changes the box during the run
   // One pass: zero force and torque on the base, add m g to every other grain of the group, and
   // note the fastest motion across the flow for the stability guard.
   double **f = atom->f, **torque = atom->torque, **v = atom->v;

@@ -83,6 +83,7 @@ class FixChuteBase : public Fix {
     double nflow = 0, height = 0, vx = 0, froude = 0, ke = 0, below_base = 0;
     bool finite = true;
   };
+  void check_plane() const;
   void check_stability(double max_transverse) const;
   void parse(int narg, char **arg);  // parse_keywords, errors as LAMMPS errors
   void parse_keywords(int narg, char **arg);
@@ -119,6 +120,7 @@ class FixChuteBase : public Fix {
   int steady_every_ = 1000;
   double local_vt2max_ = 0.0;
   double stop_speed_ = -1, unstable_speed_ = -1, box_height_ = 0;
+  double plane_lx_ = 0, plane_ly_ = 0;  // the box in x and y when the fix was defined
   std::unique_ptr<chutecorr::SteadyStateMonitor> monitor_;
   // stationarity verdict over a window of 200 tau0 (h/20)^2 (or keyword stationary)
   std::unique_ptr<chutecorr::StationarityMonitor> stationarity_;

@@ -161,7 +161,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"FreezeFixUnfixed", scene_run("", "unfix s_freeze\nrun 10\n"),
                  "its internal fix s_freeze"},
         BadInput{"FreezeStyleUnloaded", scene_run("", "plugin unload fix freeze/chute\nrun 10\n"),
-                 "its internal fix s_freeze || Unrecognized fix style"}),
+                 "its internal fix s_freeze || Unrecognized fix style"},
+        // the frozen base tiles the box it was made for: stretched, the flow leaks through its
+        // gaps (both ran to exit 0)
+        BadInput{"BoxChangedBetweenRuns",
+                 scene_run("", "run 10\nchange_box all x final 0 10 remap\nrun 10\n"),
+                 "the box changed in x or y since the fix was defined"},
+        BadInput{"BoxDeformedDuringTheRun",
+                 scene_run("", "fix D all deform 1 x final 0 10 remap x\nrun 10\n"),
+                 "the box changed in x or y since the fix was defined"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(
