@@ -2,11 +2,13 @@
 //   fitcorr fit RUN.h5 [--format json]
 //   fitcorr table RUN.h5 ... [--format md|csv|tex|json] [-o FILE]
 //   fitcorr plot RUN.h5 -o DIR
+#include <hdf5.h>
 #include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -202,6 +204,22 @@ std::string hstop_text(const std::vector<fitcorr::HstopBracket> &brackets, doubl
 
 }  // namespace
 
+// `table -o` writes text: naming a run file there (a slip: `fitcorr table run.h5 -o run.h5`)
+// replaced the measurement with its table, exit 0. An input of the command, or any HDF5 file,
+// is refused; another existing text file is replaced as asked.
+void refuse_to_replace_a_run_file(const std::string &output,
+                                  const std::vector<std::string> &inputs) {
+  std::error_code ec;
+  if (!std::filesystem::exists(output, ec)) return;
+  for (const std::string &in : inputs)
+    if (std::filesystem::equivalent(output, in, ec))
+      throw Failure{kUsage,
+                    "-o " + output + " is an input of this table; the table would replace it"};
+  if (H5Fis_hdf5(output.c_str()) > 0)
+    throw Failure{kUsage,
+                  "-o " + output + " is an HDF5 file (a run file?); the table would replace it"};
+}
+
 int main(int argc, char **argv) {
   CLI::App app{"fitcorr: correlation lengths, strain and Table I from chutecorr run files"};
   app.set_version_flag("--version", std::string("fitcorr ") + CHUTECORR_VERSION);
@@ -333,6 +351,7 @@ int main(int argc, char **argv) {
       else
         std::cout << fitcorr::fit_text(files[0], a);
     } else if (tab->parsed()) {
+      if (!output.empty()) refuse_to_replace_a_run_file(output, files);
       std::vector<chutecorr::RunAnalysis> runs;
       std::vector<chutecorr::RunMetadata> metas(files.size());
       for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));

@@ -261,6 +261,28 @@ TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   EXPECT_FALSE(std::ifstream(dir + "/table.md.tmp").good());
 }
 
+// `table -o` names where the text goes: a run file there (an input, or another) was replaced by
+// the table, exit 0. Refused; the run files still read; a text file is replaced as asked.
+TEST_F(FitcorrCli, TableNeverReplacesARunFile) {
+  Result same = run("table " + file + " -o " + file);
+  EXPECT_EQ(same.code, 1);
+  EXPECT_NE(same.err.find("is an input of this table"), std::string::npos) << same.err;
+  const std::string other = dir + "/other.h5";
+  SyntheticRun().write(other);
+  Result into_other = run("table " + file + " -o " + other);
+  EXPECT_EQ(into_other.code, 1);
+  EXPECT_NE(into_other.err.find("is an HDF5 file"), std::string::npos) << into_other.err;
+  EXPECT_EQ(run("fit " + file).code, 0);
+  EXPECT_EQ(run("fit " + other).code, 0);
+  const std::string text = dir + "/table.md";
+  std::ofstream(text) << "an old table\n";
+  EXPECT_EQ(run("table " + file + " -o " + text).code, 0);
+  std::ifstream in(text);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_NE(first.find("| quantity |"), std::string::npos) << first;
+}
+
 // A run file damaged or crafted after it was written (by h5py, a crashed copy, a foreign
 // tool): fitcorr refuses it with exit 2 and a message naming what is wrong, before anything is
 // allocated from its sizes. Each case changes one thing in a file the writer made; the
