@@ -83,11 +83,38 @@ int FixChuteHistory::setmask() {
 }
 
 void FixChuteHistory::set_arrays(int i) {
-  // a new atom: its unwrapped position starts from its image-unwrapped one; no snapshots yet
-  const size_t at = 3 * static_cast<size_t>(i);
+  row_[i] = take_row();  // a new atom (the row its index held, if any, is no one's now)
+  start_row(i);
+}
+
+// Atom i's unwrapped position starts from its image-unwrapped one; no snapshots yet.
+void FixChuteHistory::start_row(int i) {
+  const size_t at = 3 * static_cast<size_t>(row_[i]);
   domain->unmap(atom->x[i], atom->image[i], &arrays_[0][at]);
   for (size_t k = 1; k < arrays_.size(); ++k)
     arrays_[k][at] = arrays_[k][at + 1] = arrays_[k][at + 2] = NAN;
+}
+
+// A free row of the arrays: from the free list, else from the rows no local atom holds (an atom
+// that left or was deleted gives its row up implicitly: copy_arrays only moves row numbers),
+// else from new rows.
+int FixChuteHistory::take_row() {
+  if (free_rows_.empty()) {
+    std::vector<char> held(rows_, 0);
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (row_[i] >= 0) held[row_[i]] = 1;
+    for (size_t r = rows_; r-- > 0;)
+      if (!held[r]) free_rows_.push_back(static_cast<int>(r));
+  }
+  if (free_rows_.empty()) {
+    const size_t more = std::max<size_t>({2 * rows_, static_cast<size_t>(atom->nmax), 16});
+    for (auto &a : arrays_) a.resize(3 * more, NAN);
+    for (size_t r = more; r-- > rows_;) free_rows_.push_back(static_cast<int>(r));
+    rows_ = more;
+  }
+  const int r = free_rows_.back();
+  free_rows_.pop_back();
+  return r;
 }
 
 void FixChuteHistory::setup(int) {
@@ -121,7 +148,7 @@ void FixChuteHistory::post_run() {
 void FixChuteHistory::forget_snapshots(const std::string &why) {
   for (auto &stamps : stamp_) std::fill(stamps.begin(), stamps.end(), bigint(-1));
   // the unwrapped positions start anew from the image flags too (a rerun may jump anywhere)
-  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+  for (int i = 0; i < atom->nlocal; ++i) start_row(i);
   if (comm->me == 0)
     error->warning(FLERR, "Compute chute/layer: {}: the lag snapshots start afresh", why);
   last_update_ = -1;
@@ -159,18 +186,23 @@ void FixChuteHistory::advance(bigint now) {
   int too_far = 0;
   for (int i = 0; i < n; ++i) {
     if (!(mask[i] & groupbit)) continue;
+    double *p = pos + 3 * static_cast<size_t>(row_[i]);
     for (int a = 0; a < 3; ++a) {
-      double d = x[i][a] - pos[3 * i + a];
+      double d = x[i][a] - p[a];
       if (periodic[a]) d -= prd[a] * std::nearbyint(d / prd[a]);
       if (std::fabs(d) > 0.25 * prd[a]) too_far = 1;
-      pos[3 * i + a] += d;
+      p[a] += d;
     }
   }
+  // (rows no atom holds are copied too: one streaming copy of the whole array)
   for (int k : due) {
     double *snap = arrays_[k].data();
-    std::memcpy(snap, pos, 3 * sizeof(double) * static_cast<size_t>(n));
+    std::memcpy(snap, pos, 3 * sizeof(double) * rows_);
     for (int i = 0; i < n; ++i)
-      if (!(mask[i] & groupbit)) snap[3 * i] = snap[3 * i + 1] = snap[3 * i + 2] = NAN;
+      if (!(mask[i] & groupbit)) {
+        double *q = snap + 3 * static_cast<size_t>(row_[i]);
+        q[0] = q[1] = q[2] = NAN;
+      }
   }
   int any = 0;
   MPI_Allreduce(&too_far, &any, 1, MPI_INT, MPI_MAX, world);
@@ -190,27 +222,32 @@ bool FixChuteHistory::lag_ready(int l, bigint now) const {
 
 const double *FixChuteHistory::snapshot_before(int i, int l, bigint now) const {
   int slot = static_cast<int>(((now - lags_[l]) / stride_[l]) % slots_[l]);
-  const double *s = &arrays_[slot_array(l, slot)][3 * static_cast<size_t>(i)];
+  const double *s = &arrays_[slot_array(l, slot)][3 * static_cast<size_t>(row_[i])];
   return std::isnan(s[0]) ? nullptr : s;
 }
 
 void FixChuteHistory::gather(int i, double *out) const {
+  const size_t at = 3 * static_cast<size_t>(row_[i]);
   for (size_t k = 0; k < arrays_.size(); ++k)
-    std::memcpy(out + 3 * k, &arrays_[k][3 * static_cast<size_t>(i)], 3 * sizeof(double));
+    std::memcpy(out + 3 * k, &arrays_[k][at], 3 * sizeof(double));
 }
 
 void FixChuteHistory::scatter(int i, const double *in) {
+  const size_t at = 3 * static_cast<size_t>(row_[i]);
   for (size_t k = 0; k < arrays_.size(); ++k)
-    std::memcpy(&arrays_[k][3 * static_cast<size_t>(i)], in + 3 * k, 3 * sizeof(double));
+    std::memcpy(&arrays_[k][at], in + 3 * k, 3 * sizeof(double));
 }
 
 void FixChuteHistory::grow_arrays(int nmax) {
-  for (auto &a : arrays_) a.resize(3 * static_cast<size_t>(nmax));
+  row_.resize(nmax, -1);  // the rows themselves grow as atoms take them (take_row)
 }
 
+// LAMMPS moves an atom from index i to j (atom sorting, every 1000 steps by default, and the
+// holes left by departing atoms): the atom's row goes with it by number, not its ~100 slot
+// entries one array each (that scattered copy cost more per run than all the snapshots, 0.56 %
+// against 0.10 % of an h = 20 run's time). The row j held, if any, is no one's now.
 void FixChuteHistory::copy_arrays(int i, int j, int) {
-  for (auto &a : arrays_)
-    std::memcpy(&a[3 * static_cast<size_t>(j)], &a[3 * static_cast<size_t>(i)], 3 * sizeof(double));
+  row_[j] = row_[i];
 }
 
 int FixChuteHistory::pack_exchange(int i, double *buf) {
@@ -219,6 +256,7 @@ int FixChuteHistory::pack_exchange(int i, double *buf) {
 }
 
 int FixChuteHistory::unpack_exchange(int nlocal, double *buf) {
+  row_[nlocal] = take_row();
   scatter(nlocal, buf);
   return ncols_;
 }
@@ -229,7 +267,9 @@ int FixChuteHistory::pack_restart(int i, double *buf) {
   return ncols_ + 1;
 }
 
+// (called for atom `nlocal` = i, which already holds a row: the fix is defined after the atoms)
 void FixChuteHistory::unpack_restart(int nlocal, int nth) {
+  if (row_[nlocal] < 0) row_[nlocal] = take_row();
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
@@ -292,5 +332,6 @@ void FixChuteHistory::restart(char *raw) {
 }
 
 double FixChuteHistory::memory_usage() {
-  return static_cast<double>(atom->nmax) * ncols_ * sizeof(double);
+  return static_cast<double>(rows_) * ncols_ * sizeof(double) +
+         static_cast<double>(row_.size()) * sizeof(int);
 }

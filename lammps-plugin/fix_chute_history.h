@@ -4,7 +4,8 @@
    lengths) and, for each lag dt_l, a ring of K_l + 1 snapshots taken every dt_l / K_l steps.
    Arrays migrate with their atoms between ranks and go into restart files. Stored slot-major:
    one array of xyz per snapshot slot (and one of the positions), so that a snapshot is a
-   streaming copy of the positions, not a write into every grain's scattered row. */
+   streaming copy of the positions, not a write into every grain's scattered row; each atom
+   holds a row number, so that LAMMPS moving an atom (sorting, exchange) moves one int. */
 #ifdef FIX_CLASS
 // clang-format off
 FixStyle(chute/history,FixChuteHistory);
@@ -56,7 +57,7 @@ class FixChuteHistory : public Fix {
   int slots(int l) const { return slots_[l]; }
   bigint stride(int l) const { return stride_[l]; }
   // Unwrapped position of local atom i now (as of the last update).
-  const double *unwrapped(int i) const { return &arrays_[0][3 * static_cast<size_t>(i)]; }
+  const double *unwrapped(int i) const { return &arrays_[0][3 * static_cast<size_t>(row_[i])]; }
   // Snapshot of local atom i taken lag(l) steps before `now`, or nullptr if none was taken then
   // (the atom did not exist yet, or the run is younger than the lag). Valid only when
   // now % stride(l) == 0.
@@ -68,6 +69,8 @@ class FixChuteHistory : public Fix {
   void forget_snapshots(const std::string &why);
   // the array of lag l's snapshot slot (array 0 holds the unwrapped positions)
   int slot_array(int l, int slot) const { return 1 + offset_[l] + slot; }
+  int take_row();
+  void start_row(int i);                  // atom i's position from its image flags, no snapshots
   void gather(int i, double *out) const;  // atom i's ncols_ values, positions first
   void scatter(int i, const double *in);  // the inverse
 
@@ -79,7 +82,10 @@ class FixChuteHistory : public Fix {
   bigint last_update_ = -1;
   double dt_ = -1;                                // the timestep of the snapshots
   bigint expected_from_ = -1, expected_to_ = -1;  // where the next run's setup should be
-  std::vector<std::vector<double> > arrays_;      // [array][3 i + a]
+  std::vector<std::vector<double> > arrays_;      // [array][3 row + a]
+  std::vector<int> row_;                          // local atom -> its row in every array
+  std::vector<int> free_rows_;                    // rows known to be no atom's
+  size_t rows_ = 0;                               // rows in every array
 };
 
 }  // namespace LAMMPS_NS
