@@ -467,22 +467,11 @@ class Fft : public Correlator {
     }
   }
   static GrainAdder grain_adder(int stride) {
-    switch (stride) {
-      case 4:
-        return add_grain_fixed<4>;
-      case 8:
-        return add_grain_fixed<8>;
-      case 12:
-        return add_grain_fixed<12>;
-      case 16:
-        return add_grain_fixed<16>;
-      case 20:
-        return add_grain_fixed<20>;
-      case 24:
-        return add_grain_fixed<24>;
-      default:
-        return add_grain_any;
-    }
+    static constexpr GrainAdder kFixed[] = {add_grain_fixed<4>,  add_grain_fixed<8>,
+                                            add_grain_fixed<12>, add_grain_fixed<16>,
+                                            add_grain_fixed<20>, add_grain_fixed<24>};
+    const int k = stride / kLanes - 1;  // strides are whole vectors
+    return k >= 0 && k < 6 ? kFixed[k] : add_grain_any;
   }
 
   // out[k][f]: the sum over modes of spectrum(field f) * cos(q_a r_k), r along direction a, for
