@@ -114,6 +114,18 @@ void check_description(const RunMetadata &m, const BlockShape &shape) {
   auto theta = m.numbers.find("theta");
   if (theta != m.numbers.end() && !(std::fabs(theta->second) < 90))
     fail("theta", "an angle in (-90, 90) degrees", theta->second);
+  auto comps = m.strings.find("components");  // "xx,xy,...": separation x|y, velocity x|y|z
+  if (comps != m.strings.end()) {
+    const std::string &c = comps->second;
+    bool ok = (c.size() + 1) % 3 == 0 && static_cast<int>((c.size() + 1) / 3) == shape.ncomp;
+    for (size_t p = 0; ok && p < c.size(); p += 3)
+      ok = (c[p] == 'x' || c[p] == 'y') &&
+           (c[p + 1] == 'x' || c[p + 1] == 'y' || c[p + 1] == 'z') &&
+           (p + 2 == c.size() || c[p + 2] == ',');
+    if (!ok)
+      throw RunFileError("attribute components must list the shape's " +
+                         std::to_string(shape.ncomp) + " components as xx,xy,..., got '" + c + "'");
+  }
   auto nr = m.numbers.find("nr");
   if (nr != m.numbers.end() && nr->second != shape.nr)
     fail("nr", "the shape's " + std::to_string(shape.nr) + " r points", nr->second);

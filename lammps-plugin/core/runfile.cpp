@@ -79,7 +79,20 @@ herr_t collect_attr(hid_t obj, const char *name, const H5A_info_t *, void *op) {
   hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
   hid_t type = H5Aget_type(a);
   hid_t space = H5Aget_space(a);
-  if (H5Tget_class(type) == H5T_STRING) {
+  const H5T_class_t kind = H5Tget_class(type);
+  const hssize_t points = H5Sget_simple_extent_npoints(space);
+  if (kind == H5T_STRING && points != 1) {
+    // an array of strings (h5py writes a list so): no attribute of ours; read as one of the wrong
+    // kind (check_description names it), never into a one-string buffer
+    meta->arrays[name] = {};
+  } else if (kind == H5T_STRING && H5Tis_variable_str(type) > 0) {
+    // h5py's default for a str: variable length, read as a pointer HDF5 allocates
+    hid_t mem = H5Tcopy(type);  // its character set too (h5py's is UTF-8)
+    char *p = nullptr;
+    meta->strings[name] = H5Aread(a, mem, &p) >= 0 && p ? std::string(p) : std::string();
+    if (p) H5free_memory(p);
+    H5Tclose(mem);
+  } else if (kind == H5T_STRING) {
     size_t size = H5Tget_size(type);
     std::string s(size, '\0');
     hid_t mem = H5Tcopy(H5T_C_S1);
@@ -88,6 +101,8 @@ herr_t collect_attr(hid_t obj, const char *name, const H5A_info_t *, void *op) {
     H5Tclose(mem);
     s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
     meta->strings[name] = s;
+  } else if (kind != H5T_FLOAT && kind != H5T_INTEGER) {
+    meta->strings[name] = "";  // a compound, enum, reference...: not a number (checked by name)
   } else if (H5Sget_simple_extent_type(space) == H5S_SCALAR) {
     double v = 0;
     H5Aread(a, H5T_NATIVE_DOUBLE, &v);

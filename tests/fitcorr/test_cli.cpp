@@ -327,6 +327,33 @@ void set_string(hid_t f, const char *name, const std::string &v) {
   H5Sclose(sp);
   H5Tclose(t);
 }
+// an attribute of n fixed-length strings (h5py writes a list of bytes so)
+void set_string_array(hid_t f, const char *name, const std::string &v, hsize_t n) {
+  if (H5Aexists(f, name) > 0) H5Adelete(f, name);
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, v.size());
+  hid_t sp = H5Screate_simple(1, &n, nullptr);
+  hid_t a = H5Acreate2(f, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+  std::string all;
+  for (hsize_t i = 0; i < n; ++i) all += v;
+  H5Awrite(a, t, all.data());
+  H5Aclose(a);
+  H5Sclose(sp);
+  H5Tclose(t);
+}
+// a variable-length UTF-8 string attribute (h5py's default for a str)
+void set_vlen_string(hid_t f, const char *name, const char *v) {
+  if (H5Aexists(f, name) > 0) H5Adelete(f, name);
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  hid_t sp = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(f, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, t, &v);
+  H5Aclose(a);
+  H5Sclose(sp);
+  H5Tclose(t);
+}
 // the first value of a dataset replaced
 void set_first_value(hid_t f, const char *name, double v) {
   hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
@@ -423,6 +450,12 @@ INSTANTIATE_TEST_SUITE_P(
                    "attribute theta must be a number"},
         DamageCase{"ComponentsANumber", [](hid_t f) { set_number(f, "components", 6); },
                    "attribute components must be a string"},
+        // a list of 2000 strings was read into a one-string buffer: a segmentation fault
+        DamageCase{"ComponentsAStringArray",
+                   [](hid_t f) { set_string_array(f, "components", "xx,yy", 2000); },
+                   "attribute components must be a string"},
+        DamageCase{"ComponentsNotComponents", [](hid_t f) { set_string(f, "components", "qq,zz"); },
+                   "attribute components must list the shape's"},
         DamageCase{"ShapeNaN",
                    [](hid_t f) {
                      auto v = array(f, "shape");
@@ -479,6 +512,22 @@ INSTANTIATE_TEST_SUITE_P(
                    },
                    "dataset blocks/step_last claims 100000000000 rows"}),
     [](const ::testing::TestParamInfo<DamageCase> &i) { return std::string(i.param.name); });
+
+// An attribute h5py rewrote as a variable-length UTF-8 string is read as the string it holds
+// (before, as an empty one: "the run file lacks ... components").
+TEST_F(FitcorrCli, AVariableLengthStringAttributeIsRead) {
+  Result before = run("table " + file);
+  ASSERT_EQ(before.code, 0) << before.err;
+  const std::string components =
+      chutecorr::RunDescription::from_metadata(chutecorr::read_run_file(file).meta).components;
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  damage::set_vlen_string(f, "components", components.c_str());
+  H5Fclose(f);
+  Result after = run("table " + file);
+  EXPECT_EQ(after.code, 0) << after.err;
+  EXPECT_EQ(after.out, before.out);
+}
 
 // --replicas: the mean and standard error across files equal those computed from each file's own
 // fit (fitcorr fit --format json, an independent path), and the bootstrap bar is sqrt(sum e^2)/n.
