@@ -32,6 +32,10 @@ target_link_libraries(fitcorr_cli_tests PRIVATE chutecorr_core fitcorr_analysis 
 add_dependencies(fitcorr_cli_tests fitcorr)
 gtest_discover_tests(fitcorr_cli_tests DISCOVERY_TIMEOUT 60)
 
+# No committed file names a machine path (logs archived with the paths they were made in).
+add_test(NAME NoMachinePathsInCommittedFiles
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup/no_machine_paths.sh ${PROJECT_SOURCE_DIR})
+
 # setup.sh never hides a failure (reuses the cached LAMMPS build of this configuration).
 if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_SOURCE_DIR)
   add_test(NAME SetupReportsBrokenBuild

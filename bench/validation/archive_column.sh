@@ -18,8 +18,10 @@ cp "$runs/state.data.gz" "$here/inputs/states/$name.data.gz"
 echo $(( done_chunks * chunk )) > "$here/inputs/states/$name.steps"
 out=$here/bench/validation/logs/columns/$name
 mkdir -p "$out"
+# (LAMMPS's warnings name the plugin's source files by the path it was built from)
 scrub() { sed -e "s|${CHUTECORR_RUNS:-$HOME/chutecorr-runs}|\$CHUTECORR_RUNS|g" \
-  -e "s|${CHUTECORR_CACHE:-$HOME/.cache/chutecorr}|\$CHUTECORR_CACHE|g" -e "s|$HOME|\$HOME|g" "$1"; }
+  -e "s|${CHUTECORR_CACHE:-$HOME/.cache/chutecorr}|\$CHUTECORR_CACHE|g" -e "s|$here/|\$CHUTECORR_SOURCE/|g" \
+  -e "s|$HOME|\$HOME|g" "$1"; }
 for f in "$runs"/log.* "$runs"/progress.log "$runs"/verdict.json; do
   [ -f "$f" ] && scrub "$f" > "$out/$(basename "$f")"
 done
