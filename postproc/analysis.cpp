@@ -206,6 +206,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   if (run.blocks.empty()) throw RunFileError("the run file holds no finished block yet");
   Context ctx{run, opt, {}, {}, {}, {}, 0, 0, 0, 1, 0, 0};
   const RunMetadata &m = run.meta;
+  check_description(m, run.shape);  // as read_run_file does: a run built in memory too
   const RunDescription d = RunDescription::from_metadata(m);
   if (!std::isfinite(d.dr) || d.lags_tau.empty() || d.components.empty())
     throw RunFileError("the run file lacks dr, lags_tau or components");
@@ -214,8 +215,6 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   ctx.lags_steps = d.lags_steps;
   const std::string &comps = d.components;
   for (size_t p = 0; p < comps.size(); p += 3) ctx.names.push_back(comps.substr(p, 2));
-  if (static_cast<int>(ctx.names.size()) != run.shape.ncomp)
-    throw RunFileError("the run file's components attribute does not match its shape");
   if (opt.time_mean && !run.shape.time_mean)
     throw RunFileError(
         "--mean time needs a run file written with compute chute/corr mean time "

@@ -202,8 +202,6 @@ std::string hstop_text(const std::vector<fitcorr::HstopBracket> &brackets, doubl
   return o.str();
 }
 
-}  // namespace
-
 // `table -o` writes text: naming a run file there (a slip: `fitcorr table run.h5 -o run.h5`)
 // replaced the measurement with its table, exit 0. An input of the command, or any HDF5 file,
 // is refused; another existing text file is replaced as asked.
@@ -219,6 +217,8 @@ void refuse_to_replace_a_run_file(const std::string &output,
     throw Failure{kUsage,
                   "-o " + output + " is an HDF5 file (a run file?); the table would replace it"};
 }
+
+}  // namespace
 
 int main(int argc, char **argv) {
   CLI::App app{"fitcorr: correlation lengths, strain and Table I from chutecorr run files"};

@@ -19,10 +19,6 @@ std::string fixed(double v, int digits) {
   return o.str();
 }
 
-nlohmann::json number(double v) {
-  return json_number(v);
-}
-
 }  // namespace
 
 ReplicaStat replica_stat(const std::vector<chutecorr::RunAnalysis> &runs, const TableRow &row) {
@@ -67,11 +63,11 @@ std::string replicas_table(const std::vector<std::string> &files,
     for (const TableRow &r : table_rows()) {
       ReplicaStat s = replica_stat(runs, r);
       nlohmann::json values = nlohmann::json::array();
-      for (double v : s.values) values.push_back(number(v));
-      j["quantities"][r.key] = {{"mean", number(s.mean)},
-                                {"se_replicas", number(s.se_replicas)},
-                                {"se_bootstrap", number(s.se_bootstrap)},
-                                {"drift", number(s.drift)},
+      for (double v : s.values) values.push_back(json_number(v));
+      j["quantities"][r.key] = {{"mean", json_number(s.mean)},
+                                {"se_replicas", json_number(s.se_replicas)},
+                                {"se_bootstrap", json_number(s.se_bootstrap)},
+                                {"drift", json_number(s.drift)},
                                 {"values", values}};
     }
     return j.dump(2) + "\n";

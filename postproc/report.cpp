@@ -23,14 +23,11 @@ json json_number(double v) {
 
 namespace {
 
-json number(double v) {
-  return json_number(v);
-}
 json value_err(double v, double e) {
-  return {{"value", number(v)}, {"err", number(e)}};
+  return {{"value", json_number(v)}, {"err", json_number(e)}};
 }
 json triple(const double *v) {
-  return json::array({number(v[0]), number(v[1]), number(v[2])});
+  return json::array({json_number(v[0]), json_number(v[1]), json_number(v[2])});
 }
 
 std::string fmt(double v, int digits = 3) {
@@ -59,10 +56,10 @@ void write_atomically(const std::string &path, const std::string &text) {
 json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
   json j;
   j["file"] = file;
-  j["theta"] = number(a.theta);
-  j["h"] = number(a.h_nominal);
-  j["h_effective"] = number(a.h_effective);
-  j["z_layer"] = number(a.z_layer);
+  j["theta"] = json_number(a.theta);
+  j["h"] = json_number(a.h_nominal);
+  j["h_effective"] = json_number(a.h_effective);
+  j["z_layer"] = json_number(a.z_layer);
   j["blocks"] = a.blocks;
   j["mean"] = a.time_mean ? "time" : "instant";
   j["bootstrap_block"] = a.bootstrap_block;
@@ -84,7 +81,7 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
     json lj;
     lj["lag_steps"] = l.lag_steps;
     lj["lag_tau"] = l.lag_tau;
-    lj["strain"] = number(l.strain);
+    lj["strain"] = json_number(l.strain);
     lj["samples"] = l.samples;
     lj["n_layer"] = l.n_layer;
     lj["vbar"] = triple(l.vbar);
@@ -101,17 +98,17 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
       cj["name"] = c.name;
       cj["lambda"] = value_err(c.lambda, c.lambda_err);
       cj["L"] = value_err(c.length_L, c.length_L_err);
-      cj["c0"] = number(c.c.empty() ? NAN : c.c[0]);
-      cj["c0_fit_ratio"] = number(c.c0_fit);
-      cj["residual"] = number(c.residual);
+      cj["c0"] = json_number(c.c.empty() ? NAN : c.c[0]);
+      cj["c0_fit_ratio"] = json_number(c.c0_fit);
+      cj["residual"] = json_number(c.residual);
       // Pouliquen's L over lambda (2.66 = ln(1/0.07) for an exponential), and what an exponential
       // with the fit's own intercept would give: the difference is C(r)'s tail beyond the fit
       // window (docs/validation.md, "L against lambda")
-      cj["L_over_lambda"] = number(c.length_L / c.lambda);
-      cj["L_over_lambda_exponential"] = number(std::log(c.c0_fit / a.decay_fraction));
+      cj["L_over_lambda"] = json_number(c.length_L / c.lambda);
+      cj["L_over_lambda_exponential"] = json_number(std::log(c.c0_fit / a.decay_fraction));
       cj["points"] = c.points;
       json cs = json::array();
-      for (double v : c.c) cs.push_back(number(v));
+      for (double v : c.c) cs.push_back(json_number(v));
       cj["c"] = cs;
       lj["components"].push_back(cj);
     }
@@ -120,7 +117,7 @@ json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
   json p;
   auto arr = [](const std::vector<double> &v) {
     json o = json::array();
-    for (double x : v) o.push_back(number(x));
+    for (double x : v) o.push_back(json_number(x));
     return o;
   };
   p["z"] = arr(a.profile.z);
@@ -221,26 +218,26 @@ std::string table(const std::vector<std::string> &files,
     for (size_t i = 0; i < runs.size(); ++i) {
       const auto &a = runs[i];
       j.push_back({{"file", files[i]},
-                   {"theta", number(a.theta)},
-                   {"h", number(a.h_nominal)},
-                   {"z_layer", number(a.z_layer)},
-                   {"phi_bulk", number(a.phi_bulk)},
-                   {"phi_bulk_err", number(a.phi_bulk_err)},
-                   {"vx", number(a.vx)},
-                   {"vx_err", number(a.vx_err)},
-                   {"gammadot", number(a.gammadot)},
-                   {"gammadot_err", number(a.gammadot_err)},
-                   {"I", number(a.inertial)},
-                   {"I_err", number(a.inertial_err)},
-                   {"I_bulk", number(a.inertial_bulk)},
-                   {"I_bulk_err", number(a.inertial_bulk_err)},
+                   {"theta", json_number(a.theta)},
+                   {"h", json_number(a.h_nominal)},
+                   {"z_layer", json_number(a.z_layer)},
+                   {"phi_bulk", json_number(a.phi_bulk)},
+                   {"phi_bulk_err", json_number(a.phi_bulk_err)},
+                   {"vx", json_number(a.vx)},
+                   {"vx_err", json_number(a.vx_err)},
+                   {"gammadot", json_number(a.gammadot)},
+                   {"gammadot_err", json_number(a.gammadot_err)},
+                   {"I", json_number(a.inertial)},
+                   {"I_err", json_number(a.inertial_err)},
+                   {"I_bulk", json_number(a.inertial_bulk)},
+                   {"I_bulk_err", json_number(a.inertial_bulk_err)},
                    {"u2", triple(a.u2)},
                    {"u2_err", triple(a.u2_err)},
                    {"u2_inst", triple(a.u2_inst)},
                    {"u2_inst_err", triple(a.u2_inst_err)},
                    {"epsilon", a.epsilon},
-                   {"lambda_yy", number(a.lambda_yy_eps)},
-                   {"lambda_yy_err", number(a.lambda_yy_eps_err)}});
+                   {"lambda_yy", json_number(a.lambda_yy_eps)},
+                   {"lambda_yy_err", json_number(a.lambda_yy_eps_err)}});
     }
     return j.dump(2) + "\n";
   }
