@@ -21,6 +21,7 @@
 #include "report.h"
 #include "run_description.h"
 #include "runfile.h"
+#include "text_file.h"
 
 namespace {
 
@@ -328,8 +329,9 @@ int main(int argc, char **argv) {
           for (const auto &b : rf.blocks) w.append(b);
         }
         if (std::rename(tmp.c_str(), output.c_str()) != 0)
-          throw Failure{kBadFile, "cannot write " + output};
+          throw chutecorr::RunFileError("cannot write " + output);
       } catch (const chutecorr::RunFileError &e) {
+        std::remove((output + ".tmp").c_str());  // never a half-written file left behind
         throw Failure{kBadFile, e.what()};
       }
       if (format == "json")
@@ -366,7 +368,7 @@ int main(int argc, char **argv) {
       if (output.empty())
         std::cout << text;
       else
-        fitcorr::write_atomically(output, text);
+        fitcorr::write_text_file(output, text);
     } else if (hst->parsed()) {
       const auto brackets = fitcorr::hstop_brackets(fitcorr::read_pile_outcomes(files));
       const double paper = fitcorr::paper_hstop(hstop_theta);
@@ -391,6 +393,12 @@ int main(int argc, char **argv) {
     return f.code;
   } catch (const std::exception &e) {
     std::cerr << "fitcorr: error: " << e.what() << "\n";
+    return kBadFile;
+  }
+  // a table redirected to a full disk: its loss is said, not an exit 0
+  std::cout.flush();
+  if (!std::cout) {
+    std::cerr << "fitcorr: error: could not write the standard output\n";
     return kBadFile;
   }
   return 0;

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "text_file.h"
 
 namespace fitcorr {
 
@@ -85,9 +86,7 @@ void HeatMap::save(const std::string &path) const {
       << std::setprecision(3) << f * scale << std::setprecision(2) << "</text>\n";
   o << "<text transform=\"translate(" << bx + bw + 58 << "," << top + ph / 2
     << ") rotate(-90)\" text-anchor=\"middle\">" << zlabel << "</text>\n</svg>\n";
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  f << o.str();
+  write_text_file(path, o.str());
 }
 
 void HeatMap::save_csv(const std::string &path) const {
@@ -96,9 +95,7 @@ void HeatMap::save_csv(const std::string &path) const {
   for (size_t i = 0; i < x.size(); ++i)
     for (size_t j = 0; j < y.size(); ++j)
       o << x[i] << "," << y[j] << "," << z[i * y.size() + j] << "\n";
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  f << o.str();
+  write_text_file(path, o.str());
 }
 
 }  // namespace fitcorr

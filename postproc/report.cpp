@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <sstream>
@@ -41,17 +40,6 @@ std::string fmt_err(double v, double e, int digits = 3) {
 }
 
 }  // namespace
-
-void write_atomically(const std::string &path, const std::string &text) {
-  std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error("cannot write " + path);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + path);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot write " + path);
-}
 
 json fit_json(const std::string &file, const chutecorr::RunAnalysis &a) {
   json j;
@@ -309,22 +297,16 @@ std::pair<Series, Series> lambda_yy_series(const chutecorr::RunAnalysis &a,
 }
 
 namespace {
-// A figure (Plot or HeatMap) and the numbers it draws, DIR/NAME.svg and DIR/NAME.csv, each
-// through a temporary file and a rename (never half-written).
+// A figure (Plot or HeatMap) and the numbers it draws, DIR/NAME.svg and DIR/NAME.csv (each
+// written whole or not at all: text_file.h).
 template <class Figure>
 void save_figure(const Figure &p, const std::string &dir, const std::string &name,
                  std::vector<std::string> &written) {
   const std::string base = dir + "/" + name.substr(0, name.size() - 4);  // name ends in .svg
-  for (const char *ext : {".svg", ".csv"}) {
-    const std::string path = base + ext, tmp = path + ".tmp";
-    if (std::string(ext) == ".svg")
-      p.save(tmp);
-    else
-      p.save_csv(tmp);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-      throw std::runtime_error("cannot write " + path);
-    written.push_back(path);
-  }
+  p.save(base + ".svg");
+  written.push_back(base + ".svg");
+  p.save_csv(base + ".csv");
+  written.push_back(base + ".csv");
 }
 }  // namespace
 

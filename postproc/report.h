@@ -35,7 +35,4 @@ std::vector<std::string> plot_compare(const std::vector<std::string> &files,
                                       const std::vector<chutecorr::RunAnalysis> &runs,
                                       const std::string &dir);
 
-// Writes text to path through a temporary file and a rename: never a half-written file.
-void write_atomically(const std::string &path, const std::string &text);
-
 }  // namespace fitcorr

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "text_file.h"
 
 namespace fitcorr {
 
@@ -176,9 +177,7 @@ void Plot::save(const std::string &path) const {
       << "\">" << escape(r.label) << "</text>\n";
   }
   o << "</svg>\n";
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  f << o.str();
+  write_text_file(path, o.str());
 }
 
 }  // namespace fitcorr
@@ -202,9 +201,7 @@ void Plot::save_csv(const std::string &path) const {
       o << "\n";
     }
   for (const Reference &r : references) o << quoted(r.label) << "," << r.x << "," << r.y << ",\n";
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  f << o.str();
+  write_text_file(path, o.str());
 }
 
 }  // namespace fitcorr

@@ -1,9 +1,14 @@
 #include "runfile.h"
 
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "keyword_args.h"
@@ -32,42 +37,73 @@ hid_t checked(hid_t id, const std::string &what) {
   return id;
 }
 
+// A write that failed says why when the system did (a full disk, a file size limit): HDF5's
+// own message is only "write failed". The writer clears errno before each block.
+void check_write(herr_t status, const std::string &what) {
+  if (status >= 0) return;
+  const int err = errno;
+  throw RunFileError("HDF5: " + what + " failed" +
+                     (err ? std::string(" (") + std::strerror(err) + ")" : ""));
+}
+
+// An HDF5 identifier that is closed on every way out of its scope, an exception included. A
+// leaked file identifier would be closed once more by HDF5's exit handler, after LAMMPS has
+// stopped; close() closes it now and says whether the close (a file's last writes) succeeded.
+class Hid {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Hid(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  ~Hid() {
+    if (id_ >= 0) closer_(id_);
+  }
+  Hid(const Hid &) = delete;
+  Hid &operator=(const Hid &) = delete;
+  operator hid_t() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  void close(const std::string &what) {
+    const hid_t id = id_;
+    id_ = -1;
+    check_write(closer_(id), what);
+  }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
 // A block array's dataset: one entry per block, of the array's dimensions (block.h owns them).
 std::vector<hsize_t> entry_dims(const BlockArray &f) {
   return std::vector<hsize_t>(f.dims.begin(), f.dims.end());
 }
 
 void write_attr_number(hid_t obj, const std::string &name, double v) {
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a =
-      checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
-              "attribute " + name);
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
-  H5Aclose(a);
-  H5Sclose(space);
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hid a(checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+                "attribute " + name),
+        H5Aclose);
+  check_write(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), "attribute " + name);
+  a.close("attribute " + name);
 }
 
 void write_attr_array(hid_t obj, const std::string &name, const std::vector<double> &v) {
   hsize_t n = v.size();
-  hid_t space = H5Screate_simple(1, &n, nullptr);
-  hid_t a =
-      checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
-              "attribute " + name);
-  if (n) H5Awrite(a, H5T_NATIVE_DOUBLE, v.data());
-  H5Aclose(a);
-  H5Sclose(space);
+  Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Hid a(checked(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+                "attribute " + name),
+        H5Aclose);
+  if (n) check_write(H5Awrite(a, H5T_NATIVE_DOUBLE, v.data()), "attribute " + name);
+  a.close("attribute " + name);
 }
 
 void write_attr_string(hid_t obj, const std::string &name, const std::string &v) {
-  hid_t type = H5Tcopy(H5T_C_S1);
+  Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(type, std::max<size_t>(1, v.size()));
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a = checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
-                    "attribute " + name);
-  H5Awrite(a, type, v.c_str());
-  H5Aclose(a);
-  H5Sclose(space);
-  H5Tclose(type);
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+  Hid a(checked(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
+                "attribute " + name),
+        H5Aclose);
+  check_write(H5Awrite(a, type, v.c_str()), "attribute " + name);
+  a.close("attribute " + name);
 }
 
 struct AttrCollector {
@@ -121,18 +157,15 @@ herr_t collect_attr(hid_t obj, const char *name, const H5A_info_t *, void *op) {
 // A chunked double dataset (intermediate groups created), closed again at once.
 void create_chunked(hid_t file, const std::string &name, const std::vector<hsize_t> &dims,
                     const std::vector<hsize_t> &maxdims, const std::vector<hsize_t> &chunk) {
-  hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
-  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  Hid space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()), H5Sclose);
+  Hid plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data());
-  hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+  Hid lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
   H5Pset_create_intermediate_group(lcpl, 1);
-  hid_t d =
-      checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT),
-              "create " + name);
-  H5Dclose(d);
-  H5Pclose(lcpl);
-  H5Pclose(plist);
-  H5Sclose(space);
+  Hid d(checked(H5Dcreate2(file, name.c_str(), H5T_NATIVE_DOUBLE, space, lcpl, plist, H5P_DEFAULT),
+                "create " + name),
+        H5Dclose);
+  d.close("create " + name);
 }
 
 void create_extendible(hid_t file, const std::string &name, const std::vector<hsize_t> &tail) {
@@ -147,7 +180,7 @@ void create_extendible(hid_t file, const std::string &name, const std::vector<hs
 
 void append_row(hid_t file, const std::string &name, const std::vector<hsize_t> &tail, long row,
                 const double *data) {
-  hid_t d = checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name);
+  Hid d(checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name), H5Dclose);
   std::vector<hsize_t> size{static_cast<hsize_t>(row + 1)}, start{static_cast<hsize_t>(row)},
       count{1};
   for (hsize_t t : tail) {
@@ -155,41 +188,61 @@ void append_row(hid_t file, const std::string &name, const std::vector<hsize_t> 
     start.push_back(0);
     count.push_back(t);
   }
-  check(H5Dset_extent(d, size.data()), "extend " + name);
-  hid_t fspace = H5Dget_space(d);
+  check_write(H5Dset_extent(d, size.data()), "extend " + name);
+  Hid fspace(checked(H5Dget_space(d), "select in " + name), H5Sclose);
   H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
-  hid_t mspace = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
-  check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, data), "write " + name);
-  H5Sclose(mspace);
-  H5Sclose(fspace);
-  H5Dflush(d);
-  H5Dclose(d);
+  Hid mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose);
+  check_write(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, data), "write " + name);
+  // a chunk that did not reach the disk fails here or in the close, never silently
+  check_write(H5Dflush(d), "write " + name);
+  d.close("write " + name);
 }
 
 // Appends `rows` rows of `cols` doubles to a 2-d extendible dataset that holds `have` rows.
 void append_rows(hid_t file, const std::string &name, hsize_t cols, hsize_t have, hsize_t rows,
                  const double *data) {
   if (rows == 0) return;
-  hid_t d = checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name);
+  Hid d(checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name), H5Dclose);
   hsize_t size[2] = {have + rows, cols}, start[2] = {have, 0}, count[2] = {rows, cols};
-  check(H5Dset_extent(d, size), "extend " + name);
-  hid_t fspace = H5Dget_space(d);
+  check_write(H5Dset_extent(d, size), "extend " + name);
+  Hid fspace(checked(H5Dget_space(d), "select in " + name), H5Sclose);
   H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
-  hid_t mspace = H5Screate_simple(2, count, nullptr);
-  check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, data), "write " + name);
-  H5Sclose(mspace);
-  H5Sclose(fspace);
-  H5Dclose(d);
+  Hid mspace(H5Screate_simple(2, count, nullptr), H5Sclose);
+  check_write(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, data), "write " + name);
+  check_write(H5Dflush(d), "write " + name);
+  d.close("write " + name);
 }
 
 void create_table(hid_t file, const std::string &name, hsize_t cols, hsize_t chunk_rows) {
   create_chunked(file, name, {0, cols}, {H5S_UNLIMITED, cols}, {chunk_rows, cols});
 }
 
+off_t reserved_bytes(double data_bytes) {
+  return static_cast<off_t>(2 * data_bytes + (1 << 20));
+}
+
 void create_steps(hid_t file) {
   create_extendible(file, "blocks/step_first", {});
   create_extendible(file, "blocks/step_last", {});
   create_extendible(file, "blocks/samples", {});
+}
+
+// A block's writes extend the file, and HDF5 moves metadata to the new end: a write that fails
+// half way (a full disk, a file size limit) leaves a superblock that points past the file's end,
+// and no tool opens the file again: every earlier block lost. And HDF5 1.10 keeps a file whose
+// close failed open, to close it again in its exit handler, where it crashes (a segmentation
+// fault after LAMMPS's error). So the room is reserved first with posix_fallocate (twice the
+// data and a MiB, for HDF5's chunk index and metadata): a disk without it refuses here, before
+// HDF5 touches the file; HDF5 writes inside the reserved room, and its close truncates the file
+// to what it uses. Returns 0 or the system's error number.
+int reserve_room(const std::string &path, double bytes, bool create) {
+  const int fd = ::open(path.c_str(), create ? O_WRONLY | O_CREAT | O_TRUNC : O_WRONLY, 0644);
+  if (fd < 0) return create ? errno : 0;  // appending: the HDF5 open that follows says why
+  struct stat st {};
+  int err = fstat(fd, &st) == 0 ? 0 : errno;
+  if (!err) err = posix_fallocate(fd, 0, st.st_size + reserved_bytes(bytes));
+  ::close(fd);
+  return err;
 }
 
 }  // namespace
@@ -242,54 +295,63 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
                          " was written by an older chutecorr (no layer/u2_inst); append to a "
                          "new file instead");
     nblocks_ = static_cast<long>(old.blocks.size());
-    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    if (file < 0) throw RunFileError("cannot open " + path + " for appending");
+    Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file.valid()) throw RunFileError("cannot open " + path + " for appending");
     // continue the frame tables after their last complete frame
-    {
-      QuietHdf5 q;
-      hid_t d = H5Dopen2(file, "frames/index", H5P_DEFAULT);
-      if (d >= 0) {
-        hid_t space = H5Dget_space(d);
-        hsize_t dims[2] = {0, 0};
-        H5Sget_simple_extent_dims(space, dims, nullptr);
-        nframes_ = static_cast<long>(dims[0]);
-        std::vector<double> idx(dims[0] * 4);
-        if (dims[0]) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, idx.data());
-        if (dims[0])
-          nframe_rows_ = static_cast<long>(idx[4 * (dims[0] - 1) + 2] + idx[4 * (dims[0] - 1) + 3]);
-        H5Sclose(space);
-        H5Dclose(d);
+    Hid d(H5Dopen2(file, "frames/index", H5P_DEFAULT), H5Dclose);
+    if (d.valid()) {
+      Hid space(H5Dget_space(d), H5Sclose);
+      hsize_t dims[2] = {0, 0};
+      H5Sget_simple_extent_dims(space, dims, nullptr);
+      nframes_ = static_cast<long>(dims[0]);
+      std::vector<double> idx(dims[0] * 4);
+      if (dims[0]) {
+        check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, idx.data()),
+              "read frames/index");
+        nframe_rows_ = static_cast<long>(idx[4 * (dims[0] - 1) + 2] + idx[4 * (dims[0] - 1) + 3]);
       }
     }
-    H5Fclose(file);
     return;
   }
   // a new file is written under a temporary name and renamed when complete: a killed start
   // never leaves a half-made file under the run file's name
   const std::string tmp = path + ".part";
-  hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw RunFileError("cannot create run file " + path);
-  write_attr_number(file, "schema_version", kRunFileSchema);
-  // schema_version and shape are the writer's own (metadata read from a file holds them too)
-  for (const auto &[k, v] : meta.numbers)
-    if (k != "schema_version") write_attr_number(file, k, v);
-  for (const auto &[k, v] : meta.arrays)
-    if (k != "shape") write_attr_array(file, k, v);
-  for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
-  // a sixth entry only for files with the time-mean sums, so that other files read as before
-  std::vector<double> dims = {double(shape.nlags), double(shape.ncomp), double(shape.nr),
-                              double(shape.nhist), double(shape.nz)};
-  if (shape.time_mean || shape.map_nx > 0) dims.push_back(shape.time_mean ? 1 : 0);
-  if (shape.map_nx > 0) dims.insert(dims.end(), {double(shape.map_nx), double(shape.map_ny)});
-  write_attr_array(file, "shape", dims);
-  create_steps(file);
-  for (const BlockArray &f : Block::arrays(shape_)) create_extendible(file, f.name, entry_dims(f));
-  auto frames = meta.numbers.find("frames");
-  if (frames != meta.numbers.end() && frames->second != 0) {
-    create_table(file, "frames/index", 4, 64);
-    create_table(file, "frames/data", 6, 4096);
+  // the new file's attributes and empty datasets take a few KiB: the room is checked (and
+  // released again by the create's truncation)
+  if (const int err = reserve_room(tmp, 64 << 10, true)) {
+    std::remove(tmp.c_str());
+    throw RunFileError("cannot create run file " + path + " (" + std::strerror(err) + ")");
   }
-  check(H5Fclose(file), "close");
+  errno = 0;
+  Hid file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw RunFileError("cannot create run file " + path);
+  try {
+    write_attr_number(file, "schema_version", kRunFileSchema);
+    // schema_version and shape are the writer's own (metadata read from a file holds them too)
+    for (const auto &[k, v] : meta.numbers)
+      if (k != "schema_version") write_attr_number(file, k, v);
+    for (const auto &[k, v] : meta.arrays)
+      if (k != "shape") write_attr_array(file, k, v);
+    for (const auto &[k, v] : meta.strings) write_attr_string(file, k, v);
+    // a sixth entry only for files with the time-mean sums, so that other files read as before
+    std::vector<double> dims = {double(shape.nlags), double(shape.ncomp), double(shape.nr),
+                                double(shape.nhist), double(shape.nz)};
+    if (shape.time_mean || shape.map_nx > 0) dims.push_back(shape.time_mean ? 1 : 0);
+    if (shape.map_nx > 0) dims.insert(dims.end(), {double(shape.map_nx), double(shape.map_ny)});
+    write_attr_array(file, "shape", dims);
+    create_steps(file);
+    for (const BlockArray &f : Block::arrays(shape_))
+      create_extendible(file, f.name, entry_dims(f));
+    auto frames = meta.numbers.find("frames");
+    if (frames != meta.numbers.end() && frames->second != 0) {
+      create_table(file, "frames/index", 4, 64);
+      create_table(file, "frames/data", 6, 4096);
+    }
+    file.close("close " + tmp);
+  } catch (const RunFileError &) {
+    std::remove(tmp.c_str());  // a half-made file under the temporary name helps nobody
+    throw;
+  }
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw RunFileError("cannot rename " + tmp + " to " + path);
 }
@@ -301,8 +363,16 @@ void RunFileWriter::append(const Block &b) {
   for (const BlockArray &f : Block::arrays(shape_))
     if ((b.*f.member).size() != f.size())
       throw RunFileError(std::string("block field ") + f.name + " has the wrong size");
-  hid_t file = H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (file < 0) throw RunFileError("cannot open " + path_ + " to write a block");
+  const double bytes = bytes_to_write(b);
+  if (const int err = reserve_room(path_, bytes, false))
+    throw RunFileError("no room to write block " + std::to_string(nblocks_ + 1) + " to " + path_ +
+                       " (" + std::strerror(err) + "; it reserves " +
+                       std::to_string(reserved_bytes(bytes) >> 10) +
+                       " KiB): stopped before writing it, so the file keeps its " +
+                       std::to_string(nblocks_) + " blocks");
+  errno = 0;
+  Hid file(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw RunFileError("cannot open " + path_ + " to write a block");
   // the frames sampled since the last block, then the block's data, then its step index: a
   // reader sees a block only once its data are there
   for (const LayerFrameRecord &f : pending_frames_) write_frame(file, f);
@@ -317,8 +387,16 @@ void RunFileWriter::append(const Block &b) {
     if (H5Aexists(file, name.c_str()) > 0) H5Adelete(file, name.c_str());
     write_attr_number(file, name, v);
   }
-  check(H5Fclose(file), "close");
+  file.close("close " + path_);
   ++nblocks_;
+}
+
+double RunFileWriter::bytes_to_write(const Block &b) const {
+  double values = 3;  // samples, step_first, step_last
+  for (const BlockArray &f : Block::arrays(shape_))
+    values += static_cast<double>((b.*f.member).size());
+  for (const LayerFrameRecord &f : pending_frames_) values += 6.0 * f.ids.size() + 4;
+  return values * sizeof(double);
 }
 
 void RunFileWriter::append_frame(const LayerFrameRecord &f) {

@@ -60,6 +60,7 @@ class RunFileWriter {
 
  private:
   void write_frame(long file, const LayerFrameRecord &f);
+  double bytes_to_write(const Block &b) const;  // the block and the frames pending
   std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -281,6 +282,49 @@ TEST_F(FitcorrCli, TableNeverReplacesARunFile) {
   std::string first;
   std::getline(in, first);
   EXPECT_NE(first.find("| quantity |"), std::string::npos) << first;
+}
+
+// A full disk, played by a file size limit (ulimit -f in KiB, SIGXFSZ ignored: each write beyond
+// it fails with EFBIG as one on a full disk fails with ENOSPC). Before, an SVG or CSV figure or a
+// table was cut at the limit and fitcorr exited 0 (the failed last buffer went unchecked).
+TEST_F(FitcorrCli, OutputThatCannotBeWrittenIsAnErrorNeverAHalfFile) {
+  auto limited = [&](int kib, const std::string &args) {
+    return run("--version >/dev/null; sh -c \"trap '' XFSZ; ulimit -f " + std::to_string(kib) +
+               "; exec " + FITCORR + " " + args + "\"");
+  };
+  Result plot = limited(4, "plot " + file + " -o " + dir + "/fig --bootstrap 0");
+  EXPECT_EQ(plot.code, 2);
+  EXPECT_NE(plot.err.find("cannot write " + dir + "/fig/"), std::string::npos) << plot.err;
+  EXPECT_NE(plot.err.find("File too large"), std::string::npos) << plot.err;
+  // what is there is whole: each SVG ends its document, and no temporary file is left
+  int whole = 0;
+  for (const auto &e : std::filesystem::directory_iterator(dir + "/fig")) {
+    const std::string path = e.path().string();
+    EXPECT_EQ(path.find(".tmp"), std::string::npos) << path;
+    if (e.path().extension() != ".svg") continue;
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.substr(text.size() - 7), "</svg>\n") << path;
+    ++whole;
+  }
+  EXPECT_LT(whole, 7);  // it stopped at the limit
+  const std::string table = dir + "/table.md";
+  std::ofstream(table) << "an old table\n";
+  // a table of six columns (~2 KiB) beyond a 1 KiB limit that the message (standard error, a
+  // file here) stays within
+  std::string six;
+  for (int i = 0; i < 6; ++i) six += " " + file;
+  Result to_file = limited(1, "table" + six + " -o " + table);
+  EXPECT_EQ(to_file.code, 2);
+  EXPECT_NE(to_file.err.find("cannot write " + table), std::string::npos) << to_file.err;
+  std::ifstream kept(table);
+  std::string first;
+  std::getline(kept, first);
+  EXPECT_EQ(first, "an old table");
+  Result to_stdout = limited(1, "table" + six + " > " + dir + "/out.md");
+  EXPECT_EQ(to_stdout.code, 2);
+  EXPECT_NE(to_stdout.err.find("could not write the standard output"), std::string::npos)
+      << to_stdout.err;
 }
 
 // A run file damaged or crafted after it was written (by h5py, a crashed copy, a foreign

@@ -1,12 +1,16 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 
 #include "analysis.h"
 #include "run_description.h"
@@ -101,6 +105,100 @@ TEST(RunFile, SurvivesSigkillWithEveryFinishedBlock) {
     EXPECT_EQ(rf.blocks[i].corr_numerator[0], i);
   }
   std::remove(path.c_str());
+}
+
+TEST(RunFile, AWriteThatRunsOutOfRoomSaysWhyAndKeepsEveryFinishedBlock) {
+  // A file size limit (RLIMIT_FSIZE, SIGXFSZ ignored) makes the disk "full" for this process
+  // only: each write beyond it fails with EFBIG, as one on a full disk fails with ENOSPC. Before,
+  // the writer ignored a failed flush and left identifiers open on a failed close: the
+  // run stopped with "close failed" and then died in HDF5's exit handler (a segmentation fault).
+  const std::string path = temp_path("full.h5"), said = temp_path("full.txt");
+  const int before = 3;
+  BlockShape shape{2, 2, 64, 0, 0};
+  RunMetadata m;
+  m.strings["components"] = "xx,yy";
+  auto block = [&](int i) {
+    Block b;
+    b.resize(shape);
+    b.samples = i + 1;
+    b.corr_numerator.assign(b.corr_numerator.size(), i + 0.5);
+    return b;
+  };
+  std::fflush(nullptr);
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    signal(SIGXFSZ, SIG_IGN);
+    int written = 0;
+    std::string message = "no error";
+    try {
+      RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, m);
+      for (; written < before; ++written) w.append(block(written));
+      struct stat st {};
+      stat(path.c_str(), &st);
+      std::ofstream(said) << "";  // made before the limit
+      struct rlimit lim {};
+      lim.rlim_cur = lim.rlim_max = static_cast<rlim_t>(st.st_size) + 4096;
+      setrlimit(RLIMIT_FSIZE, &lim);
+      for (; written < 1000; ++written) w.append(block(written));
+    } catch (const RunFileError &e) {
+      message = e.what();
+    }
+    std::ofstream(said, std::ios::app) << message;
+    std::exit(written);  // exit, not _exit: HDF5's exit handler runs, and must not crash
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "the writer's process died by signal " << WTERMSIG(status);
+  const int written = WEXITSTATUS(status);
+  ASSERT_GE(written, before);
+  ASSERT_LT(written, 1000);
+  std::ifstream in(said);
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("no room to write block " + std::to_string(written + 1) + " to " + path +
+                         " (File too large; it reserves"),
+            std::string::npos)
+      << message;
+  // every block whose append returned is in the file, intact; the failed one is not
+  RunFile rf;
+  ASSERT_NO_THROW(rf = read_run_file(path)) << "after " << written << " blocks: " << message;
+  ASSERT_EQ(static_cast<int>(rf.blocks.size()), written);
+  for (int i = 0; i < written; ++i) {
+    EXPECT_EQ(rf.blocks[i].samples, i + 1);
+    EXPECT_EQ(rf.blocks[i].corr_numerator.back(), i + 0.5);
+  }
+  std::remove(path.c_str());
+  std::remove(said.c_str());
+}
+
+TEST(RunFile, ANewFileWithoutRoomIsRefusedAndLeavesNothingBehind) {
+  // before, HDF5's close of the new file failed and its exit handler then crashed
+  const std::string path = temp_path("noroom.h5");
+  std::fflush(nullptr);  // the child's exit flushes its copies of the buffers
+  pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    signal(SIGXFSZ, SIG_IGN);
+    struct rlimit lim {};
+    lim.rlim_cur = lim.rlim_max = 1024;  // below what the new file's header needs
+    setrlimit(RLIMIT_FSIZE, &lim);
+    RunMetadata m;
+    m.strings["components"] = "xx";
+    try {
+      RunFileWriter w(path, RunFileWriter::Mode::create, BlockShape{1, 1, 8, 0, 0}, m);
+    } catch (const RunFileError &e) {
+      const std::string said = e.what();
+      // exit, not _exit: HDF5's exit handler runs, and must not crash
+      std::exit(said.find("cannot create run file " + path + " (File too large)") == 0 ? 3 : 4);
+    }
+    std::exit(5);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "died by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  EXPECT_FALSE(std::ifstream(path));
+  EXPECT_FALSE(std::ifstream(path + ".part"));
 }
 
 TEST(RunFile, ClearErrorsForMissingForeignAndOtherSchemaFiles) {
