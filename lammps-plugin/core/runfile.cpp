@@ -586,6 +586,24 @@ RunFile read_run_file(const std::string &path) {
                                "of squares (row " + std::to_string(i / f.size()) +
                                "): the file is damaged");
     }
+    // a lag's frames and layer samples are counted once per sample of the block: more of them,
+    // or sums in a block of no samples, would be divided by the samples of other blocks (a
+    // block with 0 samples and one block's profile volume doubled phi_bulk, exit 0)
+    for (size_t k = 0; k < fields.size(); ++k) {
+      if (arrays[k].values.empty()) continue;
+      const std::string name = fields[k].name;
+      const bool per_sample = name == "corr/frames" || name == "layer/samples";
+      const size_t per = fields[k].size();
+      for (long b = 0; b < nb; ++b)
+        for (size_t i = 0; i < per; ++i) {
+          const double v = arrays[k].values[b * per + i], n = samples.values[b];
+          if ((per_sample && v > n) || (n == 0 && v != 0))
+            throw RunFileError(path + ": dataset " + name + " holds " +
+                               (per_sample ? "more frames than the block's samples"
+                                           : "sums in a block of no samples") +
+                               " (row " + std::to_string(b) + "): the file is damaged");
+        }
+    }
     rf.blocks.resize(nb);
     for (long b = 0; b < nb; ++b) {
       Block &block = rf.blocks[b];
