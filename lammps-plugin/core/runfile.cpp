@@ -587,8 +587,8 @@ RunFile read_run_file(const std::string &path) {
                                "): the file is damaged");
     }
     // a lag's frames and layer samples are counted once per sample of the block: more of them,
-    // or sums in a block of no samples, would be divided by the samples of other blocks (a
-    // block with 0 samples and one block's profile volume doubled phi_bulk, exit 0)
+    // or sums in a block of no samples, would be divided by the samples of other blocks (one
+    // block of a 20-block file set to 0 samples gave phi_bulk 0.553 for 0.525, exit 0)
     for (size_t k = 0; k < fields.size(); ++k) {
       if (arrays[k].values.empty()) continue;
       const std::string name = fields[k].name;
