@@ -167,6 +167,16 @@ void FixChuteHistory::advance(bigint now) {
                "Compute chute/layer: the timestep changed during a run, from {} to {} (fix "
                "dt/reset?); its lags are steps of one timestep",
                dt_, update->dt);
+  // a run calls this every `every` steps; rerun only at its dump's frames: a lag whose earlier
+  // snapshot fell between two frames has no velocities then (all zero counts, exit 0, before)
+  const bigint gap = last_update_ >= 0 ? now - last_update_ : 0;
+  if (gap > every_ && !gap_reported_ && comm->me == 0)
+    error->warning(FLERR,
+                   "Compute chute/layer samples every {} steps, but step {} follows step {} (a "
+                   "rerun of a dump written every {} steps?): a lag whose earlier snapshot falls "
+                   "between frames has no velocities, and lags of fewer than {} steps none at all",
+                   every_, now, last_update_, gap, gap);
+  gap_reported_ = gap_reported_ || gap > every_;
   double **x = atom->x;
   const int *mask = atom->mask;
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
@@ -209,8 +219,8 @@ void FixChuteHistory::advance(bigint now) {
   if (any)
     error->all(FLERR,
                "Compute chute/layer: a grain moved more than a quarter box length in {} "
-               "steps; sample more often (keyword every)",
-               every_);
+               "steps; sample more often (keyword every{})",
+               gap > every_ ? gap : every_, gap > every_ ? ", or a dump written more often" : "");
   last_update_ = now;
 }
 

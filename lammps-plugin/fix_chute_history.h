@@ -80,6 +80,7 @@ class FixChuteHistory : public Fix {
   std::vector<std::vector<bigint> > stamp_;  // time stamp of each slot, -1 if empty
   int ncols_;
   bigint last_update_ = -1;
+  bool gap_reported_ = false;                     // a sample step skipped (rerun): said once
   double dt_ = -1;                                // the timestep of the snapshots
   bigint expected_from_ = -1, expected_to_ = -1;  // where the next run's setup should be
   std::vector<std::vector<double> > arrays_;      // [array][3 row + a]

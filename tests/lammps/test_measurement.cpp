@@ -317,6 +317,33 @@ TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
 // reset_timestep between runs: a snapshot of the old time line must not serve the new one (a
 // lag-20 velocity at the new step 20 was taken from the old step 0, 30 steps back: 1.5x the true
 // velocity). The history starts afresh, says so, and each lag is ready one lag after the jump.
+// rerun calls the computes only at its dump's frames: with a dump every 100 steps, a lag of 10
+// never has its earlier snapshot. Before, its counts stayed 0 without a word (exit 0); now a
+// warning says so, and the lag of 100 steps is exact. v_x = 40 + 0.5 z over 100 steps of 1e-4
+// moves a grain 0.43 d, within the quarter box that the history can unwrap.
+TEST(Layer, ARerunOfASparseDumpSaysWhichLagsItCannotMeasure) {
+  LmpRun traj = run_lmp(free_streaming() +
+                        "timestep 0.0001\ndump d all custom 100 traj.dump id type x y z ix iy iz "
+                        "vx vy vz\ndump_modify d format float %20.15g\nrun 1000\n");
+  ASSERT_EQ(traj.exit_code, 0) << traj.output;
+  LmpRun r =
+      run_lmp(free_streaming() +
+              "timestep 0.0001\ncompute L all chute/layer every 10 lags 10 100 bulk 5 1.1\n"
+              "thermo_style custom step c_L[1][8] c_L[2][8] c_L[2][2]\nthermo 100\n"
+              "rerun " +
+              traj.dir + "/traj.dump dump x y z ix iy iz vx vy vz\n" +
+              "print \"RESULT valid10 $(c_L[1][8])\"\nprint \"RESULT valid100 $(c_L[2][8])\"\n"
+              "print \"RESULT vx100 $(c_L[2][2]:%.15g)\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("WARNING: Compute chute/layer samples every 10 steps, but step 100 "
+                          "follows step 0 (a rerun of a dump written every 100 steps?)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.result("valid10"), 0);
+  EXPECT_EQ(r.result("valid100"), 1);
+  EXPECT_LT(rel(r.result("vx100"), 42.5), 1e-9);
+}
+
 TEST(RunFileFromLammps, ALagVelocityNeverSpansTwoTimeLines) {
   LmpRun r = run_lmp(free_streaming() + kMeasure +
                      "compute L2 all chute/layer every 10 lags 10 20 bulk 5 1.1\n"
