@@ -288,7 +288,9 @@ int main(int argc, char **argv) {
                   "earlier one's: a continued run)")
       ->required();
   double hstop_theta = NAN;
-  hst->add_option("--theta", hstop_theta, "the piles' angle (degrees), for the paper's h_stop")
+  hst->add_option("--theta", hstop_theta,
+                  "the piles' angle (degrees), for the paper's h_stop; by default the one in "
+                  "the driver's file names (tTHETA.tsv, tTHETA_*.tsv)")
       ->check(finite_number(0, 90, false, "an angle in [0, 90)"));
   hst->add_option("--format", format, "text or json")->check(CLI::IsMember({"text", "json"}));
 
@@ -370,6 +372,11 @@ int main(int argc, char **argv) {
       else
         fitcorr::write_text_file(output, text);
     } else if (hst->parsed()) {
+      try {
+        hstop_theta = fitcorr::hstop_theta(files, hstop_theta);
+      } catch (const std::invalid_argument &e) {
+        throw Failure{kUsage, e.what()};
+      }
       const auto brackets = fitcorr::hstop_brackets(fitcorr::read_pile_outcomes(files));
       const double paper = fitcorr::paper_hstop(hstop_theta);
       std::cout << (format == "json" ? hstop_json(brackets, hstop_theta, paper).dump(2) + "\n"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -33,14 +34,23 @@ std::vector<PileOutcome> read_pile_outcomes(const std::vector<std::string> &path
       }
       std::istringstream w(line);
       PileOutcome p;
-      std::string grains, steps, flow_state, verdict;
+      std::string grains, steps, extra;
+      double flow_state = NAN, verdict = NAN;
+      const std::string where = path + ": line " + std::to_string(number);
       if (!(w >> p.base >> p.h >> grains >> steps >> p.tau >> p.vx_end >> flow_state >> verdict >>
             p.outcome) ||
-          !std::isfinite(p.h) || p.h <= 0 ||
+          (w >> extra) || !std::isfinite(p.h) || p.h <= 0 ||
           (p.outcome != "stopped" && p.outcome != "flows" && p.outcome != "undecided"))
-        throw std::runtime_error(path + ": line " + std::to_string(number) +
+        throw std::runtime_error(where +
                                  " is not a pile (base, h > 0, ..., outcome stopped, flows or "
                                  "undecided)");
+      // the driver's rule, from the pile's last flow state and verdict: a row edited by hand
+      // to another outcome would move the bracket without a word
+      const std::string rule = flow_state == 4 ? "stopped" : (verdict == 1 ? "flows" : "undecided");
+      if (p.outcome != rule)
+        throw std::runtime_error(where + " says " + p.outcome + ", but its flow_state " +
+                                 KeywordArgs::show(flow_state) + " and verdict " +
+                                 KeywordArgs::show(verdict) + " make it " + rule);
       auto same = std::find_if(piles.begin(), piles.end(), [&](const PileOutcome &q) {
         return q.base == p.base && q.h == p.h;
       });
@@ -51,7 +61,37 @@ std::vector<PileOutcome> read_pile_outcomes(const std::vector<std::string> &path
     }
     if (!header) throw std::runtime_error(path + ": empty (no header)");
   }
+  if (piles.empty())
+    throw std::runtime_error("no pile in " + paths.front() + (paths.size() > 1 ? " …" : "") +
+                             ": nothing to bracket");
   return piles;
+}
+
+double driver_file_theta(const std::string &path) {
+  static const std::regex name(R"(^t([0-9]+(\.[0-9]+)?)(_[^/]*)?\.tsv$)");
+  const std::string base = path.substr(path.find_last_of('/') + 1);
+  std::smatch m;
+  return std::regex_match(base, m, name) ? std::stod(m[1].str()) : NAN;
+}
+
+double hstop_theta(const std::vector<std::string> &paths, double given) {
+  double named = NAN;
+  std::string first;
+  for (const std::string &p : paths) {
+    const double t = driver_file_theta(p);
+    if (std::isnan(t)) continue;
+    if (!std::isnan(named) && t != named)
+      throw std::invalid_argument(p + " holds piles at " + KeywordArgs::show(t) + " degrees, " +
+                                  first + " at " + KeywordArgs::show(named) +
+                                  ": one angle per bracket");
+    named = t;
+    first = p;
+  }
+  if (!std::isnan(given) && !std::isnan(named) && std::fabs(given - named) > 1e-9)
+    throw std::invalid_argument("--theta " + KeywordArgs::show(given) + ", but " + first +
+                                " is the driver's file of " + KeywordArgs::show(named) +
+                                " degrees");
+  return std::isnan(given) ? named : given;
 }
 
 std::string HstopBracket::text() const {

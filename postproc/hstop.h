@@ -30,6 +30,13 @@ struct HstopBracket {
   std::string text() const;
 };
 
+// The angle in a driver file's name (tTHETA.tsv, tTHETA_continued.tsv, ...), NaN for another
+// name. hstop_theta: the piles' angle from --theta (NaN: not given) and the files' names;
+// std::invalid_argument when files of two angles are mixed or --theta contradicts a name (the
+// table would print one angle's piles under another's heading and paper value).
+double driver_file_theta(const std::string &path);
+double hstop_theta(const std::vector<std::string> &paths, double given);
+
 // One bracket per base, in the order the bases first appear.
 std::vector<HstopBracket> hstop_brackets(const std::vector<PileOutcome> &piles);
 

@@ -2,6 +2,7 @@
 // worked out by hand for the committed 25-degree runs and for made-up edge cases.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -85,4 +86,43 @@ TEST(Hstop, BadFilesNameTheFileAndLine) {
   std::ofstream(foreign) << "step\tvx\n1\t2\n";
   EXPECT_THROW(read_pile_outcomes({foreign}), std::runtime_error);
   EXPECT_THROW(read_pile_outcomes({::testing::TempDir() + "missing.tsv"}), std::runtime_error);
+}
+
+TEST(Hstop, ARowWhoseOutcomeContradictsItsColumnsOrThatHasMoreIsRefused) {
+  // flow state 4 is the driver's "stopped", whatever the row says; verdict 1 without it "flows"
+  auto edited = write("edited.tsv", "authors\t8\t1818\t1\t399\t0.5\t4\t0\tflows\n");
+  try {
+    read_pile_outcomes({edited});
+    FAIL() << "an outcome against the row's own flow state was accepted";
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find("edited.tsv: line 2 says flows, but its flow_state 4 "
+                                         "and verdict 0 make it stopped"),
+              std::string::npos)
+        << e.what();
+  }
+  auto undecided = write("undecided.tsv", "authors\t8\t1818\t1\t399\t0.5\t2\t2\tflows\n");
+  EXPECT_THROW(read_pile_outcomes({undecided}), std::runtime_error);
+  auto longer = write("longer.tsv", "authors\t8\t1818\t1\t399\t0.5\t1\t1\tflows\t7\n");
+  EXPECT_THROW(read_pile_outcomes({longer}), std::runtime_error);
+  auto none = write("none.tsv", "");
+  try {
+    read_pile_outcomes({none});
+    FAIL() << "a file of no piles gave a bracket";
+  } catch (const std::runtime_error &e) {
+    EXPECT_NE(std::string(e.what()).find("no pile in"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Hstop, TheAngleComesFromTheDriversFileNamesAndMustAgreeWithTheta) {
+  EXPECT_EQ(driver_file_theta("bench/results/t25.tsv"), 25);
+  EXPECT_EQ(driver_file_theta("/x/t20.5_continued.tsv"), 20.5);
+  EXPECT_EQ(driver_file_theta("t23_gammat25.tsv"), 23);
+  EXPECT_TRUE(std::isnan(driver_file_theta("hstop_driver_t25.tsv")));  // archived: no angle read
+  EXPECT_TRUE(std::isnan(driver_file_theta("piles.tsv")));
+  EXPECT_EQ(hstop_theta({"a/t23.tsv", "a/t23_continued.tsv"}, NAN), 23);
+  EXPECT_EQ(hstop_theta({"a/t23.tsv"}, 23), 23);
+  EXPECT_EQ(hstop_theta({"piles.tsv"}, 21), 21);
+  EXPECT_TRUE(std::isnan(hstop_theta({"piles.tsv"}, NAN)));
+  EXPECT_THROW(hstop_theta({"a/t23.tsv"}, 17), std::invalid_argument);
+  EXPECT_THROW(hstop_theta({"a/t23.tsv", "a/t25.tsv"}, NAN), std::invalid_argument);
 }
