@@ -1,11 +1,13 @@
 #include "fix_chute_h5.h"
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
 
 #include "atom.h"
 #include "chutecorr_version.h"
@@ -137,20 +139,29 @@ void FixChuteH5::refuse_a_file_in_use() const {
 }
 
 FixChuteH5::~FixChuteH5() {
-  // a partial block is kept too: its sample count says how many it holds
-  if (writer_ && block_.samples > 0) {
-    try {
-      writer_->append(block_);
-    } catch (const chutecorr::RunFileError &e) {
-      // a destructor cannot stop LAMMPS; the loss is at least said (the earlier blocks are safe)
-      const std::string lost = fmt::format(
-          "WARNING: Fix chute/h5: the last, partial block ({:.0f} of {} samples) could not be "
-          "written "
-          "to {}: {}\n",
-          block_.samples, per_block_, path_, e.what());
-      if (screen) fputs(lost.c_str(), screen);
-      if (logfile) fputs(lost.c_str(), logfile);
+  if (!writer_) return;
+  // a destructor cannot stop LAMMPS; a loss is at least said (the earlier blocks are safe)
+  auto say = [&](const std::string &text) {
+    const std::string line = "WARNING: Fix chute/h5: " + text + "\n";
+    if (screen) fputs(line.c_str(), screen);
+    if (logfile) fputs(line.c_str(), logfile);
+  };
+  try {
+    // a partial block is kept too: its sample count says how many it holds
+    bool written = block_.samples > 0 ? writer_->append(block_) : writer_->flush();
+    // blocks kept while another program held the file: wait for it a little (10 s)
+    for (int tries = 0; !written && tries < 20; ++tries) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      written = writer_->flush();
     }
+    if (!written)
+      say(
+          fmt::format("{} is still held by another program (a reader that keeps it open?): the "
+                      "{} blocks kept for it are lost",
+                      path_, writer_->pending()));
+  } catch (const chutecorr::RunFileError &e) {
+    say(fmt::format("the last, partial block ({:.0f} of {} samples) could not be written to {}: {}",
+                    block_.samples, per_block_, path_, e.what()));
   }
 }
 
@@ -361,7 +372,24 @@ void FixChuteH5::write_block() {
         for (const std::string &name : chutecorr::RunDescription::per_block_names())
           if (m.numbers.count(name)) writer_->set_number(name, m.numbers.at(name));
       }
-      writer_->append(block_);
+      const size_t kept_before = writer_->pending();
+      if (!writer_->append(block_)) {
+        // a reader holds the file (h5py, say): no reason to stop the run; the blocks wait
+        if (kept_before == 0)
+          error->warning(FLERR,
+                         "Fix chute/h5: {} is held by another program (a reader that keeps it "
+                         "open, h5py?): its blocks are kept in memory from step {} and written "
+                         "once it is free",
+                         path_, update->ntimestep);
+        if (writer_->pending() > kMaxKeptBlocks)
+          throw chutecorr::RunFileError(
+              fmt::format("the file has been held by another program for {} blocks; close the "
+                          "reader (or open it with HDF5_USE_FILE_LOCKING=FALSE)",
+                          writer_->pending()));
+      } else if (kept_before > 0) {
+        utils::logmesg(lmp, "Fix chute/h5: {} is free again: the {} blocks kept were written\n",
+                       path_, kept_before + 1);
+      }
       double grains = 0;
       for (double c : block_.layer_count) grains += c;
       if (grains == 0 && block_.samples > 0 && !empty_layer_reported_)

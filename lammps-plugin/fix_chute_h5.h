@@ -29,6 +29,9 @@ class FixChuteH5 : public Fix {
   void end_of_step() override;
 
  private:
+  // blocks kept in memory while another program holds the file, at most (a day of blocks of
+  // ~10 s, tens of KB each): then the run stops, naming the reader as the cause
+  static constexpr size_t kMaxKeptBlocks = 10000;
   void refuse_a_file_in_use() const;
   void open_file();
   void sample();

@@ -328,7 +328,9 @@ int main(int argc, char **argv) {
         {
           chutecorr::RunFileWriter w(tmp, chutecorr::RunFileWriter::Mode::overwrite, rf.shape,
                                      rf.meta);
-          for (const auto &b : rf.blocks) w.append(b);
+          for (const auto &b : rf.blocks)
+            if (!w.append(b))  // a new temporary file: only another program could hold it
+              throw chutecorr::RunFileError(tmp + " is held by another program");
         }
         if (std::rename(tmp.c_str(), output.c_str()) != 0)
           throw chutecorr::RunFileError("cannot write " + output);

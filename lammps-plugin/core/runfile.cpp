@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <hdf5.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -227,6 +228,19 @@ void create_steps(hid_t file) {
   create_extendible(file, "blocks/samples", {});
 }
 
+// Whether another program holds the file under HDF5's lock: a reader keeps a shared lock (flock)
+// on it while the file is open (h5py, HDFView, h5dump), and HDF5 then refuses the writer's
+// open. Such a reader is no reason to stop a run: the writer keeps its blocks until the file is
+// free. (A reader that opens it without locking, HDF5_USE_FILE_LOCKING=FALSE, takes no lock.)
+bool locked_by_another(const std::string &path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool held = flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  if (!held) flock(fd, LOCK_UN);
+  ::close(fd);
+  return held;
+}
+
 // A block's writes extend the file, and HDF5 moves metadata to the new end: a write that fails
 // half way (a full disk, a file size limit) leaves a superblock that points past the file's end,
 // and no tool opens the file again: every earlier block lost. And HDF5 1.10 keeps a file whose
@@ -358,43 +372,65 @@ RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShap
 
 RunFileWriter::~RunFileWriter() = default;
 
-void RunFileWriter::append(const Block &b) {
-  QuietHdf5 quiet;
+bool RunFileWriter::append(const Block &b) {
   for (const BlockArray &f : Block::arrays(shape_))
     if ((b.*f.member).size() != f.size())
       throw RunFileError(std::string("block field ") + f.name + " has the wrong size");
-  const double bytes = bytes_to_write(b);
+  pending_blocks_.push_back(b);
+  return flush();
+}
+
+bool RunFileWriter::flush() {
+  if (pending_blocks_.empty() && pending_frames_.empty()) return true;
+  QuietHdf5 quiet;
+  if (locked_by_another(path_)) return false;
+  const double bytes = bytes_to_write();
+  const long first_new = nblocks_ + 1,
+             last_new = nblocks_ + static_cast<long>(pending_blocks_.size());
   if (const int err = reserve_room(path_, bytes, false))
-    throw RunFileError("no room to write block " + std::to_string(nblocks_ + 1) + " to " + path_ +
-                       " (" + std::strerror(err) + "; it reserves " +
+    throw RunFileError("no room to write block " + std::to_string(first_new) +
+                       (last_new > first_new ? " .. " + std::to_string(last_new) : "") + " to " +
+                       path_ + " (" + std::strerror(err) + "; it reserves " +
                        std::to_string(reserved_bytes(bytes) >> 10) +
                        " KiB): stopped before writing it, so the file keeps its " +
                        std::to_string(nblocks_) + " blocks");
   errno = 0;
   Hid file(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
-  if (!file.valid()) throw RunFileError("cannot open " + path_ + " to write a block");
-  // the frames sampled since the last block, then the block's data, then its step index: a
+  if (!file.valid()) {
+    if (locked_by_another(path_)) return false;  // taken between the check and the open
+    throw RunFileError("cannot open " + path_ + " to write a block");
+  }
+  // the frames sampled since the last block, then the blocks' data, then their step index: a
   // reader sees a block only once its data are there
   for (const LayerFrameRecord &f : pending_frames_) write_frame(file, f);
   pending_frames_.clear();
-  double first = static_cast<double>(b.step_first), last = static_cast<double>(b.step_last);
-  for (const BlockArray &f : Block::arrays(shape_))
-    append_row(file, f.name, entry_dims(f), nblocks_, (b.*f.member).data());
-  append_row(file, "blocks/samples", {}, nblocks_, &b.samples);
-  append_row(file, "blocks/step_first", {}, nblocks_, &first);
-  append_row(file, "blocks/step_last", {}, nblocks_, &last);
+  long row = nblocks_;
+  for (const Block &b : pending_blocks_) {
+    const double first = static_cast<double>(b.step_first), last = static_cast<double>(b.step_last);
+    for (const BlockArray &f : Block::arrays(shape_))
+      append_row(file, f.name, entry_dims(f), row, (b.*f.member).data());
+    append_row(file, "blocks/samples", {}, row, &b.samples);
+    append_row(file, "blocks/step_first", {}, row, &first);
+    append_row(file, "blocks/step_last", {}, row, &last);
+    ++row;
+  }
   for (const auto &[name, v] : updated_numbers_) {
     if (H5Aexists(file, name.c_str()) > 0) H5Adelete(file, name.c_str());
     write_attr_number(file, name, v);
   }
   file.close("close " + path_);
-  ++nblocks_;
+  nblocks_ = row;
+  pending_blocks_.clear();
+  return true;
 }
 
-double RunFileWriter::bytes_to_write(const Block &b) const {
-  double values = 3;  // samples, step_first, step_last
-  for (const BlockArray &f : Block::arrays(shape_))
-    values += static_cast<double>((b.*f.member).size());
+double RunFileWriter::bytes_to_write() const {
+  double values = 0;
+  for (const Block &b : pending_blocks_) {
+    values += 3;  // samples, step_first, step_last
+    for (const BlockArray &f : Block::arrays(shape_))
+      values += static_cast<double>((b.*f.member).size());
+  }
   for (const LayerFrameRecord &f : pending_frames_) values += 6.0 * f.ids.size() + 4;
   return values * sizeof(double);
 }

@@ -50,7 +50,11 @@ class RunFileWriter {
   // Opens the file, writes the frames since the last block and the block, and closes it: between
   // blocks the file is closed and consistent, so a killed run keeps every finished block in a
   // file that h5dump and h5py open as it is.
-  void append(const Block &b);
+  // Returns false when another program holds the file (HDF5's lock: a reader that keeps it
+  // open, h5py say): the block is kept in memory, and written with the next append or flush.
+  bool append(const Block &b);
+  bool flush();  // writes the blocks kept; false while the file is still held
+  size_t pending() const { return pending_blocks_.size(); }
   // Raw frames go to frames/index and frames/data, which exist if the metadata number "frames"
   // was non-zero when the file was created; they are written with the next block.
   void append_frame(const LayerFrameRecord &f);
@@ -60,12 +64,13 @@ class RunFileWriter {
 
  private:
   void write_frame(long file, const LayerFrameRecord &f);
-  double bytes_to_write(const Block &b) const;  // the block and the frames pending
+  double bytes_to_write() const;  // the blocks and the frames pending
   std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;
   BlockShape shape_;
   std::vector<LayerFrameRecord> pending_frames_;
+  std::vector<Block> pending_blocks_;
   std::map<std::string, double> updated_numbers_;
 };
 

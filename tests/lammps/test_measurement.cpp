@@ -672,6 +672,20 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
   }
 }
 
+// An output path that cannot be written: before, the whole run went by and its end state was
+// lost at the final write_data (an MPI_Abort, whose message a pipe lost). Now the script writes
+// a file beside ${out}.data first and stops there, before any step; the line it prints before
+// that survives the abort (fix chute/base flushes the output at every init).
+TEST(InputScript, AnOutputPathThatCannotBeWrittenStopsBeforeTheRun) {
+  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                     tiny_chute_vars("no/such/folder/t", "-var measure 0", "1000000"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("chute.in: checking that no/such/folder/t.data can be written"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("Loop time"), std::string::npos) << r.output;
+}
+
 // No silent data loss: a second run with the same -var out refuses to replace the run file (and
 // names the variable that would allow it), and leaves the first file as it was.
 TEST(InputScript, ChuteInNeverReplacesARunFileUnasked) {

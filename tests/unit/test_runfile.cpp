@@ -201,6 +201,60 @@ TEST(RunFile, ANewFileWithoutRoomIsRefusedAndLeavesNothingBehind) {
   EXPECT_FALSE(std::ifstream(path + ".part"));
 }
 
+TEST(RunFile, AReaderHoldingTheFileDelaysTheBlocksAndLosesNone) {
+  // Another program that keeps the file open (h5py in a notebook) holds HDF5's shared lock, and
+  // the writer's open failed: fix chute/h5 stopped the run ("cannot open FILE to write a
+  // block"). Now the writer keeps the blocks and writes them, in order, once the file is free.
+  const std::string path = temp_path("held.h5");
+  BlockShape shape{1, 1, 8, 0, 0};
+  RunMetadata m;
+  m.strings["components"] = "xx";
+  RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, m);
+  auto block = [&](int i) {
+    Block b;
+    b.resize(shape);
+    b.samples = i + 1;
+    b.step_first = b.step_last = 100 * i;
+    b.corr_numerator.assign(b.corr_numerator.size(), i + 0.25);
+    return b;
+  };
+  ASSERT_TRUE(w.append(block(0)));
+  int ready[2], release[2];
+  ASSERT_EQ(pipe(ready), 0);
+  ASSERT_EQ(pipe(release), 0);
+  std::fflush(nullptr);
+  pid_t reader = fork();
+  ASSERT_GE(reader, 0);
+  if (reader == 0) {  // the other program: opens the file with HDF5 and keeps it open
+    hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    char c = f >= 0 ? 'y' : 'n';
+    if (write(ready[1], &c, 1) != 1) _exit(2);
+    if (read(release[0], &c, 1) != 1) _exit(3);
+    H5Fclose(f);
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  ASSERT_EQ(c, 'y');
+  EXPECT_FALSE(w.append(block(1)));  // held: kept, the run goes on
+  EXPECT_FALSE(w.append(block(2)));
+  EXPECT_EQ(w.pending(), 2u);
+  EXPECT_EQ(w.blocks(), 1);
+  ASSERT_EQ(write(release[1], "x", 1), 1);
+  int status = 0;
+  waitpid(reader, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_TRUE(w.append(block(3)));  // free: the kept blocks first, then this one
+  EXPECT_EQ(w.pending(), 0u);
+  RunFile rf = read_run_file(path);
+  ASSERT_EQ(rf.blocks.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(rf.blocks[i].step_first, 100 * i);
+    EXPECT_EQ(rf.blocks[i].corr_numerator[0], i + 0.25);
+  }
+  std::remove(path.c_str());
+}
+
 TEST(RunFile, ClearErrorsForMissingForeignAndOtherSchemaFiles) {
   EXPECT_THROW(read_run_file("/nonexistent/run.h5"), RunFileError);
   std::string text = temp_path("text.h5");
