@@ -232,13 +232,25 @@ void create_steps(hid_t file) {
 // on it while the file is open (h5py, HDFView, h5dump), and HDF5 then refuses the writer's
 // open. Such a reader is no reason to stop a run: the writer keeps its blocks until the file is
 // free. (A reader that opens it without locking, HDF5_USE_FILE_LOCKING=FALSE, takes no lock.)
-bool locked_by_another(const std::string &path) {
+bool locked_by_another(const std::string &path, int how = LOCK_EX) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) return false;
-  const bool held = flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  const bool held = flock(fd, how | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   if (!held) flock(fd, LOCK_UN);
   ::close(fd);
   return held;
+}
+
+// A reader's open: a run writing a block holds the file's exclusive lock for those few
+// milliseconds, and HDF5 refuses a reader then ("cannot open run file" for a file that is
+// fine): it waits for the writer, up to 5 s. SWMR read first, for files of chutecorr 0.2.
+hid_t open_for_reading(const std::string &path) {
+  for (int tries = 0;; ++tries) {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+    if (file < 0) file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (file >= 0 || tries >= 50 || !locked_by_another(path, LOCK_SH)) return file;
+    ::usleep(100000);
+  }
 }
 
 // A block's writes extend the file, and HDF5 moves metadata to the new end: a write that fails
@@ -564,11 +576,7 @@ RunFile read_run_file(const std::string &path) {
   QuietHdf5 quiet;
   if (!std::ifstream(path)) throw RunFileError("cannot open run file " + path + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw RunFileError(path + " is not an HDF5 file");
-  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  // SWMR read works on a file that is still being written, and on one whose writer was killed
-  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl);
-  if (file < 0) file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
-  H5Pclose(fapl);
+  hid_t file = open_for_reading(path);
   if (file < 0) throw RunFileError("cannot open run file " + path);
   RunFile rf;
   try {
@@ -665,8 +673,7 @@ RunFile read_run_file(const std::string &path) {
 std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
   QuietHdf5 quiet;
   std::vector<LayerFrameRecord> out;
-  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-  if (file < 0) file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t file = open_for_reading(path);
   if (file < 0) throw RunFileError("cannot open run file " + path);
   try {
     if (H5Lexists(file, "frames", H5P_DEFAULT) <= 0) {  // a run file without raw frames

@@ -1,6 +1,8 @@
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -252,6 +254,36 @@ TEST(RunFile, AReaderHoldingTheFileDelaysTheBlocksAndLosesNone) {
     EXPECT_EQ(rf.blocks[i].step_first, 100 * i);
     EXPECT_EQ(rf.blocks[i].corr_numerator[0], i + 0.25);
   }
+  std::remove(path.c_str());
+}
+
+TEST(RunFile, AReaderWaitsForTheBlockBeingWritten) {
+  // while a run writes a block it holds the file's exclusive lock (a few ms); HDF5 refused a
+  // reader then, and fitcorr said "cannot open run file" of a file that was fine
+  SyntheticRun s;
+  s.blocks = 2;
+  const std::string path = temp_path("busy.h5");
+  s.write(path);
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  std::fflush(nullptr);
+  pid_t writer = fork();
+  ASSERT_GE(writer, 0);
+  if (writer == 0) {  // the writer's lock, held for 0.5 s
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    const char c = fd >= 0 && flock(fd, LOCK_EX) == 0 ? 'y' : 'n';
+    if (write(ready[1], &c, 1) != 1) _exit(2);
+    usleep(500000);
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  ASSERT_EQ(c, 'y');
+  RunFile rf;
+  EXPECT_NO_THROW(rf = read_run_file(path));
+  EXPECT_EQ(rf.blocks.size(), 2u);
+  int status = 0;
+  waitpid(writer, &status, 0);
   std::remove(path.c_str());
 }
 
