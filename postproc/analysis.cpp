@@ -5,6 +5,7 @@
 
 #include "blocking.h"
 #include "fit.h"
+#include "keyword_args.h"
 #include "random.h"
 #include "run_description.h"
 
@@ -33,6 +34,7 @@ struct Point {
   double u2[3] = {NAN, NAN, NAN}, u2_inst[3] = {NAN, NAN, NAN};
   std::vector<std::vector<double>> lambda, length;  // [lag][component]
   bool extrapolated = false;
+  bool beyond = false;  // the strain asked for lies beyond what extrapolation may reach
 };
 
 struct Context {
@@ -133,6 +135,18 @@ Point evaluate(const Context &ctx, const Block &b) {
     }
   }
   if (!eps.empty()) pt.lambda_eps = interpolate_log(eps, lyy, ctx.opt.epsilon, &pt.extrapolated);
+  if (pt.extrapolated) {
+    // at most one lag spacing (in ln eps) beyond the lags' strains (a factor 3, the paper's
+    // spacing, with one lag): further out the straight line in ln eps is no measurement, and
+    // reached negative lengths (--epsilon 1e-300 gave lambda_yy = -70, exit 0)
+    const size_t n = eps.size();
+    const double lo = n > 1 ? eps[0] * eps[0] / eps[1] : eps[0] / 3,
+                 hi = n > 1 ? eps[n - 1] * eps[n - 1] / eps[n - 2] : eps[0] * 3;
+    if (!(ctx.opt.epsilon >= lo && ctx.opt.epsilon <= hi) || !(pt.lambda_eps > 0)) {
+      pt.lambda_eps = NAN;
+      pt.beyond = true;
+    }
+  }
   return pt;
 }
 
@@ -327,6 +341,10 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   out.lambda_yy_extrapolated = est.extrapolated;
   if (ctx.yy < 0)
     out.warnings.push_back("no yy component: no lambda_yy");
+  else if (est.beyond)
+    out.warnings.push_back(
+        "the requested strain (--epsilon " + KeywordArgs::show(opt.epsilon) +
+        ") lies more than one lag spacing beyond the lags' strains: no lambda_yy there");
   else if (est.extrapolated)
     out.warnings.push_back("lambda_yy at the requested strain is extrapolated beyond the lags");
 

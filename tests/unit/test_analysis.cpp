@@ -11,7 +11,6 @@
 
 using namespace chutecorr;
 
-
 TEST(Analysis, ExactExponentialsGiveTheirLambdaTo1e10) {
   SyntheticRun s;
   RunAnalysis a = analyse_synthetic(s);
@@ -93,6 +92,31 @@ TEST(Analysis, BootstrapErrorBarsCoverTheTruthAbout68PercentOfTheTime) {
 
 // A uniform column of c grains per bin of width b up to height H: the top n = k c grains fill the
 // top k bins exactly, whose mean height is H - k b / 2; a partial bin counts at its centre.
+TEST(Analysis, LambdaYyIsExtrapolatedAtMostOneLagSpacingBeyondTheLags) {
+  // lambda_yy is linear in ln(dt) here, so a straight-line extrapolation is exact; but far out
+  // a straight line is no measurement (--epsilon 1e-300 gave lambda_yy = -70, exit 0)
+  SyntheticRun s;
+  RunAnalysis base = analyse_synthetic(s);
+  const double eps0 = base.gammadot * s.lags_tau.front();  // the smallest lag's strain
+  auto at = [&](double eps) {
+    AnalysisOptions o;
+    o.epsilon = eps;
+    return analyse_synthetic(s, o);
+  };
+  const RunAnalysis near = at(eps0 / 2);  // within the 3x spacing of the first two lags
+  EXPECT_TRUE(near.lambda_yy_extrapolated);
+  EXPECT_NEAR(near.lambda_yy_eps, s.lambda0[4] + s.lambda_slope * std::log(0.5 * s.lags_tau[0]),
+              1e-9);
+  for (double far : {eps0 / 10, 1e-300, 1e300}) {
+    const RunAnalysis a = at(far);
+    EXPECT_TRUE(std::isnan(a.lambda_yy_eps)) << far;
+    bool said = false;
+    for (const auto &w : a.warnings)
+      said = said || w.find("no lambda_yy there") != std::string::npos;
+    EXPECT_TRUE(said) << far;
+  }
+}
+
 TEST(SurfaceLayer, TopLayerHeightOfAUniformColumn) {
   const double zlo = -1, bin = 0.25, c = 10;
   std::vector<double> column(100, c);  // up to H = zlo + 100 bin = 24
