@@ -21,6 +21,16 @@ std::string write(const std::string &name, const std::string &rows) {
   return path;
 }
 
+// read_pile_outcomes' message for these files ("" if it read them)
+std::string refusal(const std::vector<std::string> &paths) {
+  try {
+    read_pile_outcomes(paths);
+  } catch (const std::runtime_error &e) {
+    return e.what();
+  }
+  return "";
+}
+
 PileOutcome pile(const std::string &base, double h, const std::string &outcome) {
   PileOutcome p;
   p.base = base;
@@ -74,12 +84,7 @@ TEST(Hstop, EdgeCasesOfTheBracket) {
 
 TEST(Hstop, BadFilesNameTheFileAndLine) {
   auto bad = write("bad.tsv", "authors\t4\t909\t1\t1\t0.3\t2\t1\tflows\nauthors\tx\n");
-  try {
-    read_pile_outcomes({bad});
-    FAIL() << "a bad row was accepted";
-  } catch (const std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find("bad.tsv: line 3"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal({bad}).find("bad.tsv: line 3"), std::string::npos) << refusal({bad});
   auto other = write("other.tsv", "authors\t4\t909\t1\t1\t0.3\t2\t1\tmaybe\n");
   EXPECT_THROW(read_pile_outcomes({other}), std::runtime_error);
   std::string foreign = ::testing::TempDir() + "foreign.tsv";
@@ -91,26 +96,16 @@ TEST(Hstop, BadFilesNameTheFileAndLine) {
 TEST(Hstop, ARowWhoseOutcomeContradictsItsColumnsOrThatHasMoreIsRefused) {
   // flow state 4 is the driver's "stopped", whatever the row says; verdict 1 without it "flows"
   auto edited = write("edited.tsv", "authors\t8\t1818\t1\t399\t0.5\t4\t0\tflows\n");
-  try {
-    read_pile_outcomes({edited});
-    FAIL() << "an outcome against the row's own flow state was accepted";
-  } catch (const std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find("edited.tsv: line 2 says flows, but its flow_state 4 "
-                                         "and verdict 0 make it stopped"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_NE(refusal({edited}).find("edited.tsv: line 2 says flows, but its flow_state 4 and "
+                                   "verdict 0 make it stopped"),
+            std::string::npos)
+      << refusal({edited});
   auto undecided = write("undecided.tsv", "authors\t8\t1818\t1\t399\t0.5\t2\t2\tflows\n");
   EXPECT_THROW(read_pile_outcomes({undecided}), std::runtime_error);
   auto longer = write("longer.tsv", "authors\t8\t1818\t1\t399\t0.5\t1\t1\tflows\t7\n");
   EXPECT_THROW(read_pile_outcomes({longer}), std::runtime_error);
   auto none = write("none.tsv", "");
-  try {
-    read_pile_outcomes({none});
-    FAIL() << "a file of no piles gave a bracket";
-  } catch (const std::runtime_error &e) {
-    EXPECT_NE(std::string(e.what()).find("no pile in"), std::string::npos) << e.what();
-  }
+  EXPECT_NE(refusal({none}).find("no pile in"), std::string::npos) << refusal({none});
 }
 
 TEST(Hstop, TheAngleComesFromTheDriversFileNamesAndMustAgreeWithTheta) {
