@@ -24,6 +24,11 @@ set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 action=${1:-build}
+# a misspelt action is said before anything is installed or built
+case "$action" in
+  demo | test | build | lammps) ;;
+  *) printf "[setup] ERROR: unknown action '%s' (demo, test, build, lammps)\n" "$action" >&2; exit 1 ;;
+esac
 cache=${CHUTECORR_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/chutecorr}
 build_dir=${BUILD_DIR:-$here/build}
 jobs=${JOBS:-$(nproc)}

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # setup.sh must never hide a failure: a project tree with a missing header, and a LAMMPS tree that
-# is not one, both end in a non-zero exit naming the failed step (and never "set-up done").
+# is not one, both end in a non-zero exit naming the failed step (and never "set-up done"); a
+# misspelt action ends in one before anything is built.
 #   broken_build.sh REPO LAMMPS_SOURCE_DIR
 # The first case copies the repository's sources (no .git, no build folders), deletes one header
 # and runs the copy's setup.sh build against the LAMMPS build already cached for LAMMPS_SOURCE_DIR.
@@ -24,4 +25,9 @@ mkdir -p "$tmp/notlammps"
 out=$(BUILD_DIR="$tmp/build2" LAMMPS_SOURCE_DIR="$tmp/notlammps" bash "$repo/setup.sh" build 2>&1)
 [ $? -ne 0 ] || fail "setup.sh build exited 0 for a folder that is no LAMMPS tree: $out"
 grep -q 'is not a LAMMPS source tree' <<<"$out" || fail "no clear message: $out"
-echo "PASS: setup.sh reports both failures"
+# a misspelt action: said before anything is installed or built (it used to build first)
+out=$(BUILD_DIR="$tmp/build3" bash "$repo/setup.sh" tset 2>&1)
+[ $? -ne 0 ] || fail "setup.sh tset exited 0: $out"
+grep -q "unknown action 'tset'" <<<"$out" || fail "no clear message for a misspelt action: $out"
+[ -e "$tmp/build3" ] && fail "setup.sh tset configured a build folder before refusing"
+echo "PASS: setup.sh reports the three failures"
