@@ -22,14 +22,6 @@ bool ProfileGrid::parse_keyword(KeywordArgs &a) {
   return true;
 }
 
-double sphere_slab_volume(double r, double zc, double a, double b) {
-  double lo = std::max(a - zc, -r), hi = std::min(b - zc, r);
-  if (hi <= lo) return 0.0;
-  // integral of pi (r^2 - s^2) ds from lo to hi
-  auto prim = [r](double s) { return r * r * s - s * s * s / 3.0; };
-  return M_PI * (prim(hi) - prim(lo));
-}
-
 namespace {
 constexpr double kVolumeScale = 1099511627776.0;        // 2^40
 constexpr double kMomentScale = 4294967296.0;           // 2^32
@@ -40,11 +32,15 @@ double scale_of(int k) {
   return k == 0 ? kVolumeScale : (k == 1 ? 1.0 : kMomentScale);
 }
 
-long long to_fixed(double x, double scale) {
+[[noreturn]] __attribute__((noinline)) void beyond_range(double x) {
+  throw std::overflow_error("profile term " + std::to_string(x) +
+                            " is beyond the profile's fixed-point range");
+}
+
+// the throw kept out of line, so that this inlines into the loop over grains
+inline long long to_fixed(double x, double scale) {
   const double f = std::nearbyint(x * scale);
-  if (!(std::fabs(f) < kExact))
-    throw std::overflow_error("profile term " + std::to_string(x) +
-                              " is beyond the profile's fixed-point range");
+  if (!(std::fabs(f) < kExact)) beyond_range(x);
   return static_cast<long long>(f);
 }
 

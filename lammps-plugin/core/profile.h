@@ -2,12 +2,22 @@
 // each slab (not from counting centres, which is biased near the base and the surface), and the
 // mean downslope velocity and granular temperature of the grains whose centres lie in a slab.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace chutecorr {
 
 // Volume of a sphere of radius r centred at zc between the planes z = a and z = b (a < b).
-double sphere_slab_volume(double r, double zc, double a, double b);
+// Inline: the profiles call it for every grain and bin of every sample (a call through the
+// plugin's PLT each time, issue #12).
+inline double sphere_slab_volume(double r, double zc, double a, double b) {
+  const double lo = std::max(a - zc, -r), hi = std::min(b - zc, r);
+  if (hi <= lo) return 0.0;
+  // integral of pi (r^2 - s^2) ds from lo to hi
+  auto prim = [r](double s) { return r * r * s - s * s * s / 3.0; };
+  return M_PI * (prim(hi) - prim(lo));
+}
 
 struct ProfileGrid {
   double zlo = 0;    // lower edge of the first bin (relative to the base top)
