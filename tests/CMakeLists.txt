@@ -68,9 +68,13 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   set_tests_properties(BenchScriptsRunOnTheSharedPreamble PROPERTIES TIMEOUT 300)
 endif()
 
-# docs/validation.md's h_stop bracket is fitcorr hstop's output on the committed 25-degree results.
+# docs/validation.md's h_stop brackets are fitcorr hstop's output on the committed 25- and 23-degree
+# results.
 add_test(NAME HstopTableIsRegenerated
   COMMAND bash -c "out=$('${CMAKE_BINARY_DIR}/fitcorr' hstop '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t25.tsv' '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t25_continued.tsv' --theta 25) && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
+
+add_test(NAME HstopTable23IsRegenerated
+  COMMAND bash -c "out=$('${CMAKE_BINARY_DIR}/fitcorr' hstop '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t23.tsv' --theta 23) && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
 
 # The results of the pre-registered columns in docs/validation.md are columns_table.sh's rendering
 # of the committed results.json (whose column objects the next test holds to the column logs).
