@@ -497,19 +497,16 @@ struct Rows {
 };
 Rows read_rows(hid_t file, const std::string &path, const std::string &name, double per_row) {
   const std::string what = path + ": dataset " + name;
-  hid_t d = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-  if (d < 0) throw RunFileError(what + " is missing");
   Rows out;
-  try {
-    hid_t type = H5Dget_type(d);
-    const H5T_class_t type_class = H5Tget_class(type);
-    H5Tclose(type);
+  {
+    Hid d(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!d.valid()) throw RunFileError(what + " is missing");
+    const H5T_class_t type_class = H5Tget_class(Hid(H5Dget_type(d), H5Tclose));
     if (type_class != H5T_FLOAT) throw RunFileError(what + " is not floating point");
-    hid_t space = H5Dget_space(d);
+    Hid space(H5Dget_space(d), H5Sclose);
     int rank = H5Sget_simple_extent_ndims(space);
     std::vector<hsize_t> dims(std::max(rank, 1), 0);
     if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-    H5Sclose(space);
     double row = 1;
     for (int i = 1; i < rank; ++i) row *= static_cast<double>(dims[i]);
     if (rank < 1 || row != per_row)
@@ -525,11 +522,7 @@ Rows read_rows(hid_t file, const std::string &path, const std::string &name, dou
     if (!out.values.empty())
       check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()),
             "read " + name);
-  } catch (...) {
-    H5Dclose(d);
-    throw;
   }
-  H5Dclose(d);
   for (size_t i = 0; i < out.values.size(); ++i)
     if (!std::isfinite(out.values[i]))
       throw RunFileError(what + " holds a non-finite value (row " +
@@ -576,139 +569,124 @@ RunFile read_run_file(const std::string &path) {
   QuietHdf5 quiet;
   if (!std::ifstream(path)) throw RunFileError("cannot open run file " + path + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw RunFileError(path + " is not an HDF5 file");
-  hid_t file = open_for_reading(path);
-  if (file < 0) throw RunFileError("cannot open run file " + path);
+  Hid file(open_for_reading(path), H5Fclose);
+  if (!file.valid()) throw RunFileError("cannot open run file " + path);
   RunFile rf;
+  AttrCollector col{&rf.meta};
+  hsize_t idx = 0;
+  H5Aiterate2(file, H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_attr, &col);
+  auto it = rf.meta.numbers.find("schema_version");
+  if (it == rf.meta.numbers.end())
+    throw RunFileError(path + " is not a chutecorr run file (no schema_version)");
+  if (it->second != kRunFileSchema)
+    throw RunFileError(path + " has run-file schema version " + KeywordArgs::show(it->second) +
+                       "; this fitcorr reads version " + std::to_string(kRunFileSchema));
+  rf.schema = kRunFileSchema;
+  rf.shape = shape_of(rf.meta.array("shape"), path);
   try {
-    AttrCollector col{&rf.meta};
-    hsize_t idx = 0;
-    H5Aiterate2(file, H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_attr, &col);
-    auto it = rf.meta.numbers.find("schema_version");
-    if (it == rf.meta.numbers.end())
-      throw RunFileError(path + " is not a chutecorr run file (no schema_version)");
-    if (it->second != kRunFileSchema)
-      throw RunFileError(path + " has run-file schema version " + KeywordArgs::show(it->second) +
-                         "; this fitcorr reads version " + std::to_string(kRunFileSchema));
-    rf.schema = kRunFileSchema;
-    rf.shape = shape_of(rf.meta.array("shape"), path);
-    try {
-      check_description(rf.meta, rf.shape);
-    } catch (const RunFileError &e) {
-      throw RunFileError(path + ": " + e.what());
-    }
-    // the block index (its last dataset is written last: a block is complete once it is there)
-    Rows last = read_rows(file, path, "blocks/step_last", 1);
-    Rows first = read_rows(file, path, "blocks/step_first", 1);
-    Rows samples = read_rows(file, path, "blocks/samples", 1);
-    const long nb = std::min({last.count, first.count, samples.count});
-    for (long b = 0; b < nb; ++b) {
-      if (samples.values[b] < 0)
-        throw RunFileError(path + ": dataset blocks/samples is negative (row " + std::to_string(b) +
-                           "): the file is damaged");
-      for (const Rows *steps : {&first, &last})  // steps are cast to 64-bit integers
-        if (!(std::fabs(steps->values[b]) < 4.6e18))
-          throw RunFileError(path + ": a block's step is beyond 64-bit range (row " +
-                             std::to_string(b) + "): the file is damaged");
-    }
-    // every array read (and checked) before the blocks are allocated
-    std::vector<Rows> arrays;
-    const std::vector<BlockArray> fields = Block::arrays(rf.shape);
-    for (const BlockArray &f : fields) {
-      if (f.optional && H5Lexists(file, f.name, H5P_DEFAULT) <= 0) {
-        rf.has_u2_inst = false;  // the only optional field so far
-        arrays.emplace_back();
-        continue;
-      }
-      arrays.push_back(read_rows(file, path, f.name, static_cast<double>(f.size())));
-      const Rows &r = arrays.back();
-      if (r.count < nb)
-        throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
-      if (f.non_negative)
-        for (size_t i = 0; i < static_cast<size_t>(nb) * f.size(); ++i)
-          if (r.values[i] < 0)
-            throw RunFileError(path + ": dataset " + f.name + " holds a negative count or sum " +
-                               "of squares (row " + std::to_string(i / f.size()) +
-                               "): the file is damaged");
-    }
-    // a lag's frames and layer samples are counted once per sample of the block: more of them,
-    // or sums in a block of no samples, would be divided by the samples of other blocks (one
-    // block of a 20-block file set to 0 samples gave phi_bulk 0.553 for 0.525, exit 0)
-    for (size_t k = 0; k < fields.size(); ++k) {
-      if (arrays[k].values.empty()) continue;
-      const std::string name = fields[k].name;
-      const bool per_sample = name == "corr/frames" || name == "layer/samples";
-      const size_t per = fields[k].size();
-      for (long b = 0; b < nb; ++b)
-        for (size_t i = 0; i < per; ++i) {
-          const double v = arrays[k].values[b * per + i], n = samples.values[b];
-          if ((per_sample && v > n) || (n == 0 && v != 0))
-            throw RunFileError(path + ": dataset " + name + " holds " +
-                               (per_sample ? "more frames than the block's samples"
-                                           : "sums in a block of no samples") +
-                               " (row " + std::to_string(b) + "): the file is damaged");
-        }
-    }
-    rf.blocks.resize(nb);
-    for (long b = 0; b < nb; ++b) {
-      Block &block = rf.blocks[b];
-      block.resize(rf.shape);
-      block.step_first = static_cast<std::int64_t>(first.values[b]);
-      block.step_last = static_cast<std::int64_t>(last.values[b]);
-      block.samples = samples.values[b];
-      for (size_t k = 0; k < fields.size(); ++k) {
-        if (arrays[k].values.empty()) continue;  // an optional field the file lacks: zeros
-        const size_t per = fields[k].size();
-        std::copy(arrays[k].values.begin() + b * per, arrays[k].values.begin() + (b + 1) * per,
-                  (block.*fields[k].member).begin());
-      }
-    }
-  } catch (...) {
-    H5Fclose(file);
-    throw;
+    check_description(rf.meta, rf.shape);
+  } catch (const RunFileError &e) {
+    throw RunFileError(path + ": " + e.what());
   }
-  H5Fclose(file);
+  // the block index (its last dataset is written last: a block is complete once it is there)
+  Rows last = read_rows(file, path, "blocks/step_last", 1);
+  Rows first = read_rows(file, path, "blocks/step_first", 1);
+  Rows samples = read_rows(file, path, "blocks/samples", 1);
+  const long nb = std::min({last.count, first.count, samples.count});
+  for (long b = 0; b < nb; ++b) {
+    if (samples.values[b] < 0)
+      throw RunFileError(path + ": dataset blocks/samples is negative (row " + std::to_string(b) +
+                         "): the file is damaged");
+    for (const Rows *steps : {&first, &last})  // steps are cast to 64-bit integers
+      if (!(std::fabs(steps->values[b]) < 4.6e18))
+        throw RunFileError(path + ": a block's step is beyond 64-bit range (row " +
+                           std::to_string(b) + "): the file is damaged");
+  }
+  // every array read (and checked) before the blocks are allocated
+  std::vector<Rows> arrays;
+  const std::vector<BlockArray> fields = Block::arrays(rf.shape);
+  for (const BlockArray &f : fields) {
+    if (f.optional && H5Lexists(file, f.name, H5P_DEFAULT) <= 0) {
+      rf.has_u2_inst = false;  // the only optional field so far
+      arrays.emplace_back();
+      continue;
+    }
+    arrays.push_back(read_rows(file, path, f.name, static_cast<double>(f.size())));
+    const Rows &r = arrays.back();
+    if (r.count < nb)
+      throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
+    if (f.non_negative)
+      for (size_t i = 0; i < static_cast<size_t>(nb) * f.size(); ++i)
+        if (r.values[i] < 0)
+          throw RunFileError(path + ": dataset " + f.name + " holds a negative count or sum " +
+                             "of squares (row " + std::to_string(i / f.size()) +
+                             "): the file is damaged");
+  }
+  // a lag's frames and layer samples are counted once per sample of the block: more of them,
+  // or sums in a block of no samples, would be divided by the samples of other blocks (one
+  // block of a 20-block file set to 0 samples gave phi_bulk 0.553 for 0.525, exit 0)
+  for (size_t k = 0; k < fields.size(); ++k) {
+    if (arrays[k].values.empty()) continue;
+    const std::string name = fields[k].name;
+    const bool per_sample = name == "corr/frames" || name == "layer/samples";
+    const size_t per = fields[k].size();
+    for (long b = 0; b < nb; ++b)
+      for (size_t i = 0; i < per; ++i) {
+        const double v = arrays[k].values[b * per + i], n = samples.values[b];
+        if ((per_sample && v > n) || (n == 0 && v != 0))
+          throw RunFileError(path + ": dataset " + name + " holds " +
+                             (per_sample ? "more frames than the block's samples"
+                                         : "sums in a block of no samples") +
+                             " (row " + std::to_string(b) + "): the file is damaged");
+      }
+  }
+  rf.blocks.resize(nb);
+  for (long b = 0; b < nb; ++b) {
+    Block &block = rf.blocks[b];
+    block.resize(rf.shape);
+    block.step_first = static_cast<std::int64_t>(first.values[b]);
+    block.step_last = static_cast<std::int64_t>(last.values[b]);
+    block.samples = samples.values[b];
+    for (size_t k = 0; k < fields.size(); ++k) {
+      if (arrays[k].values.empty()) continue;  // an optional field the file lacks: zeros
+      const size_t per = fields[k].size();
+      std::copy(arrays[k].values.begin() + b * per, arrays[k].values.begin() + (b + 1) * per,
+                (block.*fields[k].member).begin());
+    }
+  }
   return rf;
 }
 
 std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
   QuietHdf5 quiet;
   std::vector<LayerFrameRecord> out;
-  hid_t file = open_for_reading(path);
-  if (file < 0) throw RunFileError("cannot open run file " + path);
-  try {
-    if (H5Lexists(file, "frames", H5P_DEFAULT) <= 0) {  // a run file without raw frames
-      H5Fclose(file);
-      return out;
+  Hid file(open_for_reading(path), H5Fclose);
+  if (!file.valid()) throw RunFileError("cannot open run file " + path);
+  if (H5Lexists(file, "frames", H5P_DEFAULT) <= 0) return out;  // a run file without frames
+  const Rows index = read_rows(file, path, "frames/index", 4);
+  const Rows data = read_rows(file, path, "frames/data", 6);
+  for (long k = 0; k < index.count; ++k) {
+    const double *e = &index.values[4 * k];
+    // step, lag, first row, rows: whole numbers, the rows inside frames/data
+    for (int i = 0; i < 4; ++i)
+      if (!(e[i] >= 0 && e[i] < 4.6e18 && e[i] == std::floor(e[i])))
+        throw RunFileError(path + ": dataset frames/index holds an entry that is no row or " +
+                           "step (row " + std::to_string(k) + "): the file is damaged");
+    if (e[2] + e[3] > static_cast<double>(data.count)) break;  // rows not all flushed
+    LayerFrameRecord f;
+    f.step = static_cast<std::int64_t>(e[0]);
+    f.lag = static_cast<int>(std::min(e[1], 1e9));
+    for (auto i = static_cast<size_t>(e[2]); i < static_cast<size_t>(e[2] + e[3]); ++i) {
+      const double *r = &data.values[6 * i];
+      f.ids.push_back(r[0]);
+      f.x.push_back(r[1]);
+      f.y.push_back(r[2]);
+      f.ux.push_back(r[3]);
+      f.uy.push_back(r[4]);
+      f.uz.push_back(r[5]);
     }
-    const Rows index = read_rows(file, path, "frames/index", 4);
-    const Rows data = read_rows(file, path, "frames/data", 6);
-    for (long k = 0; k < index.count; ++k) {
-      const double *e = &index.values[4 * k];
-      // step, lag, first row, rows: whole numbers, the rows inside frames/data
-      for (int i = 0; i < 4; ++i)
-        if (!(e[i] >= 0 && e[i] < 4.6e18 && e[i] == std::floor(e[i])))
-          throw RunFileError(path + ": dataset frames/index holds an entry that is no row or " +
-                             "step (row " + std::to_string(k) + "): the file is damaged");
-      if (e[2] + e[3] > static_cast<double>(data.count)) break;  // rows not all flushed
-      LayerFrameRecord f;
-      f.step = static_cast<std::int64_t>(e[0]);
-      f.lag = static_cast<int>(std::min(e[1], 1e9));
-      for (auto i = static_cast<size_t>(e[2]); i < static_cast<size_t>(e[2] + e[3]); ++i) {
-        const double *r = &data.values[6 * i];
-        f.ids.push_back(r[0]);
-        f.x.push_back(r[1]);
-        f.y.push_back(r[2]);
-        f.ux.push_back(r[3]);
-        f.uy.push_back(r[4]);
-        f.uz.push_back(r[5]);
-      }
-      out.push_back(std::move(f));
-    }
-  } catch (...) {
-    H5Fclose(file);
-    throw;
+    out.push_back(std::move(f));
   }
-  H5Fclose(file);
   return out;
 }
 
