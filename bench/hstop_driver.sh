@@ -20,6 +20,10 @@
 # one tile 20 x 10 go into tTHETA_tileLXxLY.tsv, the piles named *_tileLXxLY.
 # Results: $CHUTECORR_RUNS/bench/hstop_driver/t$THETA.tsv (one row per pile, appended as it ends)
 # and t${THETA}_series.tsv (each pile's <v_x> every 10 tau0).
+# Resumable: a finished pile (its row in the table) is not run again, and a pile stopped part way
+# goes on from its newest restart file (every RESTART_EVERY steps, default 2e5 = 20 tau0; the
+# stationarity window comes with it, the 5 tau0 flow-state window starts anew), its log
+# NAME.resumeK.log beside NAME.log.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 theta=${1:?usage: hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]}
@@ -42,6 +46,7 @@ window=()
 if [ -n "${WINDOW_TAU:-}" ]; then
   window=(-var base "stationary $(awk -v t="$WINDOW_TAU" 'BEGIN { printf "%d", t / 1e-4 }') 0.01")
 fi
+restart_every=${RESTART_EVERY:-200000}
 min_steps=$(awk -v t="$min_tau" 'BEGIN { printf "%d", t / 1e-4 }')
 cat > halt.inc <<HALT
 # stop the run once the pile has stopped, or flows steadily (after the minimum time)
@@ -62,21 +67,41 @@ for h in $heights; do
       cp "$name.data" "${name}_start.data"
       from=(-var start "${name}_start.data") file=() log=${name}_c.log out=${name}_c
     fi
+    # a pile stopped part way: on from the newer of its restart files (the logs read in order)
+    logs=("$log") newest=""
+    for f in "$out.restart.a" "$out.restart.b"; do
+      if [ -f "$f" ] && { [ -z "$newest" ] || [ "$f" -nt "$newest" ]; }; then newest=$f; fi
+    done
+    if [ -n "$newest" ]; then
+      k=0
+      while [ -f "$out.resume$k.log" ]; do logs+=("$out.resume$k.log"); k=$((k + 1)); done
+      log=$out.resume$k.log
+      logs+=("$log")
+      cp "$newest" "$out.resume.restart"
+      from=(-var restart "$out.resume.restart") file=()
+      echo "$name: on from its restart file ($newest)" >&2
+    fi
     "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx "$lx" -var ly "$ly" \
-      -var h "$h" -var theta "$theta" "${from[@]}" "${contact[@]}" -var run "$steps" \
+      -var h "$h" -var theta "$theta" "${from[@]}" "${contact[@]}" -var run "$steps" -var upto 1 \
       -var thermo 10000 -var extra halt.inc "${file[@]}" "${window[@]}" -var out "$out" -log "$log" \
-      -screen none
+      -var restartevery "$restart_every" -screen none
+    rm -f "$out.resume.restart" "$out.restart.a" "$out.restart.b" "$out.restart"
+    # the outcome from the last row of the last log
     awk -v base="$base" -v h="$h" -v earlier="$earlier" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
       on && NF > 14 && $1 ~ /^[0-9]+$/ { step = $1; n = $4; vx = $5; st = $10; ver = $16 }
       END { out = st == 4 ? "stopped" : (ver == 1 ? "flows" : "undecided")
             printf "%s\t%s\t%s\t%s\t%.0f\t%s\t%s\t%s\t%s\n", base, h, n, step, (step + earlier) * 1e-4, vx, st, ver, out }' \
-      "$log" >> "$tsv"
+      "${logs[@]}" >> "$tsv"
     # the pile's <v_x> every 10 tau0 (tau counted from the first start), for the figure
     series=${tsv%.tsv}_series.tsv
     [ -f "$series" ] || printf 'pile\ttau\tvx\n' > "$series"
+    # (a step that a resumed log repeats counts once, from the later log; none after the last's end)
     awk -v pile="$name" -v earlier="$earlier" '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 }
-      on && NF > 14 && $1 ~ /^[0-9]+$/ && $1 % 100000 == 0 { printf "%s\t%.0f\t%s\n", pile, ($1 + earlier) * 1e-4, $5 }' \
-      "$log" >> "$series"
+      on && NF > 14 && $1 ~ /^[0-9]+$/ { last = $1 }
+      on && NF > 14 && $1 ~ /^[0-9]+$/ && $1 % 100000 == 0 { if (!($1 in vx)) order[n++] = $1; vx[$1] = $5 }
+      END { for (i = 0; i < n; i++) if (order[i] <= last)
+              printf "%s\t%.0f\t%s\n", pile, (order[i] + earlier) * 1e-4, vx[order[i]] }' \
+      "${logs[@]}" >> "$series"
   done
 done
 cat "$tsv"

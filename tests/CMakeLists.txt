@@ -66,6 +66,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME BenchScriptsRunOnTheSharedPreamble
     COMMAND bash -c "set -e; for f in '${PROJECT_SOURCE_DIR}'/bench/*.sh '${PROJECT_SOURCE_DIR}'/bench/validation/*.sh; do bash -n \"$f\"; done; for np in 1 2; do PREP=200 CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/overhead_ratio.sh' $np 1 200 | grep -q \"NP $np: median ratio\"; done")
   set_tests_properties(BenchScriptsRunOnTheSharedPreamble PROPERTIES TIMEOUT 300)
+  # bench/hstop_driver.sh killed part way through a pile goes on from its newest restart file
+  add_test(NAME HstopDriverResumesAPileFromItsRestartFile
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(HstopDriverResumesAPileFromItsRestartFile PROPERTIES TIMEOUT 600)
 endif()
 
 # docs/validation.md's h_stop brackets are fitcorr hstop's output on the committed 25- and 23-degree

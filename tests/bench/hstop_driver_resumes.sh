@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# bench/hstop_driver.sh stopped part way through a pile goes on from the pile's newest restart
+# file, not from its beginning: a 4 d pile of 20 tau0 (restart files every 5 tau0) is killed once
+# its second restart file exists (step 100000), then the driver is run again.
+#   hstop_driver_resumes.sh REPO BUILD
+set -euo pipefail
+repo=$1 build=$2
+tmp=$(mktemp -d)
+trap 'kill -- -$pid 2>/dev/null || true; rm -rf "$tmp"' EXIT
+export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build BASES=authors RESTART_EVERY=50000
+pile=$tmp/bench/hstop_driver/authors_h4
+fail() { echo "FAIL: $*"; exit 1; }
+setsid bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/first.out" 2>&1 &
+pid=$!
+for _ in $(seq 600); do [ -f "$pile.restart.b" ] && break; sleep 0.2; done
+[ -f "$pile.restart.b" ] || fail "no restart file after 120 s: $(cat "$tmp/first.out")"
+sleep 0.5  # the file is whole once LAMMPS has closed it
+kill -- -$pid
+wait $pid 2>/dev/null || true
+grep -q "^authors	4	" "$tmp/bench/hstop_driver/t25.tsv" && fail "the killed pile has a row"
+bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/second.out" 2> "$tmp/second.err"
+grep -q "authors_h4: on from its restart file" "$tmp/second.err" || fail "not resumed: $(cat "$tmp/second.err")"
+first_step=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' "$pile.resume0.log")
+[ "$first_step" = 100000 ] || fail "the resumed run starts at step $first_step, not at the newest restart file's 100000"
+row=$(grep "^authors	4	" "$tmp/bench/hstop_driver/t25.tsv") || fail "no row for the pile"
+[ "$(cut -f4 <<< "$row")" = 200000 ] && [ "$(cut -f5 <<< "$row")" = 20 ] || fail "row $row: not 200000 steps, 20 tau0"
+series=$(awk '$1 == "authors_h4" { printf "%s ", $2 }' "$tmp/bench/hstop_driver/t25_series.tsv")
+[ "$series" = "0 10 20 " ] || fail "series tau '$series', expected each of 0 10 20 once"
+ls "$pile".restart* "$pile".resume.restart 2>/dev/null && fail "restart files left behind"
+echo "PASS: the killed pile went on from step 100000 to 200000; one row, series 0 10 20"
