@@ -11,21 +11,23 @@
 # full). Alternates bare / measured (/ BASELINE_PLUGIN=FILE measured) in every round. Pause other
 # jobs first (kill -STOP).
 #   bench/measure_cost.sh [NP] [ROUNDS] [STEPS]     (MEASURE_VARS: as overhead_ratio.sh)
+# PROCS: the ranks' grid of every run (default "1 * 1", inputs/chute.in's split across the flow).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 np=${1:-1} rounds=${2:-5} steps=${3:-10000}
+procs=${PROCS:-1 * 1}
 every=100
 scratch_folder
 lammps_command "$np"
 # shellcheck disable=SC2086
 "${lmp[@]}" -in "$here/bench/measure.in" -var start "$here/inputs/states/t25h20.data.gz" \
   -var run "${PREP:-20000}" -var plugin "$build/chuteplugin.so" -var mode insitu ${MEASURE_VARS:-} \
-  -var save full.restart -log log.p -screen none
+  -var procs "$procs" -var save full.restart -log log.p -screen none
 timers() {  # PLUGIN MODE...: "Modify+Comm loop" seconds of the timed run (warm-up excluded)
   local plugin=$1
   shift
   "${lmp[@]}" -in "$here/bench/measure.in" -var restart full.restart -var run "$steps" \
-    -var warm 2000 -var plugin "$plugin" "$@" -log log.t -screen none
+    -var warm 2000 -var plugin "$plugin" -var procs "$procs" "$@" -log log.t -screen none
   awk '/^Loop time/ { loop = $4 } /^(Modify|Comm) / { t += $5 } END { print t, loop }' log.t
 }
 samples=$((steps / every))
