@@ -381,11 +381,11 @@ void FixChuteH5::write_block() {
                          "open, h5py?): its blocks are kept in memory from step {} and written "
                          "once it is free",
                          path_, update->ntimestep);
-        if (writer_->pending() > kMaxKeptBlocks)
-          throw chutecorr::RunFileError(
-              fmt::format("the file has been held by another program for {} blocks; close the "
-                          "reader (or open it with HDF5_USE_FILE_LOCKING=FALSE)",
-                          writer_->pending()));
+        if (writer_->pending() > kMaxKeptBlocks || writer_->pending_bytes() > kMaxKeptBytes)
+          throw chutecorr::RunFileError(fmt::format(
+              "the file has been held by another program for {} blocks ({:.0f} MiB kept in "
+              "memory); close the reader (or open it with HDF5_USE_FILE_LOCKING=FALSE)",
+              writer_->pending(), writer_->pending_bytes() / (1024.0 * 1024)));
       } else if (kept_before > 0) {
         utils::logmesg(lmp, "Fix chute/h5: {} is free again: the {} blocks kept were written\n",
                        path_, kept_before + 1);

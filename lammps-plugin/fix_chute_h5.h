@@ -30,8 +30,11 @@ class FixChuteH5 : public Fix {
 
  private:
   // blocks kept in memory while another program holds the file, at most (a day of blocks of
-  // ~10 s, tens of KB each): then the run stops, naming the reader as the cause
+  // ~10 s, tens of KB each), and at most 1 GiB of them (a block with raw frames or a 2-D map is
+  // megabytes: 10 000 of them would exhaust the memory first): then the run stops, naming the
+  // reader as the cause
   static constexpr size_t kMaxKeptBlocks = 10000;
+  static constexpr double kMaxKeptBytes = 1024.0 * 1024 * 1024;
   void refuse_a_file_in_use() const;
   void open_file();
   void sample();

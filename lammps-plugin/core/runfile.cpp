@@ -396,7 +396,7 @@ bool RunFileWriter::flush() {
   if (pending_blocks_.empty() && pending_frames_.empty()) return true;
   QuietHdf5 quiet;
   if (locked_by_another(path_)) return false;
-  const double bytes = bytes_to_write();
+  const double bytes = pending_bytes();
   const long first_new = nblocks_ + 1,
              last_new = nblocks_ + static_cast<long>(pending_blocks_.size());
   if (const int err = reserve_room(path_, bytes, false))
@@ -436,7 +436,7 @@ bool RunFileWriter::flush() {
   return true;
 }
 
-double RunFileWriter::bytes_to_write() const {
+double RunFileWriter::pending_bytes() const {
   double values = 0;
   for (const Block &b : pending_blocks_) {
     values += 3;  // samples, step_first, step_last

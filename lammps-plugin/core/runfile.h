@@ -55,6 +55,7 @@ class RunFileWriter {
   bool append(const Block &b);
   bool flush();  // writes the blocks kept; false while the file is still held
   size_t pending() const { return pending_blocks_.size(); }
+  double pending_bytes() const;  // the data of the blocks and frames kept (what they will write)
   // Raw frames go to frames/index and frames/data, which exist if the metadata number "frames"
   // was non-zero when the file was created; they are written with the next block.
   void append_frame(const LayerFrameRecord &f);
@@ -64,7 +65,6 @@ class RunFileWriter {
 
  private:
   void write_frame(long file, const LayerFrameRecord &f);
-  double bytes_to_write() const;  // the blocks and the frames pending
   std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;

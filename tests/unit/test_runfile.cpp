@@ -239,8 +239,13 @@ TEST(RunFile, AReaderHoldingTheFileDelaysTheBlocksAndLosesNone) {
   ASSERT_EQ(read(ready[0], &c, 1), 1);
   ASSERT_EQ(c, 'y');
   EXPECT_FALSE(w.append(block(1)));  // held: kept, the run goes on
+  // the memory they hold (fix chute/h5 stops the run beyond a bound of it, as of kept blocks):
+  // at least the block's correlation sums (8 numerators, 16 denominators), each block once
+  const double one = w.pending_bytes();
+  EXPECT_GE(one, (8 + 16) * sizeof(double));
   EXPECT_FALSE(w.append(block(2)));
   EXPECT_EQ(w.pending(), 2u);
+  EXPECT_EQ(w.pending_bytes(), 2 * one);
   EXPECT_EQ(w.blocks(), 1);
   ASSERT_EQ(write(release[1], "x", 1), 1);
   int status = 0;
@@ -248,6 +253,7 @@ TEST(RunFile, AReaderHoldingTheFileDelaysTheBlocksAndLosesNone) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
   EXPECT_TRUE(w.append(block(3)));  // free: the kept blocks first, then this one
   EXPECT_EQ(w.pending(), 0u);
+  EXPECT_EQ(w.pending_bytes(), 0.0);
   RunFile rf = read_run_file(path);
   ASSERT_EQ(rf.blocks.size(), 4u);
   for (int i = 0; i < 4; ++i) {
