@@ -14,7 +14,9 @@
 # instead of 200 tau0 (H/20)^2, which near h_stop is far shorter than the time to stop.
 # CONTINUE=1 runs each pile LIMIT_TAU more from its own end state (NAME.data of the earlier run
 # in the run folder; contact histories start anew), into tTHETA_continued.tsv, whose tau column
-# counts the earlier run's time too. BASES="authors generated" (default) chooses the bases.
+# counts the earlier run's time too; CONTINUE=undecided continues only the piles whose outcome
+# was undecided (the registered reading of 23 and 21 degrees). BASES="authors generated"
+# (default) chooses the bases.
 # GAMMAT=G runs the piles with tangential damping G (inputs/chute.in -var gammat; Silbert et al.
 # 2003 used gamman/2 = 25), into tTHETA_gammatG.tsv, the piles named *_gtG. LX, LY other than the
 # one tile 20 x 10 go into tTHETA_tileLXxLY.tsv, the piles named *_tileLXxLY.
@@ -39,7 +41,12 @@ if [ -n "${GAMMAT:-}" ]; then tag=_gammat$GAMMAT suffix=_gt$GAMMAT contact=(-var
 if [ "$lx" != 20 ] || [ "$ly" != 10 ]; then tag+=_tile${lx}x$ly suffix+=_tile${lx}x$ly; fi
 first_tsv=t$theta$tag.tsv
 tsv=$first_tsv
-[ "${CONTINUE:-0}" = 1 ] && tsv=t$theta${tag}_continued.tsv
+continue=${CONTINUE:-0}
+case $continue in
+  0 | 1 | undecided) ;;
+  *) echo "hstop_driver.sh: CONTINUE must be 0, 1 or undecided, got $continue" >&2; exit 2 ;;
+esac
+[ "$continue" != 0 ] && tsv=t$theta${tag}_continued.tsv
 [ -f "$tsv" ] || printf 'base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\toutcome\n' > "$tsv"
 steps=$(awk -v t="$limit_tau" 'BEGIN { printf "%d", t / 1e-4 }')
 window=()
@@ -60,9 +67,11 @@ for h in $heights; do
     grep -q "^$base	$h	" "$tsv" && continue  # done before (resumable)
     file=(); [ $base = authors ] && file=(-var bfile data.chute -var btilex 20 -var btiley 10)
     from=(-var seed 12345 -var bagnold "$v") log=$name.log out=$name earlier=0
-    if [ "${CONTINUE:-0}" = 1 ]; then
+    if [ "$continue" != 0 ]; then
       # the earlier run's end state: its base grains come with it (btype 2)
       earlier=$(awk -v b="$base" -v h="$h" '$1 == b && $2 == h { print $4 }' "$first_tsv")
+      outcome=$(awk -v b="$base" -v h="$h" '$1 == b && $2 == h { print $9 }' "$first_tsv")
+      [ "$continue" = undecided ] && [ "$outcome" != undecided ] && continue
       [ -n "$earlier" ] && [ -f "$name.data" ] || { echo "no earlier run of $name" >&2; continue; }
       cp "$name.data" "${name}_start.data"
       from=(-var start "${name}_start.data") file=() log=${name}_c.log out=${name}_c

@@ -70,6 +70,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME HstopDriverResumesAPileFromItsRestartFile
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(HstopDriverResumesAPileFromItsRestartFile PROPERTIES TIMEOUT 600)
+  # CONTINUE=undecided continues the undecided piles only
+  add_test(NAME HstopDriverContinuesOnlyTheUndecidedPiles
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_continues.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(HstopDriverContinuesOnlyTheUndecidedPiles PROPERTIES TIMEOUT 600)
 endif()
 
 # docs/validation.md's h_stop brackets are fitcorr hstop's output on the committed 25- and 23-degree
