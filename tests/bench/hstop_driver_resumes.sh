@@ -5,8 +5,8 @@
 #   hstop_driver_resumes.sh REPO BUILD
 set -euo pipefail
 repo=$1 build=$2
-tmp=$(mktemp -d)
-trap 'kill -- -$pid 2>/dev/null || true; rm -rf "$tmp"' EXIT
+tmp=$(mktemp -d) pid=
+trap '[ -n "$pid" ] && kill -- -$pid 2>/dev/null; rm -rf "$tmp"' EXIT
 export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build BASES=authors RESTART_EVERY=50000
 pile=$tmp/bench/hstop_driver/authors_h4
 fail() { echo "FAIL: $*"; exit 1; }
