@@ -94,6 +94,10 @@ add_test(NAME ColumnsTableIsRegenerated
 add_test(NAME ChuteInRheologyDefaultsAreTheFit
   COMMAND bash ${PROJECT_SOURCE_DIR}/bench/rheology_fit.sh --check)
 
+# issue #12's registered same-state test (bench/validation/same_state.py) on made-up replicas
+add_test(NAME SameStateTestHasTheRegisteredBound
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/same_state.sh ${PROJECT_SOURCE_DIR})
+
 # bench/validation/results.json is generated: it must be what collect.sh makes of the committed
 # fits and column logs (fails if either changed without the other).
 add_test(NAME ValidationResultsAreRegenerated
