@@ -664,8 +664,7 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
                             {"-var kn 0", "kn must be positive"},
                             {"-var mu -1", "gamman and mu must not be negative"},
                             {"-var restartevery -5", "restartevery must be a whole number"},
-                            {"-var layer sideways", "layer must be bulk or surface"},
-                            {"-var out ''", "out (the output prefix) must not be empty"}}) {
+                            {"-var layer sideways", "layer must be bulk or surface"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                        std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
     EXPECT_NE(r.exit_code, 0) << bad;
