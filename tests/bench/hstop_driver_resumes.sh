@@ -6,7 +6,7 @@
 set -euo pipefail
 repo=$1 build=$2
 tmp=$(mktemp -d) pid=
-trap '[ -n "$pid" ] && kill -- -$pid 2>/dev/null; rm -rf "$tmp"' EXIT
+trap 'if [ -n "$pid" ]; then kill -- -"$pid" 2>/dev/null || true; fi; rm -rf "$tmp"' EXIT
 export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build BASES=authors RESTART_EVERY=50000
 pile=$tmp/bench/hstop_driver/authors_h4
 fail() { echo "FAIL: $*"; exit 1; }
