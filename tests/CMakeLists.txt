@@ -76,10 +76,13 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   set_tests_properties(HstopDriverContinuesOnlyTheUndecidedPiles PROPERTIES TIMEOUT 600)
 endif()
 
-# docs/validation.md's h_stop brackets are fitcorr hstop's output on the committed 25- and 23-degree
+# docs/validation.md's h_stop brackets are fitcorr hstop's output on the committed 25-, 21- and 23-degree
 # results.
 add_test(NAME HstopTableIsRegenerated
   COMMAND bash -c "out=$('${CMAKE_BINARY_DIR}/fitcorr' hstop '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t25.tsv' '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t25_continued.tsv' --theta 25) && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
+
+add_test(NAME HstopTable21IsRegenerated
+  COMMAND bash -c "out=$('${CMAKE_BINARY_DIR}/fitcorr' hstop '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t21.tsv' '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t21_continued.tsv' --theta 21) && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
 
 add_test(NAME HstopTable23IsRegenerated
   COMMAND bash -c "out=$('${CMAKE_BINARY_DIR}/fitcorr' hstop '${PROJECT_SOURCE_DIR}/bench/results/hstop_driver_t23.tsv' --theta 23) && doc=$(cat '${PROJECT_SOURCE_DIR}/docs/validation.md') && [[ \"$doc\" == *\"$out\"* ]]")
