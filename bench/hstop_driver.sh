@@ -69,9 +69,9 @@ for h in $heights; do
     from=(-var seed 12345 -var bagnold "$v") log=$name.log out=$name earlier=0
     if [ "$continue" != 0 ]; then
       # the earlier run's end state: its base grains come with it (btype 2)
-      earlier=$(awk -v b="$base" -v h="$h" '$1 == b && $2 == h { print $4 }' "$first_tsv")
-      outcome=$(awk -v b="$base" -v h="$h" '$1 == b && $2 == h { print $9 }' "$first_tsv")
-      [ "$continue" = undecided ] && [ "$outcome" != undecided ] && continue
+      read -r earlier outcome < <(awk -v b="$base" -v h="$h" '$1 == b && $2 == h { print $4, $9 }' \
+        "$first_tsv") || true  # steps and outcome of the first run (none: empty)
+      [ "$continue" = undecided ] && [ "${outcome:-}" != undecided ] && continue
       [ -n "$earlier" ] && [ -f "$name.data" ] || { echo "no earlier run of $name" >&2; continue; }
       cp "$name.data" "${name}_start.data"
       from=(-var start "${name}_start.data") file=() log=${name}_c.log out=${name}_c

@@ -437,12 +437,11 @@ bool RunFileWriter::flush() {
 }
 
 double RunFileWriter::pending_bytes() const {
-  double values = 0;
-  for (const Block &b : pending_blocks_) {
-    values += 3;  // samples, step_first, step_last
-    for (const BlockArray &f : Block::arrays(shape_))
-      values += static_cast<double>((b.*f.member).size());
-  }
+  // every kept block has the shape's sizes (append checks them), so one block's count serves all
+  // (fix chute/h5 asks at every block while a reader holds the file: no pass over the kept blocks)
+  double per_block = 3;  // samples, step_first, step_last
+  for (const BlockArray &f : Block::arrays(shape_)) per_block += static_cast<double>(f.size());
+  double values = per_block * static_cast<double>(pending_blocks_.size());
   for (const LayerFrameRecord &f : pending_frames_) values += 6.0 * f.ids.size() + 4;
   return values * sizeof(double);
 }
