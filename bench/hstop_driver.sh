@@ -76,11 +76,10 @@ for h in $heights; do
       cp "$name.data" "${name}_start.data"
       from=(-var start "${name}_start.data") file=() log=${name}_c.log out=${name}_c
     fi
-    # a pile stopped part way: on from the newer of its restart files (the logs read in order)
-    logs=("$log") newest=""
-    for f in "$out.restart.a" "$out.restart.b"; do
-      if [ -f "$f" ] && { [ -z "$newest" ] || [ "$f" -nt "$newest" ]; }; then newest=$f; fi
-    done
+    # a pile stopped part way: on from the newer of its whole restart files (the logs read in
+    # order)
+    logs=("$log")
+    newest=$(newest_restart "$out.restart.a" "$out.restart.b")
     if [ -n "$newest" ]; then
       k=0
       while [ -f "$out.resume$k.log" ]; do logs+=("$out.resume$k.log"); k=$((k + 1)); done

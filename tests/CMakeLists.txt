@@ -70,6 +70,14 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME HstopDriverResumesAPileFromItsRestartFile
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(HstopDriverResumesAPileFromItsRestartFile PROPERTIES TIMEOUT 600)
+  # ... and from the older one when a kill cut the newest short (LAMMPS could not read it)
+  add_test(NAME HstopDriverSkipsARestartFileCutShort
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} cut)
+  set_tests_properties(HstopDriverSkipsARestartFileCutShort PROPERTIES TIMEOUT 600)
+  # bench/validation/column.sh killed inside a chunk: on from its newest whole restart file
+  add_test(NAME ColumnResumesFromTheNewestWholeRestartFile
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(ColumnResumesFromTheNewestWholeRestartFile PROPERTIES TIMEOUT 600)
   # CONTINUE=undecided continues the undecided piles only
   add_test(NAME HstopDriverContinuesOnlyTheUndecidedPiles
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_continues.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})

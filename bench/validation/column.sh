@@ -19,6 +19,7 @@
 set -euo pipefail
 name=$1 theta=$2 h=$3 parent=$4 np=${5:-1}
 here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
+build=${CHUTECORR_BUILD:-$here/build}  # lmp, chuteplugin.so, data.chute (another build: set it)
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 chunk=${CHUNK:-1000000} measure=${MEASURE:-200000} maxchunks=${MAXCHUNKS:-12}
 restart_every=${RESTART_EVERY:-200000}  # restart files inside a chunk, to resume a stopped one
@@ -31,15 +32,17 @@ mkdir -p "$runs"
 if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   # private copies, then run the copy
   cp "$here/bench/validation/column.sh" "$here/bench/validation/rebase_state.py" \
-    "$here/bench/validation/stationarity.py" "$here/inputs/chute.in" "$runs/"
-  cp --remove-destination "$here/build/chuteplugin.so" "$runs/chuteplugin.so"
+    "$here/bench/validation/stationarity.py" "$here/bench/restart_files.sh" \
+    "$here/inputs/chute.in" "$runs/"
+  cp --remove-destination "$build/chuteplugin.so" "$runs/chuteplugin.so"
   # the LAMMPS binary itself, resolved now: build/lmp may later point at another LAMMPS version
-  [ -f "$runs/lmp.path" ] || readlink -f "$here/build/lmp" > "$runs/lmp.path"
-  [ -f "$runs/data.chute" ] || cp "$here/build/data.chute" "$runs/data.chute"
+  [ -f "$runs/lmp.path" ] || readlink -f "$build/lmp" > "$runs/lmp.path"
+  [ -f "$runs/data.chute" ] || cp "$build/data.chute" "$runs/data.chute"
   case $parent in /* | rheology) ;; *) parent=$PWD/$parent ;; esac
   CHUTECORR_PRIVATE=1 CHUTECORR_HERE="$here" exec bash "$runs/column.sh" "$name" "$theta" "$h" "$parent" "$np"
 fi
 cd "$runs"
+source ./restart_files.sh  # restart_complete, newest_restart
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 case $h in
   20) total=9089 zlayer=11.5 ;;
@@ -74,17 +77,18 @@ for (( k = 0; k < maxchunks; k++ )); do
   [ -f "chunk$k.done" ] && continue
   if [ $k = 0 ]; then from=(-var start start.data -var bfile data.chute -var btilex 20 -var btiley 10)
   else from=(-var restart "chunk$((k - 1)).restart"); fi
-  if [ ! -f "rep$k.restart" ]; then
+  # (a replica whose restart file was cut short by a kill is measured again: h5mode overwrite)
+  if ! restart_complete "rep$k.restart"; then
     "${lmp[@]}" "${common[@]}" "${from[@]}" -var measure 1 -var h5mode overwrite -var run "$measure" -var out "rep$k" \
       -var restartevery "$measure" -log "log.rep$k"
     rm -f rep$k.restart.a rep$k.restart.b rep$k.data
   fi
-  # the unmeasured part runs up to the chunk's last step, from the newest restart file inside it
-  # (a run stopped mid-chunk goes on where its last restart file left it; its log is a new one)
-  from_file=rep$k.restart log=log.chunk$k
-  for f in chunk$k.restart.a chunk$k.restart.b; do
-    if [ -f "$f" ] && [ "$f" -nt "$from_file" ]; then from_file=$f; fi
-  done
+  # the unmeasured part runs up to the chunk's last step, from the newest whole restart file
+  # inside it (a run stopped mid-chunk goes on where its last restart file left it; its log is a
+  # new one)
+  from_file=$(newest_restart "rep$k.restart" "chunk$k.restart.a" "chunk$k.restart.b")
+  [ -n "$from_file" ] || { echo "column.sh: no whole restart file for chunk $k" >&2; exit 1; }
+  log=log.chunk$k
   if [ "$from_file" != "rep$k.restart" ]; then
     n=0
     while [ -f "log.chunk$k.resume$n" ]; do n=$((n + 1)); done
@@ -96,11 +100,13 @@ for (( k = 0; k < maxchunks; k++ )); do
   "${lmp[@]}" "${common[@]}" -var restart "$from_file" -var measure 0 -var run "$(( (k + 1) * chunk ))" \
     -var upto 1 -var out "chunk$k" -var restartevery "$(( restart_every ))" -log "$log"
   rm -f "resume$k.restart"
-  rm -f chunk$k.restart.a chunk$k.restart.b
-  # the end state of the last chunk (a parent for a neighbouring column)
-  gzip -c "chunk$k.data" > state.data.gz
+  # the end state of the last chunk (a parent for a neighbouring column); the chunk's restart
+  # files go only once it is marked done (a kill before that resumes from them, not the replica)
+  gzip -c "chunk$k.data" > state.data.gz.part
+  mv state.data.gz.part state.data.gz
   rm -f "chunk$k.data"
   touch "chunk$k.done"
+  rm -f chunk$k.restart.a chunk$k.restart.b
   logs=()
   for (( j = 0; j <= k; j++ )); do
     logs+=("log.rep$j" "log.chunk$j")

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # bench/hstop_driver.sh stopped part way through a pile goes on from the pile's newest restart
 # file, not from its beginning: a 4 d pile of 20 tau0 (restart files every 5 tau0) is killed once
-# its second restart file exists (step 100000), then the driver is run again.
-#   hstop_driver_resumes.sh REPO BUILD
+# its second restart file exists (step 100000), then the driver is run again. With CUT, that
+# newest file is first cut short, as a kill while LAMMPS writes it would leave it: the driver
+# must then go on from the older whole file (step 50000).
+#   hstop_driver_resumes.sh REPO BUILD [CUT]
 set -euo pipefail
-repo=$1 build=$2
+repo=$1 build=$2 cut=${3:-}
 tmp=$(mktemp -d) pid=
 trap 'if [ -n "$pid" ]; then kill -- -"$pid" 2>/dev/null || true; fi; rm -rf "$tmp"' EXIT
 export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build BASES=authors RESTART_EVERY=50000
@@ -18,13 +20,20 @@ sleep 0.5  # the file is whole once LAMMPS has closed it
 kill -- -$pid
 wait $pid 2>/dev/null || true
 grep -q "^authors	4	" "$tmp/bench/hstop_driver/t25.tsv" && fail "the killed pile has a row"
+from=authors_h4.restart.b from_step=100000
+if [ -n "$cut" ]; then
+  truncate -s "$(( $(stat -c %s "$pile.restart.b") / 2 ))" "$pile.restart.b"
+  touch "$pile.restart.b"  # still the newest
+  from=authors_h4.restart.a from_step=50000
+fi
 bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/second.out" 2> "$tmp/second.err"
-grep -q "authors_h4: on from its restart file" "$tmp/second.err" || fail "not resumed: $(cat "$tmp/second.err")"
+grep -qF "authors_h4: on from its restart file ($from)" "$tmp/second.err" ||
+  fail "not resumed from $from: $(cat "$tmp/second.err")"
 first_step=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' "$pile.resume0.log")
-[ "$first_step" = 100000 ] || fail "the resumed run starts at step $first_step, not at the newest restart file's 100000"
+[ "$first_step" = "$from_step" ] || fail "the resumed run starts at step $first_step, not at $from's $from_step"
 row=$(grep "^authors	4	" "$tmp/bench/hstop_driver/t25.tsv") || fail "no row for the pile"
 [ "$(cut -f4 <<< "$row")" = 200000 ] && [ "$(cut -f5 <<< "$row")" = 20 ] || fail "row $row: not 200000 steps, 20 tau0"
 series=$(awk '$1 == "authors_h4" { printf "%s ", $2 }' "$tmp/bench/hstop_driver/t25_series.tsv")
 [ "$series" = "0 10 20 " ] || fail "series tau '$series', expected each of 0 10 20 once"
 ls "$pile".restart* "$pile".resume.restart 2>/dev/null && fail "restart files left behind"
-echo "PASS: the killed pile went on from step 100000 to 200000; one row, series 0 10 20"
+echo "PASS: the killed pile went on from step $from_step ($from) to 200000; one row, series 0 10 20"

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# bench/validation/column.sh killed inside a chunk goes on from the chunk's newest whole restart
+# file, passing over one that the kill cut short (LAMMPS writes a restart file in place, its magic
+# string last). The 25-degree h 20 column continued from its committed state in one chunk of
+# 20 000 steps (1000 measured, restart files every 2000): killed once both restart files exist,
+# the newer one cut to half its size, then run again to the chunk's end.
+#   column_resumes.sh REPO BUILD
+set -euo pipefail
+repo=$1 build=$2
+tmp=$(mktemp -d) pid=
+trap 'if [ -n "$pid" ]; then kill -- -"$pid" 2>/dev/null || true; fi; rm -rf "$tmp"' EXIT
+export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build CHUNK=20000 MEASURE=1000 RESTART_EVERY=2000 \
+  MAXCHUNKS=1
+col=$tmp/columns/tcut
+fail() { echo "FAIL: $*"; exit 1; }
+run() { bash "$repo/bench/validation/column.sh" tcut 25 20 "$repo/inputs/states/a25h20.data.gz"; }
+setsid bash -c "$(declare -f run); repo='$repo' run" > "$tmp/first.out" 2>&1 &
+pid=$!
+for _ in $(seq 1200); do [ -f "$col/chunk0.restart.b" ] && break; sleep 0.1; done
+[ -f "$col/chunk0.restart.b" ] || fail "no second restart file after 120 s: $(cat "$tmp/first.out")"
+sleep 0.3  # the file is whole once LAMMPS has closed it
+kill -- -$pid
+wait $pid 2>/dev/null || true
+pid=
+[ -f "$col/chunk0.done" ] && fail "the chunk finished before the kill"
+newer=$col/chunk0.restart.b older=$col/chunk0.restart.a
+[ "$older" -nt "$newer" ] && { newer=$col/chunk0.restart.a older=$col/chunk0.restart.b; }
+# the older file's step, as LAMMPS reads it
+printf 'read_restart %s\nvariable s equal step\nprint "RESTART_STEP ${s}"\n' "$older" > "$tmp/step.in"
+older_step=$("$build/lmp" -in "$tmp/step.in" -log none | awk '/^RESTART_STEP/ { print $2 }')
+[ -n "$older_step" ] || fail "LAMMPS could not read the older restart file"
+truncate -s "$(( $(stat -c %s "$newer") / 2 ))" "$newer"
+touch "$newer"  # still the newest
+run > "$tmp/second.out" 2>&1 || fail "the resumed column failed: $(tail -n 5 "$tmp/second.out")"
+grep -q "chunk 0 resumed from its restart file" "$col/progress.log" || fail "not resumed"
+first_step=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' \
+  "$col/log.chunk0.resume0")
+[ "$first_step" = "$older_step" ] ||
+  fail "the resumed run starts at step $first_step, not at the whole file's $older_step"
+last_step=$(awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && $1 ~ /^[0-9]+$/ { s = $1 } END { print s }' \
+  "$col/log.chunk0.resume0")
+[ "$last_step" = 20000 ] || fail "the resumed run ends at step $last_step, not 20000"
+[ -f "$col/chunk0.done" ] && [ -s "$col/state.data.gz" ] && gzip -t "$col/state.data.gz" ||
+  fail "no finished chunk and end state"
+ls "$col"/chunk0.restart.* "$col"/resume0.restart 2>/dev/null && fail "restart files left behind"
+echo "PASS: killed, the newer restart file cut short; resumed from the whole one (step $older_step) to 20000"
