@@ -86,12 +86,24 @@ ComputeChuteCorr::~ComputeChuteCorr() {
   memory->destroy(array_storage_);
 }
 
-void ComputeChuteCorr::init() {
+void ComputeChuteCorr::find_layer() {
   int ilayer = modify->find_compute(layer_id_);
   if (ilayer < 0) error->all(FLERR, "Compute chute/corr: compute {} no longer exists", layer_id_);
   layer_ = dynamic_cast<ComputeChuteLayer *>(modify->compute[ilayer]);
   if (!layer_)
     error->all(FLERR, "Compute chute/corr: compute {} is not of style chute/layer", layer_id_);
+  // the array's columns and the sums were made for the lag count of the layer this compute was
+  // defined on: another count would index them past their end
+  if (layer_->nlags() != static_cast<int>(sums_.size()))
+    error->all(FLERR,
+               "Compute chute/corr: compute {} now has {} lags, not the {} it had when this "
+               "compute was defined (its array's columns): define compute chute/corr anew after "
+               "its layer",
+               layer_id_, layer_->nlags(), sums_.size());
+}
+
+void ComputeChuteCorr::init() {
+  find_layer();
   // C(r) is taken over the layer as a periodic plane: minimum-image pairs, the fft kernel's
   // periodic grid; with a wall in x or y both would pair grains across it
   if (!domain->xperiodic || !domain->yperiodic)

@@ -34,6 +34,10 @@ class ComputeChuteCorr : public Compute {
   class ComputeChuteLayer *layer() const {
     return layer_;
   }
+  // The layer compute looked up again by its ID (it may have been defined anew between runs);
+  // an error if it is gone, of another style, or has another lag count than the array's
+  // columns. At init; fix chute/h5's init calls it too (fixes are initialised before computes).
+  void find_layer();
   std::string method_name() const;
   // the mean subtracted from the velocities: instant, none or time (instant, with the sums for
   // the time-averaged mean); as the layer compute's when the keyword is not given

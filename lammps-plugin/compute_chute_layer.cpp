@@ -54,6 +54,11 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
                    a.text(n));
           if (static_cast<int>(lags_.size()) == kMaxLags)
             a.fail("lags: at most " + std::to_string(kMaxLags) + " lags");
+          // fitcorr interpolates lambda_yy to a strain between neighbouring lags (Table I, Sec. III
+          // C): a repeated or a smaller lag divided by a zero or chose the wrong pair
+          if (!lags_.empty() && lag <= lags_.back())
+            a.fail("lags must increase, each given once: " + std::string(a.text(n)) + " after " +
+                   std::to_string(lags_.back()));
           lags_.push_back(lag);
         }
         if (n == 0) a.fail("keyword lags needs at least one lag");

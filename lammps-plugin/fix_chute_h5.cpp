@@ -101,17 +101,7 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
                    "(keyword attr may only add other names)",
                    k, k);
   }
-  shape_.nlags = layer_->nlags();
-  shape_.ncomp = static_cast<int>(corr_->spec().components.size());
-  shape_.nr = corr_->spec().nr;
-  shape_.nhist = hist_.bins;
-  shape_.nz = grid_.nbins;
-  shape_.time_mean = corr_->spec().mixed_sums;
-  if (corr_->spec().map_half > 0) {
-    const chutecorr::MapGrid g = chutecorr::map_grid(corr_->spec());
-    shape_.map_nx = g.nx();
-    shape_.map_ny = g.ny();
-  }
+  shape_ = request_shape();
   block_.resize(shape_);
   // the volume-fraction profile weighs each grain by its volume: atom_style sphere's radius
   if (shape_.nz > 0 && !atom->radius_flag)
@@ -163,6 +153,41 @@ FixChuteH5::~FixChuteH5() {
     say(fmt::format("the last, partial block ({:.0f} of {} samples) could not be written to {}: {}",
                     block_.samples, per_block_, path_, e.what()));
   }
+}
+
+chutecorr::BlockShape FixChuteH5::request_shape() const {
+  chutecorr::BlockShape shape;
+  shape.nlags = layer_->nlags();
+  shape.ncomp = static_cast<int>(corr_->spec().components.size());
+  shape.nr = corr_->spec().nr;
+  shape.nhist = hist_.bins;
+  shape.nz = grid_.nbins;
+  shape.time_mean = corr_->spec().mixed_sums;
+  if (corr_->spec().map_half > 0) {
+    const chutecorr::MapGrid g = chutecorr::map_grid(corr_->spec());
+    shape.map_nx = g.nx();
+    shape.map_ny = g.ny();
+  }
+  return shape;
+}
+
+// The computes are looked up again at every run's init: one redefined under the same ID between
+// runs (uncompute, compute anew) would put blocks of another measurement into the file under the
+// attributes it was opened with (another lag, say: a silent wrong lag), or blocks of another
+// shape (read past the end of the block's arrays).
+void FixChuteH5::check_request_unchanged() const {
+  const std::string again = fmt::format(
+      " since {} was opened (compute {} or its layer defined anew?): its blocks would mix two "
+      "measurements. Start a new run file (unfix, fix anew)",
+      path_, corr_id_);
+  if (const auto d = chutecorr::measurement_difference(opened_, metadata())) {
+    if (d.is_array)
+      error->all(FLERR, "Fix chute/h5: the {}{} changed{}", d.name,
+                 d.name == "lags_steps" ? " (the lags)" : "", again);
+    error->all(FLERR, "Fix chute/h5: {} changed from {} to {}{}", d.name, d.first, d.second, again);
+  }
+  if (!(request_shape() == shape_))
+    error->all(FLERR, "Fix chute/h5: the request's block shape changed{}", again);
 }
 
 int FixChuteH5::setmask() {
@@ -239,9 +264,10 @@ void FixChuteH5::fail_together(int ok, std::string message, const std::string &p
 void FixChuteH5::open_file() {
   int ok = 1;
   std::string message;
+  opened_ = metadata();
   if (comm->me == 0) {
     try {
-      writer_ = std::make_unique<chutecorr::RunFileWriter>(path_, mode_, shape_, metadata());
+      writer_ = std::make_unique<chutecorr::RunFileWriter>(path_, mode_, shape_, opened_);
     } catch (const chutecorr::RunFileError &e) {
       ok = 0;
       message = e.what();
@@ -255,6 +281,7 @@ void FixChuteH5::init() {
   if (ic < 0) error->all(FLERR, "Fix chute/h5: compute {} no longer exists", corr_id_);
   corr_ = dynamic_cast<ComputeChuteCorr *>(modify->compute[ic]);
   if (!corr_) error->all(FLERR, "Fix chute/h5: compute {} is no longer a chute/corr", corr_id_);
+  corr_->find_layer();  // the computes' own init comes after the fixes'
   layer_ = corr_->layer();
   // the file says what dt its lags are in (lags_tau): a changed timestep would make them wrong
   if (std::fabs(update->dt - dt_at_open_) > 1e-12 * dt_at_open_)
@@ -262,6 +289,7 @@ void FixChuteH5::init() {
                "Fix chute/h5: the timestep changed from {} to {} since {} was opened; its lags "
                "in tau0 and strains would be wrong. Start a new run file (unfix, fix anew)",
                dt_at_open_, update->dt, path_);
+  check_request_unchanged();  // after the timestep's own, clearer message
 }
 
 void FixChuteH5::end_of_step() {

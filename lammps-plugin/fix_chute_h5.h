@@ -42,7 +42,10 @@ class FixChuteH5 : public Fix {
   void fail_together(int ok, std::string message, const std::string &prefix);
   chutecorr::RunMetadata metadata() const;        // scene_metadata() and the user's attr
   chutecorr::RunMetadata scene_metadata() const;  // what the run file says of the scene
+  chutecorr::BlockShape request_shape() const;    // a block's shape for the computes' request
+  void check_request_unchanged() const;
   double dt_at_open_ = 0;
+  chutecorr::RunMetadata opened_;  // metadata() when the file was opened
 
   int per_block_;
   std::string path_, corr_id_;

@@ -138,6 +138,10 @@ void check_description(const RunMetadata &m, const BlockShape &shape) {
                          std::to_string(shape.nlags) + " lags");
     for (double v : it->second)
       if (!(v > 0 && std::isfinite(v))) fail(name, "positive lags", v);
+    // the strain interpolation between neighbouring lags needs them in increasing order
+    for (size_t l = 1; l < it->second.size(); ++l)
+      if (!(it->second[l] > it->second[l - 1]))
+        fail(name, "increasing (each lag once)", it->second[l]);
   }
 }
 

@@ -478,6 +478,18 @@ INSTANTIATE_TEST_SUITE_P(
                      set_array(f, "lags_tau", {0.1, -0.3, 1, 3});
                    },
                    "attribute lags_tau must be positive lags"},
+        // the strain interpolation between neighbouring lags divided by a zero for a repeated
+        // lag and chose the wrong pair for lags out of order
+        DamageCase{"LagsOutOfOrder",
+                   [](hid_t f) {
+                     set_array(f, "lags_tau", {0.1, 1, 0.3, 3});
+                   },
+                   "attribute lags_tau must be increasing (each lag once), got 0.3"},
+        DamageCase{"LagRepeated",
+                   [](hid_t f) {
+                     set_array(f, "lags_tau", {0.1, 0.3, 0.3, 3});
+                   },
+                   "attribute lags_tau must be increasing (each lag once), got 0.3"},
         DamageCase{"NrOtherThanTheShape", [](hid_t f) { set_number(f, "nr", 7); },
                    "attribute nr must be the shape's"},
         DamageCase{"DtZero", [](hid_t f) { set_number(f, "dt", 0); },

@@ -180,6 +180,12 @@ INSTANTIATE_TEST_SUITE_P(
                  "Expected integer || every must be positive || is out of range"},
         BadInput{"LagZero", layer("every 10 lags 0"), "each lag must be in 1.."},
         BadInput{"LagHuge", layer("every 10 lags 10000000000000"), "each lag must be in 1.."},
+        // fitcorr's strain interpolation between neighbouring lags divided by a zero for a
+        // repeated lag (exit 0) and chose the wrong pair for lags out of order
+        BadInput{"LagRepeated", layer("every 10 lags 10 10"),
+                 "lags must increase, each given once: 10 after 10"},
+        BadInput{"LagsOutOfOrder", layer("every 10 lags 10 30 20"),
+                 "lags must increase, each given once: 20 after 30"},
         BadInput{"TooManyLags",
                  layer("every 1 lags 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 "
                        "24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 "
@@ -261,7 +267,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"LayerRemoved",
                  streaming(kLayer + "compute C all chute/corr L\nthermo_style custom step "
                                     "c_C[1][2]\nthermo 10\nuncompute L\n"),
-                 "compute L no longer exists || Could not find thermo custom compute ID"}),
+                 "compute L no longer exists || Could not find thermo custom compute ID"},
+        // the layer defined anew between runs with more lags: its array's columns and the sums
+        // were read past their end, a segmentation fault
+        BadInput{
+            "LayerDefinedAnewWithMoreLags",
+            streaming(kLayer + "compute C all chute/corr L\nfix A all ave/time 10 1 10 c_C[*] mode "
+                               "vector file a.txt\nrun 20\nuncompute L\n"
+                               "compute L all chute/layer every 10 lags 10 20 30 bulk 5 1\n"),
+            "compute L now has 3 lags, not the 2 it had when this compute was defined"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(
@@ -286,6 +300,20 @@ INSTANTIATE_TEST_SUITE_P(
                  streaming("velocity all set 1e5 0 0\ntimestep 1e-7\n" + kLayer +
                            "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\n"),
                  "beyond the profiles' exact fixed-point range"},
+        // a compute defined anew between runs under the same ID: its blocks went into the file
+        // under the attributes it was opened with (another lag: a silent wrong lag), or of
+        // another shape (a segmentation fault)
+        BadInput{
+            "LayerDefinedAnewWithOtherLags",
+            h5("\nrun 20\nuncompute L\ncompute L all chute/layer every 10 lags 10 30 bulk 5 1"),
+            "the lags_steps (the lags) changed since x.h5 was opened"},
+        BadInput{
+            "LayerDefinedAnewInAnotherLayer",
+            h5("\nrun 20\nuncompute L\ncompute L all chute/layer every 10 lags 10 20 bulk 4 1"),
+            "layer changed from bulk z 5 half 1 to bulk z 4 half 1 since x.h5 was opened"},
+        BadInput{"CorrDefinedAnewWithOtherComponents",
+                 h5("\nrun 20\nuncompute C\ncompute C all chute/corr L components xx,yy"),
+                 "components changed from xx,xy,xz,yx,yy,yz to xx,yy since x.h5 was opened"},
         BadInput{"HistHuge", h5("hist 2000000000 6"), "hist needs 0..100000 bins"},
         BadInput{"HistNegative", h5("hist -1 6"), "hist needs 0..100000 bins"},
         BadInput{"HistRangeNaN", h5("hist 10 nan"),
