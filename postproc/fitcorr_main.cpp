@@ -114,9 +114,11 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
   } catch (const chutecorr::RunFileError &e) {
     throw Failure{kBadFile, path + ": " + e.what()};
   }
-  // an empty layer (a bulk range above the pile, say) leaves C = 0: say so, not "no decay"
+  // an empty layer (a bulk range above the pile, say) leaves C = 0: say so, not "no decay".
+  // A file imported from fix ave/time text records no layer statistics (no samples): it is
+  // not said to be empty
   bool empty = !a.lags.empty();
-  for (const auto &l : a.lags) empty = empty && !(l.n_layer > 0);
+  for (const auto &l : a.lags) empty = empty && l.samples > 0 && !(l.n_layer > 0);
   if (empty)
     throw Failure{kNoFit, path +
                               ": the layer held no grain in any sample (N_layer = 0 at every "
@@ -316,6 +318,11 @@ int main(int argc, char **argv) {
           throw Failure{kUsage, "--lags: '" + item +
                                     "' is not a lag in steps (a whole number "
                                     "from 1 to 1e12)"};
+        // the strain interpolation between neighbouring lags needs them in increasing order
+        if (!text.lags_steps.empty() && v <= text.lags_steps.back())
+          throw Failure{kUsage, "--lags: '" + item +
+                                    "' after a lag at least as long: the lags must increase, "
+                                    "each given once (as compute chute/layer takes them)"};
         text.lags_steps.push_back(v);
       }
       // never replace a file unasked: the output may be a run file of fix chute/h5

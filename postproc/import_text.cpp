@@ -153,6 +153,8 @@ chutecorr::RunFile import_text(const TextImport &in) {
     d.profile_zlo = 0;
   }
   rf.meta = d.to_metadata();
+  // what the run-file reader would refuse is refused here, before a file is written
+  chutecorr::check_description(rf.meta, rf.shape);
   return rf;
 }
 

@@ -1,6 +1,7 @@
 // Run files from LAMMPS text output, for users who accumulate compute chute/corr with
 // fix ave/time (mode vector) and profiles with fix ave/chunk instead of fix chute/h5.
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,8 @@ struct TextImport {
   std::vector<double> lags_steps;  // the lags of the compute chute/layer, in steps
   std::string components = "all";  // as given to compute chute/corr
   double dt = 1e-4;
-  double theta = 0, z_layer = 0, area = 0, g = 1;
+  double theta = 0, z_layer = 0, g = 1;
+  double area = NAN;  // not given: the file has no area attribute (an area of 0 is unreadable)
   std::string profile_file;   // optional: fix ave/chunk over bin/1d z with Ncount and vx
   int profile_vx_column = 4;  // 1-based column of v_x in the chunk rows
   double profile_bin = 0.9, diameter = 1.0;

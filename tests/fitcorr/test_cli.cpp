@@ -711,6 +711,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"ImportLagEmpty", "import FILE --lags 200,,300 -o x.h5", "--lags"},
         BadOption{"ImportDtNaN", "import FILE --lags 200 --dt nan -o x.h5", "--dt"},
         BadOption{"ImportAreaZero", "import FILE --lags 200 --area 0 -o x.h5", "--area"},
+        BadOption{"ImportLagsOutOfOrder", "import FILE --lags 200,20 -o x.h5", "--lags"},
+        BadOption{"ImportLagRepeated", "import FILE --lags 200,200 -o x.h5", "--lags"},
         BadOption{"ImportThetaNinety", "import FILE --lags 200 --theta 95 -o x.h5", "--theta"},
         BadOption{"ImportZLayerInf", "import FILE --lags 200 --z-layer inf -o x.h5", "--z-layer"},
         BadOption{"ImportBinNaN", "import FILE --lags 200 --bin nan -o x.h5", "--bin"}),

@@ -409,6 +409,20 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
   std::string imp = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
                     "/corr.txt --lags 10,200 -o " + r.dir + "/imported.h5 --area 16 > /dev/null";
   ASSERT_EQ(std::system(imp.c_str()), 0);
+  // without --area the file has no area (it had an area of 0, which the reader refuses)
+  const std::string no_area = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
+                              "/corr.txt --lags 10,200 -o " + r.dir + "/no_area.h5 > /dev/null";
+  ASSERT_EQ(std::system(no_area.c_str()), 0);
+  EXPECT_NO_THROW(chutecorr::read_run_file(r.dir + "/no_area.h5"));
+  // and its lack of layer statistics is not taken for an empty layer
+  const std::string fit = std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/no_area.h5 2>&1";
+  std::string said;
+  if (FILE *p = popen(fit.c_str(), "r")) {
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) said.append(buf, n);
+    pclose(p);
+  }
+  EXPECT_EQ(said.find("held no grain"), std::string::npos) << said;
   // an import onto an existing file (here a copy of fix chute/h5's run file) is refused unless
   // asked, and leaves the file as it was
   ASSERT_EQ(std::system(("cp " + r.dir + "/run.h5 " + r.dir + "/kept.h5").c_str()), 0);
