@@ -612,7 +612,7 @@ namespace {
 std::string tiny_chute_vars(const std::string &out, const std::string &extra = "",
                             const std::string &run = "1000") {
   return std::string("-var plugin ") + CHUTECORR_PLUGIN +
-         " -var lx 6 -var ly 6 -var h 4 -var n 150 -var count all -var theta 25"
+         " -var lx 6 -var ly 6 -var h 3 -var n 150 -var count all -var theta 25"
          " -var bagnold 1.0 -var run " +
          run +
          " -var measure 1 -var zlayer 2.0"
@@ -631,8 +631,8 @@ TEST(InputScript, RheologyStartTakesTheMuIPredictedSpeed) {
                      tiny_chute_vars("t", law, "10"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double t = std::tan(25.0 * M_PI / 180.0);
-  const double v =
-      2.0 / 3.0 * 0.33 * (t - 0.35) / (0.67 - t) * std::sqrt(std::cos(25.0 * M_PI / 180.0)) * 8.0;
+  const double v = 2.0 / 3.0 * 0.33 * (t - 0.35) / (0.67 - t) *
+                   std::sqrt(std::cos(25.0 * M_PI / 180.0)) * std::pow(3.0, 1.5);  // h = 3
   EXPECT_NEAR(r.result("V"), v, 1e-9 * v);
   std::string steep_vars = tiny_chute_vars("t", law, "10");
   steep_vars.replace(steep_vars.find("-var theta 25"), 13, "-var theta 35");
@@ -684,6 +684,27 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.output.find(named), std::string::npos) << bad << "\n" << r.output;
   }
+}
+
+// A continued state keeps its grains, so -var h is then only the run file's attribute h, from
+// which fitcorr picks the paper's column: a 40 d state continued without -var h 40 was recorded
+// as h = 20 (the default), exit 0. The flowing count must give about the h asked for.
+TEST(InputScript, AContinuedStateIsRecordedAtItsOwnHeight) {
+  LmpRun first = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                         tiny_chute_vars("first", "-var measure 0", "10"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string start = "-var start " + first.dir + "/first.data ";
+  // 150 grains with the base on 6 d x 6 d: about 110 flowing, h = 2.7 at the fill's packing
+  LmpRun wrong = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                         start + "-var h 6 " + tiny_chute_vars("wrong", "-var measure 0", "10"));
+  EXPECT_NE(wrong.exit_code, 0);
+  EXPECT_NE(wrong.output.find("flowing grains, a pile of about h = 2."), std::string::npos)
+      << wrong.output;
+  EXPECT_NE(wrong.output.find("not h = 6: give -var h"), std::string::npos) << wrong.output;
+  LmpRun right =
+      run_lmp("include SOURCE/inputs/chute.in\n", 1, start + tiny_chute_vars("right", "", "100"));
+  ASSERT_EQ(right.exit_code, 0) << right.output;
+  EXPECT_DOUBLE_EQ(chutecorr::read_run_file(right.dir + "/right.h5").meta.number("h"), 3.0);
 }
 
 // An output path that cannot be written: before, the whole run went by and its end state was
