@@ -672,6 +672,7 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
                             {"-var fast -1", "fast and warm must not be negative"},
                             {"-var warm -5", "fast and warm must not be negative"},
                             {"-var replicate 1.5", "replicate must be a whole number"},
+                            {"-var replicate 2", "replicate 2 needs -var start"},
                             {"-var lx 0", "lx and ly must be positive"},
                             {"-var n -5", "n must be a whole number >= 0"},
                             {"-var h -5 -var n 0", "h must be positive"},
