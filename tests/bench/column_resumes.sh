@@ -13,15 +13,9 @@ export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build CHUNK=20000 MEASURE=1000 RESTA
   MAXCHUNKS=1
 col=$tmp/columns/tcut
 fail() { echo "FAIL: $*"; exit 1; }
-run() { bash "$repo/bench/validation/column.sh" tcut 25 20 "$repo/inputs/states/a25h20.data.gz"; }
-setsid bash -c "$(declare -f run); repo='$repo' run" > "$tmp/first.out" 2>&1 &
-pid=$!
-for _ in $(seq 1200); do [ -f "$col/chunk0.restart.b" ] && break; sleep 0.1; done
-[ -f "$col/chunk0.restart.b" ] || fail "no second restart file after 120 s: $(cat "$tmp/first.out")"
-sleep 0.3  # the file is whole once LAMMPS has closed it
-kill -- -$pid
-wait $pid 2>/dev/null || true
-pid=
+source "$(dirname "$0")/kill_when_written.sh"
+column=(bash "$repo/bench/validation/column.sh" tcut 25 20 "$repo/inputs/states/a25h20.data.gz")
+kill_when_written "$col/chunk0.restart.b" 120 "$tmp/first.out" "${column[@]}"
 [ -f "$col/chunk0.done" ] && fail "the chunk finished before the kill"
 newer=$col/chunk0.restart.b older=$col/chunk0.restart.a
 [ "$older" -nt "$newer" ] && { newer=$col/chunk0.restart.a older=$col/chunk0.restart.b; }
@@ -31,7 +25,7 @@ older_step=$("$build/lmp" -in "$tmp/step.in" -log none | awk '/^RESTART_STEP/ { 
 [ -n "$older_step" ] || fail "LAMMPS could not read the older restart file"
 truncate -s "$(( $(stat -c %s "$newer") / 2 ))" "$newer"
 touch "$newer"  # still the newest
-run > "$tmp/second.out" 2>&1 || fail "the resumed column failed: $(tail -n 5 "$tmp/second.out")"
+"${column[@]}" > "$tmp/second.out" 2>&1 || fail "the resumed column failed: $(tail -n 5 "$tmp/second.out")"
 grep -q "chunk 0 resumed from its restart file" "$col/progress.log" || fail "not resumed"
 first_step=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' \
   "$col/log.chunk0.resume0")

@@ -12,13 +12,8 @@ trap 'if [ -n "$pid" ]; then kill -- -"$pid" 2>/dev/null || true; fi; rm -rf "$t
 export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build BASES=authors RESTART_EVERY=50000
 pile=$tmp/bench/hstop_driver/authors_h4
 fail() { echo "FAIL: $*"; exit 1; }
-setsid bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/first.out" 2>&1 &
-pid=$!
-for _ in $(seq 600); do [ -f "$pile.restart.b" ] && break; sleep 0.2; done
-[ -f "$pile.restart.b" ] || fail "no restart file after 120 s: $(cat "$tmp/first.out")"
-sleep 0.5  # the file is whole once LAMMPS has closed it
-kill -- -$pid
-wait $pid 2>/dev/null || true
+source "$(dirname "$0")/kill_when_written.sh"
+kill_when_written "$pile.restart.b" 120 "$tmp/first.out" bash "$repo/bench/hstop_driver.sh" 25 4 20 20
 grep -q "^authors	4	" "$tmp/bench/hstop_driver/t25.tsv" && fail "the killed pile has a row"
 from=authors_h4.restart.b from_step=100000
 if [ -n "$cut" ]; then

@@ -1,0 +1,17 @@
+# Sourced by the kill-and-resume tests (they define fail and pid, and their exit trap kills the
+# session in $pid if one is left).
+#   kill_when_written FILE SECONDS OUT CMD...
+# starts CMD in a session of its own (its output to OUT), waits until FILE exists and LAMMPS has
+# closed it, then kills the whole session: a long run stopped part way, as at a session's end.
+kill_when_written() {
+  local file=$1 seconds=$2 out=$3 i
+  shift 3
+  setsid "$@" > "$out" 2>&1 &
+  pid=$!
+  for ((i = 0; i < 10 * seconds; i++)); do [ -f "$file" ] && break; sleep 0.1; done
+  [ -f "$file" ] || fail "no $file after $seconds s: $(cat "$out")"
+  sleep 0.5  # the file is whole once LAMMPS has closed it
+  kill -- -"$pid"
+  wait "$pid" 2>/dev/null || true
+  pid=
+}
