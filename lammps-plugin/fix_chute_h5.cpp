@@ -176,18 +176,35 @@ chutecorr::BlockShape FixChuteH5::request_shape() const {
 // attributes it was opened with (another lag, say: a silent wrong lag), or blocks of another
 // shape (read past the end of the block's arrays).
 void FixChuteH5::check_request_unchanged() const {
-  const std::string again = fmt::format(
-      " since {} was opened (compute {} or its layer defined anew?): its blocks would mix two "
-      "measurements. Start a new run file (unfix, fix anew)",
-      path_, corr_id_);
-  if (const auto d = chutecorr::measurement_difference(opened_, metadata())) {
+  const std::string since = fmt::format(" since {} was opened", path_);
+  const std::string mix =
+      ": its blocks would mix two measurements. Start a new run file (unfix, fix anew)";
+  const std::string anew = fmt::format(" (compute {} or its layer defined anew?)", corr_id_);
+  const chutecorr::RunMetadata now = metadata();
+  // theta and g come from fix chute/base: removed (unfix, plugin unload) the flow runs on
+  // without gravity or a frozen base; defined after the file was opened, its blocks had neither
+  auto has = [](const chutecorr::RunMetadata &m, const std::string &k) {
+    return m.numbers.count(k) > 0 || m.strings.count(k) > 0 || m.arrays.count(k) > 0;
+  };
+  for (const std::string &k : chutecorr::RunDescription::measurement_names()) {
+    if (has(opened_, k) && !has(now, k))
+      error->all(FLERR, "Fix chute/h5: the scene's {} is gone (fix chute/base removed?){}{}", k,
+                 since, mix);
+    if (!has(opened_, k) && has(now, k))
+      error->all(FLERR,
+                 "Fix chute/h5: the scene's {} is new{}, which lacks it: define fix chute/base "
+                 "before fix chute/h5",
+                 k, since);
+  }
+  if (const auto d = chutecorr::measurement_difference(opened_, now)) {
     if (d.is_array)
-      error->all(FLERR, "Fix chute/h5: the {}{} changed{}", d.name,
-                 d.name == "lags_steps" ? " (the lags)" : "", again);
-    error->all(FLERR, "Fix chute/h5: {} changed from {} to {}{}", d.name, d.first, d.second, again);
+      error->all(FLERR, "Fix chute/h5: the {}{} changed{}{}{}", d.name,
+                 d.name == "lags_steps" ? " (the lags)" : "", since, anew, mix);
+    error->all(FLERR, "Fix chute/h5: {} changed from {} to {}{}{}{}", d.name, d.first, d.second,
+               since, anew, mix);
   }
   if (!(request_shape() == shape_))
-    error->all(FLERR, "Fix chute/h5: the request's block shape changed{}", again);
+    error->all(FLERR, "Fix chute/h5: the request's block shape changed{}{}{}", since, anew, mix);
 }
 
 int FixChuteH5::setmask() {

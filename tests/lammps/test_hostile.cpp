@@ -357,5 +357,23 @@ INSTANTIATE_TEST_SUITE_P(
                            "compute L all chute/layer every 10 lags 10 bulk 2 1\n"
                            "compute C all chute/corr L\n"
                            "fix H all chute/h5 10 5 x.h5 corr C attr theta 99\nrun 10\n"),
-                 "attr theta: the run file's theta is written from the scene"}),
+                 "attr theta: the run file's theta is written from the scene"},
+        // the scene removed between runs: the blocks after it (no gravity, a base no longer
+        // frozen) went into the file under its theta; defined after the file: a file without
+        // theta, its blocks with gravity
+        BadInput{"SceneRemovedBetweenRuns",
+                 scene_run("",
+                           "compute L all chute/layer every 10 lags 10 bulk 2 1\n"
+                           "compute C all chute/corr L\n"
+                           "fix H all chute/h5 10 5 x.h5 corr C\nrun 20\nunfix s\nrun 20\n"),
+                 "the scene's theta is gone (fix chute/base removed?) since x.h5 was opened"},
+        BadInput{"SceneDefinedAfterTheFile",
+                 chute_preamble(8, 8, 16) +
+                     "timestep 1e-4\ncompute L all chute/layer every 10 lags 10 bulk 2 1\n"
+                     "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\n"
+                     "fix s all chute/base " +
+                     kBase +
+                     "\npair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * "
+                     "*\nfix i all nve/sphere\nrun 20\n",
+                 "the scene's theta is new since x.h5 was opened"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
