@@ -293,10 +293,35 @@ const std::string &RunMetadata::string(const std::string &key) const {
 // between: a run killed at any other moment leaves a closed, consistent HDF5 file that every
 // tool opens as it is (no SWMR, whose consistency flag a killed writer leaves set, and the
 // default format bounds, whose superblock carries no such flag at all).
+// One writer per file, across processes too: a writer puts its blocks at its own row count, so
+// a second one (another LAMMPS run on the same file, mode append) wrote over the first's rows,
+// both runs ending without a word. The lock is an flock on a file beside the run file, held
+// while the writer lives: the kernel drops it with the process, so a killed run leaves no stale
+// lock (where the file system has no flock, there is no lock).
+void RunFileWriter::WriterLock::take(const std::string &run_file) {
+  path = run_file + ".writer-lock";
+  fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return;  // no lock file where the run file itself will fail to be written
+  if (flock(fd, LOCK_EX | LOCK_NB) == 0) return;
+  const int err = errno;
+  ::close(fd);
+  fd = -1;
+  if (err == EWOULDBLOCK)
+    throw RunFileError("run file " + run_file + " is being written by another writer (its lock " +
+                       path + " is held: another run with the same file?)");
+}
+
+RunFileWriter::WriterLock::~WriterLock() {
+  if (fd < 0) return;
+  ::unlink(path.c_str());  // before the unlock: a writer that takes it next makes its own
+  ::close(fd);
+}
+
 RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
                              const RunMetadata &meta)
     : path_(path), shape_(shape) {
   QuietHdf5 quiet;
+  lock_.take(path);
   bool exists = static_cast<bool>(std::ifstream(path));
   if (exists && mode == Mode::create)
     throw RunFileError("run file " + path + " exists; use append or overwrite (or remove it)");

@@ -41,7 +41,8 @@ class RunFileWriter {
  public:
   enum class Mode { create, append, overwrite };
   // create: error if the file exists; append: continue an existing file of the same shape
-  // (new metadata is ignored) or create it; overwrite: replace.
+  // (new metadata is ignored) or create it; overwrite: replace. One writer per file: a second
+  // (another process, or another writer here) is refused while this one lives.
   RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
                 const RunMetadata &meta);
   ~RunFileWriter();
@@ -65,6 +66,17 @@ class RunFileWriter {
 
  private:
   void write_frame(long file, const LayerFrameRecord &f);
+  // PATH.writer-lock, flock-ed while the writer lives (released even when its constructor throws)
+  struct WriterLock {
+    std::string path;
+    int fd = -1;
+    WriterLock() = default;
+    WriterLock(const WriterLock &) = delete;
+    WriterLock &operator=(const WriterLock &) = delete;
+    ~WriterLock();
+    void take(const std::string &run_file);
+  };
+  WriterLock lock_;
   std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;

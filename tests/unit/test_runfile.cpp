@@ -75,6 +75,41 @@ TEST(RunFile, CreateRefusesAnExistingFileAndAppendContinuesIt) {
   std::remove(path.c_str());
 }
 
+// One writer per file: a second writer (another LAMMPS run on the same file, mode append) put
+// its blocks at its own row count, over the first's, both ending without a word (400 blocks of
+// 800 in the file). It is refused while the first lives, and free again once it is gone.
+TEST(RunFile, ASecondWriterOfOneFileIsRefusedWhileTheFirstLives) {
+  SyntheticRun s;
+  s.blocks = 2;
+  const std::string path = temp_path("two_writers.h5");
+  s.write(path);
+  const BlockShape shape{4, 6, s.nr, 0, s.nz};
+  Block b;
+  b.resize(shape);
+  b.samples = 3;
+  {
+    RunFileWriter first(path, RunFileWriter::Mode::append, shape, {});
+    try {
+      RunFileWriter second(path, RunFileWriter::Mode::append, shape, {});
+      ADD_FAILURE() << "a second writer of one file was let in";
+    } catch (const RunFileError &e) {
+      EXPECT_NE(std::string(e.what()).find("is being written by another writer"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_TRUE(first.append(b));
+  }
+  // a writer refused for another reason (create on an existing file) holds no lock afterwards
+  EXPECT_THROW(RunFileWriter(path, RunFileWriter::Mode::create, shape, {}), RunFileError);
+  {
+    RunFileWriter again(path, RunFileWriter::Mode::append, shape, {});
+    EXPECT_EQ(again.blocks(), 3);
+    EXPECT_TRUE(again.append(b));
+  }
+  EXPECT_EQ(read_run_file(path).blocks.size(), 4u);
+  EXPECT_FALSE(std::ifstream(path + ".writer-lock").good()) << "the lock file is left behind";
+  std::remove(path.c_str());
+}
+
 TEST(RunFile, SurvivesSigkillWithEveryFinishedBlock) {
   std::string path = temp_path("killed.h5");
   const int finished = 5;
