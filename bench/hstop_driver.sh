@@ -33,12 +33,16 @@ heights=${2:?heights}
 limit_tau=${3:-200} min_tau=${4:-20}
 lx=${LX:-20} ly=${LY:-10}  # the authors' tile is 20 d x 10 d
 run_folder bench/hstop_driver
-private_copies
-cp "$build/data.chute" data.chute
 tag="" suffix="" contact=()
 if [ -n "${GAMMAT:-}" ]; then tag=_gammat$GAMMAT suffix=_gt$GAMMAT contact=(-var gammat "$GAMMAT"); fi
 # another base than one 20 d x 10 d tile: its own results and pile names
 if [ "$lx" != 20 ] || [ "$ly" != 10 ]; then tag+=_tile${lx}x$ly suffix+=_tile${lx}x$ly; fi
+# one driver per angle and base: a second (started twice) would run the same piles over the
+# first's restart files and logs (an flock, gone with the process)
+exec 9> "t$theta$tag.lock"
+flock -n 9 || { echo "hstop_driver.sh: the $theta-degree piles$tag are already being run (lock $runs/t$theta$tag.lock)" >&2; exit 1; }
+private_copies
+cp "$build/data.chute" data.chute
 first_tsv=t$theta$tag.tsv
 tsv=$first_tsv
 continue=${CONTINUE:-0}

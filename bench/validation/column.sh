@@ -30,6 +30,12 @@ if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
 fi
 mkdir -p "$runs"
 if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
+  # one run per column, taken before the private copies below are replaced: a second run (a
+  # chain started twice) would overwrite the files the first reads and write the same restart
+  # files and logs. An flock, which the private copy inherits across exec and which goes with
+  # the process (a killed run leaves no lock behind).
+  exec 9> "$runs/column.lock"
+  flock -n 9 || { echo "column.sh: column $name is already running (its lock $runs/column.lock is held)" >&2; exit 1; }
   # private copies, then run the copy
   cp "$here/bench/validation/column.sh" "$here/bench/validation/rebase_state.py" \
     "$here/bench/validation/stationarity.py" "$here/bench/restart_files.sh" \

@@ -15,7 +15,14 @@ col=$tmp/columns/tcut
 fail() { echo "FAIL: $*"; exit 1; }
 source "$(dirname "$0")/kill_when_written.sh"
 column=(bash "$repo/bench/validation/column.sh" tcut 25 20 "$repo/inputs/states/a25h20.data.gz")
+# the same column started again while it runs (a chain launched twice) stops at once
+second_start() {
+  if "${column[@]}" > "$tmp/twice.out" 2>&1; then fail "a second run of the column was let in"; fi
+  grep -q "column tcut is already running" "$tmp/twice.out" || fail "twice: $(cat "$tmp/twice.out")"
+}
+before_kill=second_start
 kill_when_written "$col/chunk0.restart.b" 120 "$tmp/first.out" "${column[@]}"
+before_kill=
 [ -f "$col/chunk0.done" ] && fail "the chunk finished before the kill"
 newer=$col/chunk0.restart.b older=$col/chunk0.restart.a
 [ "$older" -nt "$newer" ] && { newer=$col/chunk0.restart.a older=$col/chunk0.restart.b; }

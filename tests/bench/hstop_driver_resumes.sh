@@ -13,7 +13,16 @@ export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build BASES=authors RESTART_EVERY=50
 pile=$tmp/bench/hstop_driver/authors_h4
 fail() { echo "FAIL: $*"; exit 1; }
 source "$(dirname "$0")/kill_when_written.sh"
+# the same angle's driver started again while it runs stops at once
+second_start() {
+  if bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/twice.out" 2>&1; then
+    fail "a second driver of the same piles was let in"
+  fi
+  grep -q "the 25-degree piles are already being run" "$tmp/twice.out" || fail "twice: $(cat "$tmp/twice.out")"
+}
+before_kill=second_start
 kill_when_written "$pile.restart.b" 120 "$tmp/first.out" bash "$repo/bench/hstop_driver.sh" 25 4 20 20
+before_kill=
 grep -q "^authors	4	" "$tmp/bench/hstop_driver/t25.tsv" && fail "the killed pile has a row"
 from=authors_h4.restart.b from_step=100000
 if [ -n "$cut" ]; then

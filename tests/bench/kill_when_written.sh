@@ -11,6 +11,7 @@ kill_when_written() {
   for ((i = 0; i < 10 * seconds; i++)); do [ -f "$file" ] && break; sleep 0.1; done
   [ -f "$file" ] || fail "no $file after $seconds s: $(cat "$out")"
   sleep 0.5  # the file is whole once LAMMPS has closed it
+  ${before_kill:-true}  # a check of the caller's while the run is going
   kill -- -"$pid"
   wait "$pid" 2>/dev/null || true
   pid=
