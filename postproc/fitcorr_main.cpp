@@ -331,6 +331,9 @@ int main(int argc, char **argv) {
       chutecorr::RunFile rf;
       try {
         rf = fitcorr::import_text(text);
+        // a run file that a running fix chute/h5 writes is not replaced under it (--overwrite
+        // or not): its next block would go into the imported file at its own row count
+        const chutecorr::RunFileLock output_lock(output);
         std::string tmp = output + ".tmp";
         {
           chutecorr::RunFileWriter w(tmp, chutecorr::RunFileWriter::Mode::overwrite, rf.shape,

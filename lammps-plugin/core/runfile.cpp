@@ -298,30 +298,28 @@ const std::string &RunMetadata::string(const std::string &key) const {
 // both runs ending without a word. The lock is an flock on a file beside the run file, held
 // while the writer lives: the kernel drops it with the process, so a killed run leaves no stale
 // lock (where the file system has no flock, there is no lock).
-void RunFileWriter::WriterLock::take(const std::string &run_file) {
-  path = run_file + ".writer-lock";
-  fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return;  // no lock file where the run file itself will fail to be written
-  if (flock(fd, LOCK_EX | LOCK_NB) == 0) return;
+RunFileLock::RunFileLock(const std::string &run_file) : path_(run_file + ".writer-lock") {
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) return;  // no lock file where the run file itself will fail to be written
+  if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
   const int err = errno;
-  ::close(fd);
-  fd = -1;
+  ::close(fd_);
+  fd_ = -1;
   if (err == EWOULDBLOCK)
     throw RunFileError("run file " + run_file + " is being written by another writer (its lock " +
-                       path + " is held: another run with the same file?)");
+                       path_ + " is held: another run with the same file?)");
 }
 
-RunFileWriter::WriterLock::~WriterLock() {
-  if (fd < 0) return;
-  ::unlink(path.c_str());  // before the unlock: a writer that takes it next makes its own
-  ::close(fd);
+RunFileLock::~RunFileLock() {
+  if (fd_ < 0) return;
+  ::unlink(path_.c_str());  // before the unlock: a writer that takes it next makes its own
+  ::close(fd_);
 }
 
 RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
                              const RunMetadata &meta)
-    : path_(path), shape_(shape) {
+    : lock_(path), path_(path), shape_(shape) {
   QuietHdf5 quiet;
-  lock_.take(path);
   bool exists = static_cast<bool>(std::ifstream(path));
   if (exists && mode == Mode::create)
     throw RunFileError("run file " + path + " exists; use append or overwrite (or remove it)");

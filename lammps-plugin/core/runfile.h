@@ -37,6 +37,21 @@ struct LayerFrameRecord {
   std::vector<double> ids, x, y, ux, uy, uz;
 };
 
+// The one-writer lock of a run file: an flock on PATH.writer-lock, held while the object lives
+// (the kernel drops it with the process: a killed run leaves no stale lock; a file system
+// without flock: no lock). Throws RunFileError naming the lock if another writer holds it.
+class RunFileLock {
+ public:
+  explicit RunFileLock(const std::string &run_file);
+  ~RunFileLock();
+  RunFileLock(const RunFileLock &) = delete;
+  RunFileLock &operator=(const RunFileLock &) = delete;
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
 class RunFileWriter {
  public:
   enum class Mode { create, append, overwrite };
@@ -66,17 +81,7 @@ class RunFileWriter {
 
  private:
   void write_frame(long file, const LayerFrameRecord &f);
-  // PATH.writer-lock, flock-ed while the writer lives (released even when its constructor throws)
-  struct WriterLock {
-    std::string path;
-    int fd = -1;
-    WriterLock() = default;
-    WriterLock(const WriterLock &) = delete;
-    WriterLock &operator=(const WriterLock &) = delete;
-    ~WriterLock();
-    void take(const std::string &run_file);
-  };
-  WriterLock lock_;
+  RunFileLock lock_;  // first: taken before anything else, released even if the constructor throws
   std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;

@@ -431,6 +431,13 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
   EXPECT_NE(std::system((onto + " > /dev/null 2>&1").c_str()), 0);
   EXPECT_EQ(chutecorr::read_run_file(r.dir + "/kept.h5").total().corr_numerator,
             chutecorr::read_run_file(r.dir + "/run.h5").total().corr_numerator);
+  {
+    // nor with --overwrite while a writer holds the file (a running fix chute/h5's lock)
+    const chutecorr::RunFileLock running(r.dir + "/kept.h5");
+    EXPECT_EQ(std::system((onto + " --overwrite > /dev/null 2>&1").c_str()), 2 << 8);
+    EXPECT_EQ(chutecorr::read_run_file(r.dir + "/kept.h5").total().corr_numerator,
+              chutecorr::read_run_file(r.dir + "/run.h5").total().corr_numerator);
+  }
   EXPECT_EQ(std::system((onto + " --overwrite > /dev/null 2>&1").c_str()), 0);
   chutecorr::RunFile a = chutecorr::read_run_file(r.dir + "/run.h5");
   chutecorr::RunFile b = chutecorr::read_run_file(r.dir + "/imported.h5");
