@@ -37,10 +37,8 @@ tag="" suffix="" contact=()
 if [ -n "${GAMMAT:-}" ]; then tag=_gammat$GAMMAT suffix=_gt$GAMMAT contact=(-var gammat "$GAMMAT"); fi
 # another base than one 20 d x 10 d tile: its own results and pile names
 if [ "$lx" != 20 ] || [ "$ly" != 10 ]; then tag+=_tile${lx}x$ly suffix+=_tile${lx}x$ly; fi
-# one driver per angle and base: a second (started twice) would run the same piles over the
-# first's restart files and logs (an flock, gone with the process)
-exec 9> "t$theta$tag.lock"
-flock -n 9 || { echo "hstop_driver.sh: the $theta-degree piles$tag are already being run (lock $runs/t$theta$tag.lock)" >&2; exit 1; }
+# one driver per angle and base, before the private copies are replaced
+one_run_at_a_time "$runs/t$theta$tag.lock" "the $theta-degree piles$tag are already being run"
 private_copies
 cp "$build/data.chute" data.chute
 first_tsv=t$theta$tag.tsv

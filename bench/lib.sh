@@ -9,8 +9,8 @@ res=$here/bench/results
 runs_root=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}
 # Open MPI refuses root unless told; CI runs as root
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-# restart_complete, newest_restart: a restart file cut short by a kill is not resumed from
-source "$here/bench/restart_files.sh"
+# one_run_at_a_time, restart_complete, newest_restart (a long run stopped and going on)
+source "$here/bench/resume.sh"
 
 # run_folder NAME: $runs = $CHUTECORR_RUNS/NAME (made), the current folder; bench/results made
 run_folder() {

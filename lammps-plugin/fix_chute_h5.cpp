@@ -94,8 +94,7 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
     // user attributes may add to the run file's description, never contradict the scene's
     const chutecorr::RunMetadata scene = scene_metadata();
     for (const auto &[k, v] : user_attrs_.numbers)
-      if (scene.numbers.count(k) || scene.strings.count(k) || scene.arrays.count(k) ||
-          k == "schema_version" || k == "shape")
+      if (scene.has(k) || k == "schema_version" || k == "shape")
         error->all(FLERR,
                    "Fix chute/h5: attr {}: the run file's {} is written from the scene itself "
                    "(keyword attr may only add other names)",
@@ -183,14 +182,11 @@ void FixChuteH5::check_request_unchanged() const {
   const chutecorr::RunMetadata now = metadata();
   // theta and g come from fix chute/base: removed (unfix, plugin unload) the flow runs on
   // without gravity or a frozen base; defined after the file was opened, its blocks had neither
-  auto has = [](const chutecorr::RunMetadata &m, const std::string &k) {
-    return m.numbers.count(k) > 0 || m.strings.count(k) > 0 || m.arrays.count(k) > 0;
-  };
   for (const std::string &k : chutecorr::RunDescription::measurement_names()) {
-    if (has(opened_, k) && !has(now, k))
+    if (opened_.has(k) && !now.has(k))
       error->all(FLERR, "Fix chute/h5: the scene's {} is gone (fix chute/base removed?){}{}", k,
                  since, mix);
-    if (!has(opened_, k) && has(now, k))
+    if (!opened_.has(k) && now.has(k))
       error->all(FLERR,
                  "Fix chute/h5: the scene's {} is new{}, which lacks it: define fix chute/base "
                  "before fix chute/h5",

@@ -30,15 +30,13 @@ if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
 fi
 mkdir -p "$runs"
 if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
-  # one run per column, taken before the private copies below are replaced: a second run (a
-  # chain started twice) would overwrite the files the first reads and write the same restart
-  # files and logs. An flock, which the private copy inherits across exec and which goes with
-  # the process (a killed run leaves no lock behind).
-  exec 9> "$runs/column.lock"
-  flock -n 9 || { echo "column.sh: column $name is already running (its lock $runs/column.lock is held)" >&2; exit 1; }
+  # one run per column, taken before the private copies below are replaced (the private copy
+  # inherits the lock across exec)
+  source "$here/bench/resume.sh"
+  one_run_at_a_time "$runs/column.lock" "column $name is already running"
   # private copies, then run the copy
   cp "$here/bench/validation/column.sh" "$here/bench/validation/rebase_state.py" \
-    "$here/bench/validation/stationarity.py" "$here/bench/restart_files.sh" \
+    "$here/bench/validation/stationarity.py" "$here/bench/resume.sh" \
     "$here/inputs/chute.in" "$runs/"
   cp --remove-destination "$build/chuteplugin.so" "$runs/chuteplugin.so"
   # the LAMMPS binary itself, resolved now: build/lmp may later point at another LAMMPS version
@@ -48,7 +46,7 @@ if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   CHUTECORR_PRIVATE=1 CHUTECORR_HERE="$here" exec bash "$runs/column.sh" "$name" "$theta" "$h" "$parent" "$np"
 fi
 cd "$runs"
-source ./restart_files.sh  # restart_complete, newest_restart
+source ./resume.sh  # restart_complete, newest_restart
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 case $h in
   20) total=9089 zlayer=11.5 ;;

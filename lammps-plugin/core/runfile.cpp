@@ -289,15 +289,8 @@ const std::string &RunMetadata::string(const std::string &key) const {
   return it->second;
 }
 
-// The file is open only while a block (and the frames before it) is written, and closed
-// between: a run killed at any other moment leaves a closed, consistent HDF5 file that every
-// tool opens as it is (no SWMR, whose consistency flag a killed writer leaves set, and the
-// default format bounds, whose superblock carries no such flag at all).
-// One writer per file, across processes too: a writer puts its blocks at its own row count, so
-// a second one (another LAMMPS run on the same file, mode append) wrote over the first's rows,
-// both runs ending without a word. The lock is an flock on a file beside the run file, held
-// while the writer lives: the kernel drops it with the process, so a killed run leaves no stale
-// lock (where the file system has no flock, there is no lock).
+// A writer puts its blocks at its own row count: a second one (another LAMMPS run on the same
+// file, mode append) wrote over the first's rows, both runs ending without a word.
 RunFileLock::RunFileLock(const std::string &run_file) : path_(run_file + ".writer-lock") {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) return;  // no lock file where the run file itself will fail to be written
@@ -316,6 +309,10 @@ RunFileLock::~RunFileLock() {
   ::close(fd_);
 }
 
+// The file is open only while a block (and the frames before it) is written, and closed
+// between: a run killed at any other moment leaves a closed, consistent HDF5 file that every
+// tool opens as it is (no SWMR, whose consistency flag a killed writer leaves set, and the
+// default format bounds, whose superblock carries no such flag at all).
 RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
                              const RunMetadata &meta)
     : lock_(path), path_(path), shape_(shape) {

@@ -28,6 +28,9 @@ struct RunMetadata {
   double number(const std::string &key) const;
   const std::vector<double> &array(const std::string &key) const;
   const std::string &string(const std::string &key) const;
+  bool has(const std::string &key) const {  // as a number, array or string
+    return numbers.count(key) > 0 || arrays.count(key) > 0 || strings.count(key) > 0;
+  }
 };
 
 // One raw layer frame (optional in the file): atom IDs, positions in the plane and u.
