@@ -133,7 +133,20 @@ void FixChuteHistory::setup(int) {
         "the timestep changed from {} to {} since its snapshots were taken", dt_, update->dt));
   dt_ = update->dt;
   expected_from_ = expected_to_ = -1;
-  if (now % every_ == 0) advance(now);
+  follow_newcomers();
+  if (now % every_ == 0) advance(now, false);
+}
+
+// A grain that joined the group since the last run (`group` redefined) starts from its image
+// flags, as every grain did at the start. The minimum-image step from where it was last followed
+// could span box lengths: that stopped the run as "a grain moved more than a quarter box", or,
+// near a whole number of box lengths, silently put box lengths into its lag displacement.
+void FixChuteHistory::follow_newcomers() {
+  for (int i = 0; i < atom->nlocal; ++i) {
+    double *p = &arrays_[0][3 * static_cast<size_t>(row_[i])];
+    if ((atom->mask[i] & groupbit) && std::isnan(p[0]))
+      domain->unmap(atom->x[i], atom->image[i], p);
+  }
 }
 
 void FixChuteHistory::post_run() {
@@ -155,10 +168,10 @@ void FixChuteHistory::forget_snapshots(const std::string &why) {
 }
 
 void FixChuteHistory::end_of_step() {
-  advance(update->ntimestep);
+  advance(update->ntimestep, true);
 }
 
-void FixChuteHistory::advance(bigint now) {
+void FixChuteHistory::advance(bigint now, bool integrating) {
   if (now == last_update_) return;
   if (now < last_update_)  // a rerun stepping back
     forget_snapshots(fmt::format("step {} comes before step {} of its history", now, last_update_));
@@ -178,6 +191,7 @@ void FixChuteHistory::advance(bigint now) {
                    every_, now, last_update_, gap, gap);
   gap_reported_ = gap_reported_ || gap > every_;
   double **x = atom->x;
+  double **v = atom->v;
   const int *mask = atom->mask;
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
   const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
@@ -189,31 +203,36 @@ void FixChuteHistory::advance(bigint now) {
     due.push_back(slot_array(l, slot));
     stamp_[l][slot] = now;
   }
-  // the positions, one streaming pass; then each due slot is a copy of them (NaN for grains
-  // outside the group, which have no snapshot)
+  // the positions, one streaming pass; then each due slot is a copy of them. A grain outside
+  // the group is not followed: its position is NaN, and so are its snapshots (setup starts it
+  // again if it joins the group).
   const int n = atom->nlocal;
   double *pos = arrays_[0].data();
   int too_far = 0;
+  // A grain that moves (k + f) box lengths between samples looks, modulo the box, like one that
+  // moved f: with |f| < 1/4 the check on d alone passed, and k box lengths went silently missing
+  // from its lag displacement (free streaming at 4.25 box lengths a sample: v_x 2.5 for 42.5).
+  // While integrating, its velocity times the time since the last sample predicts the move to
+  // far better than a quarter box (in a dense flow the velocity changes by O(1) in a time of
+  // O(1)), so a d that disagrees with it by a quarter box is such a grain. (Not in setup: a rerun
+  // comes through there, whose dump may hold no velocities.)
+  const double span = integrating && last_update_ >= 0 ? (now - last_update_) * update->dt : 0.0;
   for (int i = 0; i < n; ++i) {
-    if (!(mask[i] & groupbit)) continue;
     double *p = pos + 3 * static_cast<size_t>(row_[i]);
+    if (!(mask[i] & groupbit)) {
+      p[0] = p[1] = p[2] = NAN;
+      continue;
+    }
     for (int a = 0; a < 3; ++a) {
       double d = x[i][a] - p[a];
       if (periodic[a]) d -= prd[a] * std::nearbyint(d / prd[a]);
       if (std::fabs(d) > 0.25 * prd[a]) too_far = 1;
+      if (periodic[a] && std::fabs(d - v[i][a] * span) > 0.25 * prd[a]) too_far = 1;
       p[a] += d;
     }
   }
   // (rows no atom holds are copied too: one streaming copy of the whole array)
-  for (int k : due) {
-    double *snap = arrays_[k].data();
-    std::memcpy(snap, pos, 3 * sizeof(double) * rows_);
-    for (int i = 0; i < n; ++i)
-      if (!(mask[i] & groupbit)) {
-        double *q = snap + 3 * static_cast<size_t>(row_[i]);
-        q[0] = q[1] = q[2] = NAN;
-      }
-  }
+  for (int k : due) std::memcpy(arrays_[k].data(), pos, 3 * sizeof(double) * rows_);
   int any = 0;
   MPI_Allreduce(&too_far, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)

@@ -1,7 +1,8 @@
 /* fix chute/history: internal per-atom store of compute chute/layer.
-   Keeps, for every atom of the group, its exactly unwrapped position (advanced by minimum-image
-   increments every N steps, so it never depends on image flags, which wrap after 512 box
-   lengths) and, for each lag dt_l, a ring of K_l + 1 snapshots taken every dt_l / K_l steps.
+   Keeps, for every atom of the group (NaN for others), its exactly unwrapped position (advanced
+   by minimum-image increments every N steps from its image-unwrapped one when it joined the
+   group, so it never depends on image flags afterwards, which wrap after 512 box lengths) and,
+   for each lag dt_l, a ring of K_l + 1 snapshots taken every dt_l / K_l steps.
    Arrays migrate with their atoms between ranks and go into restart files. Stored slot-major:
    one array of xyz per snapshot slot (and one of the positions), so that a snapshot is a
    streaming copy of the positions, not a write into every grain's scattered row; each atom
@@ -65,8 +66,9 @@ class FixChuteHistory : public Fix {
   bool lag_ready(int l, bigint now) const;
 
  private:
-  void advance(bigint now);
+  void advance(bigint now, bool integrating);  // integrating: not a setup, not a rerun frame
   void forget_snapshots(const std::string &why);
+  void follow_newcomers();  // grains that joined the group between runs
   // the array of lag l's snapshot slot (array 0 holds the unwrapped positions)
   int slot_array(int l, int slot) const { return 1 + offset_[l] + slot; }
   int take_row();

@@ -220,6 +220,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"TimestepChangedWithinARun",
                  streaming(kLayer + "fix dtr all dt/reset 1 NULL 0.02 0.5 units box\n"),
                  "the timestep changed during a run"},
+        // 4.1 box lengths a sample look like 0.1 modulo the box: v_x came out as 1 for 41
+        BadInput{"SampledTooRarelyForItsSpeed",
+                 streaming("velocity all set 41.0 0.0 0.0\n" + kLayer),
+                 "a grain moved more than a quarter box length in 10 steps"},
         BadInput{"HistoryByHandBadLag", streaming("fix h all chute/history 10 15 snapshots 3\n"),
                  "must be a positive multiple of every"},
         BadInput{"HistoryByHandHuge",

@@ -15,14 +15,17 @@
 namespace {
 
 // Free-streaming grains on a simple cubic lattice (no forces): every grain keeps its velocity,
-// v_x = 40 + 0.5 z (a uniform translation plus a linear shear), v_y = 3. Box 4 x 4 x 10.
+// v_x = 40 + 0.5 z (a uniform translation plus a linear shear), v_y = 3. Box 4 x 4 x 10. At
+// timestep 0.001 a grain moves about 0.1 box length in 10 steps: sampled every 10 steps, as most
+// cases are, it is followed exactly (at 0.01 it moved 1.06 box lengths a sample, which the
+// history cannot follow, and stops on).
 std::string free_streaming(const std::string &extra_head = "") {
   return "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p f\n" + extra_head +
          "lattice sc 1.0\nregion box block 0 4 0 4 0 10\ncreate_box 1 box\ncreate_atoms 1 box\n"
          "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
          "neigh_modify delay 0 every 1 check yes\n"
          "variable vx atom 40.0+0.5*z\nvelocity all set v_vx 3.0 0.0\n"
-         "timestep 0.01\nfix nve all nve\nthermo 10000\n";
+         "timestep 0.001\nfix nve all nve\nthermo 10000\n";
 }
 
 double rel(double a, double b) {
@@ -32,7 +35,7 @@ double rel(double a, double b) {
 }  // namespace
 
 TEST(Layer, ExactVelocitiesAfterMoreThan512BoxTraversals) {
-  // 60000 steps of dt 0.01 at v_x >= 40: 6000 box lengths, far past the 10-bit image flags.
+  // 60000 steps of dt 0.001 at v_x >= 40: 600 box lengths, past the 10-bit image flags.
   LmpRun r =
       run_lmp(free_streaming() +
               "compute L all chute/layer every 1 lags 1 100 1000 bulk 5 1.1\n"
@@ -59,6 +62,38 @@ TEST(Layer, ExactVelocitiesAfterMoreThan512BoxTraversals) {
   EXPECT_EQ(r.result("tn"), 16);
   EXPECT_LT(rel(r.result("tvx"), 42.5), 1e-10);
   EXPECT_LT(r.result("tu2x"), 1e-16);
+}
+
+TEST(Layer, GrainsThatJoinTheGroupBetweenRunsGetExactLagVelocities) {
+  // The group is redefined between runs. Grains that join it after 150 steps (1.6 box lengths
+  // of travel unfollowed) and grains that leave it for 50 steps and come back must give
+  // the exact lag velocities again once a lag has passed; the minimum-image step from where they
+  // were last followed spans box lengths (before: "a grain moved more than a quarter box").
+  LmpRun r = run_lmp(free_streaming() +
+                     "region left block 0 2 INF INF INF INF\ngroup g region left\n"
+                     "compute L g chute/layer every 1 lags 100 bulk 5 1.1\n"
+                     "thermo_style custom step c_L[1][1]\nthermo 10\n"
+                     "run 150\ngroup g clear\ngroup g type 1\nrun 50\n"
+                     "print \"RESULT n_joined $(c_L[1][1])\"\n"
+                     "print \"RESULT vx_joined $(c_L[1][2]:%.15g)\"\n"
+                     "run 100\n"
+                     "print \"RESULT n_all $(c_L[1][1])\"\n"
+                     "print \"RESULT vx_all $(c_L[1][2]:%.15g)\"\n"
+                     "print \"RESULT u2x_all $(c_L[1][5]:%.15g)\"\n"
+                     "group g clear\ngroup g id 1:80\nrun 50\ngroup g type 1\nrun 50\n"
+                     "print \"RESULT n_back $(c_L[1][1])\"\n"
+                     "print \"RESULT vx_back $(c_L[1][2]:%.15g)\"\n"
+                     "print \"RESULT u2x_back $(c_L[1][5]:%.15g)\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // step 200: only the first members (x <= 2: 12 of each plane's 16) have a snapshot at step 100
+  EXPECT_EQ(r.result("n_joined"), 36);
+  EXPECT_LT(rel(r.result("vx_joined"), 42.5), 1e-10);
+  // steps 300 and 400: the whole layer z in {4, 5, 6}, u_x = 0.5 (z - 5)
+  for (const std::string when : {"all", "back"}) {
+    EXPECT_EQ(r.result("n_" + when), 48) << when;
+    EXPECT_LT(rel(r.result("vx_" + when), 42.5), 1e-10) << when;
+    EXPECT_LT(rel(r.result("u2x_" + when), 1.0 / 6.0), 1e-9) << when;
+  }
 }
 
 TEST(Layer, EmptyLayerGivesZeroCountsAndNoNaN) {
@@ -115,7 +150,7 @@ TEST(RunFileFromLammps, RestartGivesTheSameSumsAsAStraightRun) {
               "fix H all chute/h5 10 7 split.h5 corr C\nrun 1000\n"
               "write_restart state.restart\nclear\n"
               "plugin load PLUGIN\nread_restart state.restart\n"
-              "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\ntimestep 0.01\n"
+              "pair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\ntimestep 0.001\n"
               "neigh_modify delay 0 every 1 check yes\n"
               "fix nve all nve\n" +
               kMeasure + "fix H all chute/h5 10 7 split.h5 corr C mode append\nrun 1000\n");
@@ -369,11 +404,11 @@ TEST(RunFileFromLammps, ALagVelocityNeverSpansTwoTimeLines) {
   LmpRun dt = run_lmp(free_streaming() +
                       "compute L2 all chute/layer every 10 lags 10 20 bulk 5 1.1\n"
                       "variable valid20 equal c_L2[2][8]\nthermo_style custom step v_valid20\n"
-                      "thermo 10\nrun 30\ntimestep 0.02\nrun 10\n"
+                      "thermo 10\nrun 30\ntimestep 0.002\nrun 10\n"
                       "print \"RESULT valid $(v_valid20)\"\n");
   ASSERT_EQ(dt.exit_code, 0) << dt.output;
   EXPECT_EQ(dt.result("valid"), 0);
-  EXPECT_NE(dt.output.find("the timestep changed from 0.01 to 0.02"), std::string::npos)
+  EXPECT_NE(dt.output.find("the timestep changed from 0.001 to 0.002"), std::string::npos)
       << dt.output;
   EXPECT_NE(r.output.find("does not follow step 20 of its history (the timestep was reset)"),
             std::string::npos)
