@@ -32,15 +32,17 @@ theta=${1:?usage: hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]}
 heights=${2:?heights}
 limit_tau=${3:-200} min_tau=${4:-20}
 lx=${LX:-20} ly=${LY:-10}  # the authors' tile is 20 d x 10 d
-run_folder bench/hstop_driver
+run_folder bench/hstop_driver shared
 tag="" suffix="" contact=()
 if [ -n "${GAMMAT:-}" ]; then tag=_gammat$GAMMAT suffix=_gt$GAMMAT contact=(-var gammat "$GAMMAT"); fi
 # another base than one 20 d x 10 d tile: its own results and pile names
 if [ "$lx" != 20 ] || [ "$ly" != 10 ]; then tag+=_tile${lx}x$ly suffix+=_tile${lx}x$ly; fi
-# one driver per angle and base, before the private copies are replaced
+# one driver per angle and base, before its private copies are replaced; each has its own (the
+# drivers of other angles share the folder, and their LAMMPS runs read theirs meanwhile)
 one_run_at_a_time "$runs/t$theta$tag.lock" "the $theta-degree piles$tag are already being run"
-private_copies
-cp "$build/data.chute" data.chute
+own=t$theta$tag.private
+private_copies "$own"
+replace_file "$build/data.chute" "$own/data.chute"
 first_tsv=t$theta$tag.tsv
 tsv=$first_tsv
 continue=${CONTINUE:-0}
@@ -57,7 +59,7 @@ if [ -n "${WINDOW_TAU:-}" ]; then
 fi
 restart_every=${RESTART_EVERY:-200000}
 min_steps=$(awk -v t="$min_tau" 'BEGIN { printf "%d", t / 1e-4 }')
-cat > halt.inc <<HALT
+cat > "$own/halt.inc" <<HALT
 # stop the run once the pile has stopped, or flows steadily (after the minimum time)
 variable hstop_done equal "(f_scene[8] == 4) || (f_scene[13] == 1 && step > ${min_steps})"
 fix hstop_halt all halt 10000 v_hstop_done > 0.5 error continue
@@ -67,7 +69,7 @@ for h in $heights; do
   for base in ${BASES:-authors generated}; do
     name=${base}_h$h$suffix
     grep -q "^$base	$h	" "$tsv" && continue  # done before (resumable)
-    file=(); [ $base = authors ] && file=(-var bfile data.chute -var btilex 20 -var btiley 10)
+    file=(); [ $base = authors ] && file=(-var bfile "$own/data.chute" -var btilex 20 -var btiley 10)
     from=(-var seed 12345 -var bagnold "$v") log=$name.log out=$name earlier=0
     if [ "$continue" != 0 ]; then
       # the earlier run's end state: its base grains come with it (btype 2)
@@ -91,9 +93,9 @@ for h in $heights; do
       from=(-var restart "$out.resume.restart") file=()
       echo "$name: on from its restart file ($newest)" >&2
     fi
-    "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var lx "$lx" -var ly "$ly" \
-      -var h "$h" -var theta "$theta" "${from[@]}" "${contact[@]}" -var run "$steps" -var upto 1 \
-      -var thermo 10000 -var extra halt.inc "${file[@]}" "${window[@]}" -var out "$out" -log "$log" \
+    "$build/lmp" -in "$own/chute.in" -var plugin "$runs/$own/chuteplugin.so" -var lx "$lx" \
+      -var ly "$ly" -var h "$h" -var theta "$theta" "${from[@]}" "${contact[@]}" -var run "$steps" -var upto 1 \
+      -var thermo 10000 -var extra "$own/halt.inc" "${file[@]}" "${window[@]}" -var out "$out" -log "$log" \
       -var restartevery "$restart_every" -screen none
     rm -f "$out.resume.restart" "$out.restart.a" "$out.restart.b" "$out.restart"
     # the outcome from the last row of the last log

@@ -12,11 +12,15 @@ runs_root=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}
 # one_run_at_a_time, restart_complete, newest_restart (a long run stopped and going on)
 source "$here/bench/resume.sh"
 
-# run_folder NAME: $runs = $CHUTECORR_RUNS/NAME (made), the current folder; bench/results made
+# run_folder NAME [shared]: $runs = $CHUTECORR_RUNS/NAME (made), the current folder; bench/results
+# made. One run of a study at a time: a second one (a study started twice) would replace the
+# private copies the first reads and append the same rows. A driver that runs several jobs at
+# once in one folder (`shared`: bench/hstop_driver.sh, one per angle) takes its own lock per job.
 run_folder() {
   runs=$runs_root/$1
   mkdir -p "$runs" "$res"
   cd "$runs"
+  [ "${2:-}" = shared ] || one_run_at_a_time "$runs/study.lock" "${0##*/} is already running in $runs"
 }
 
 # scratch_folder: $work, a fresh temporary folder removed on exit, the current folder
@@ -32,8 +36,21 @@ lammps_command() {
   if [ "${1:-1}" -gt 1 ]; then lmp=(mpirun -np "$1" "$build/lmp"); fi
 }
 
-# private_copies: chute.in and chuteplugin.so of the tree, copied into the current folder
+# private_copies [DIR]: chute.in and chuteplugin.so of the tree, copied into DIR (default: the
+# current folder, made if need be), each as a new file renamed over the old one: a job still
+# reading the old one (LAMMPS reads its input line by line while it runs) keeps it, and none
+# sees a file half written (an in-place `cp` truncates first: a line read then is an early EOF).
 private_copies() {
-  cp "$here/inputs/chute.in" chute.in
-  cp --remove-destination "$build/chuteplugin.so" chuteplugin.so
+  local dir=${1:-.}
+  mkdir -p "$dir"
+  replace_file "$here/inputs/chute.in" "$dir/chute.in"
+  replace_file "$build/chuteplugin.so" "$dir/chuteplugin.so"
+}
+
+# replace_file SOURCE DEST: DEST becomes a copy of SOURCE by a rename (a new inode, never a
+# half-written file; the old one lives on for whoever has it open)
+replace_file() {
+  local tmp
+  tmp=$(mktemp "$2.XXXXXX")
+  cp "$1" "$tmp" && chmod 644 "$tmp" && mv -f "$tmp" "$2" || { rm -f "$tmp"; return 1; }
 }

@@ -30,7 +30,8 @@ if [ -n "$cut" ]; then
   touch "$pile.restart.b"  # still the newest
   from=authors_h4.restart.a from_step=50000
 fi
-bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/second.out" 2> "$tmp/second.err"
+bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/second.out" 2> "$tmp/second.err" ||
+  fail "the driver did not go on: $(tail -n 5 "$tmp/second.err")"
 grep -qF "authors_h4: on from its restart file ($from)" "$tmp/second.err" ||
   fail "not resumed from $from: $(cat "$tmp/second.err")"
 first_step=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' "$pile.resume0.log")
