@@ -95,9 +95,7 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
                  "({:.1f} MB for 1000 grains), more than {:.0f}: fewer lags or snapshots",
                  nlags(), snapshots_, doubles, doubles * 8e-3, FixChuteHistory::kMaxValuesPerGrain);
   }
-  if (domain->triclinic) error->all(FLERR, "Compute chute/layer does not support triclinic boxes");
-  if (domain->zperiodic)
-    error->all(FLERR, "Compute chute/layer requires a non-periodic z boundary");
+  check_box();
 
   array_flag = 1;
   size_array_rows = nlags();
@@ -132,7 +130,19 @@ ComputeChuteLayer::~ComputeChuteLayer() {
   memory->destroy(peratom_u_);
 }
 
+// Checked when the compute is defined and at every run: a change_box between runs can make the
+// box triclinic (the history's minimum image is per axis) or z periodic (a grain leaving through
+// the top would come back at the base).
+void ComputeChuteLayer::check_box() const {
+  if (domain->triclinic)
+    error->all(FLERR,
+               "Compute chute/layer does not support triclinic boxes (change_box all triclinic?)");
+  if (domain->zperiodic)
+    error->all(FLERR, "Compute chute/layer requires a non-periodic z boundary");
+}
+
 void ComputeChuteLayer::init() {
+  check_box();
   int i = modify->find_fix(history_id_);
   if (i < 0) error->all(FLERR, "Compute chute/layer: its history fix {} was deleted", history_id_);
   history_ = dynamic_cast<FixChuteHistory *>(modify->fix[i]);

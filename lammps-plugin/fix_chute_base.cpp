@@ -107,6 +107,13 @@ void FixChuteBase::init() {
 // The base tiles the plane of the box the fix was defined in; a change_box between runs or a fix
 // deform during one stretched the frozen base (gaps the flow leaks through) without a word.
 void FixChuteBase::check_plane() const {
+  if (domain->triclinic)
+    error->all(FLERR,
+               "Fix chute/base does not support triclinic boxes (change_box all triclinic?)");
+  if (!domain->xperiodic || !domain->yperiodic || domain->zperiodic)
+    error->all(FLERR,
+               "Fix chute/base requires periodic boundaries in x and y and a non-periodic z "
+               "boundary (change_box all boundary?)");
   if (std::fabs(domain->xprd - plane_lx_) > 1e-12 * plane_lx_ ||
       std::fabs(domain->yprd - plane_ly_) > 1e-12 * plane_ly_)
     error->all(FLERR,

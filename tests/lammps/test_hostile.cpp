@@ -113,6 +113,14 @@ INSTANTIATE_TEST_SUITE_P(
                            "group flowers type 1\nunfix s\nfix s all chute/base 25 btype 2 "
                            "bgroup flowers\nrun 0\n"),
                  "bgroup flowers holds"},
+        // change_box between runs: a tilted box's minimum image is not per axis; a periodic z
+        // lets grains leave through the top and fall onto the base
+        BadInput{"BoxMadeTriclinicBetweenRuns",
+                 scene_run("", "run 0\nchange_box all triclinic\nrun 0\n"),
+                 "Fix chute/base does not support triclinic boxes"},
+        BadInput{"BoundaryMadePeriodicInZBetweenRuns",
+                 scene_run("", "run 0\nchange_box all boundary p p p\nrun 0\n"),
+                 "Fix chute/base requires periodic boundaries in x and y and a non-periodic z"},
         BadInput{"StationaryWindowNaN", base_line(kBase + "stationary nan 0.01"),
                  "instead of 'nan' || stationary needs a window"},
         BadInput{"StationaryWindowNegative", base_line(kBase + "stationary -5 0.01"),
@@ -224,6 +232,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"SampledTooRarelyForItsSpeed",
                  streaming("velocity all set 41.0 0.0 0.0\n" + kLayer),
                  "a grain moved more than a quarter box length in 10 steps"},
+        BadInput{"BoxMadeTriclinicBetweenRuns",
+                 streaming(kLayer + "run 20\nchange_box all triclinic\n"),
+                 "Compute chute/layer does not support triclinic boxes"},
+        BadInput{"BoundaryMadePeriodicInZBetweenRuns",
+                 streaming(kLayer + "run 20\nchange_box all boundary p p p\n"),
+                 "Compute chute/layer requires a non-periodic z boundary"},
         BadInput{"HistoryByHandBadLag", streaming("fix h all chute/history 10 15 snapshots 3\n"),
                  "must be a positive multiple of every"},
         BadInput{"HistoryByHandHuge",
