@@ -721,7 +721,11 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
                             {"-var kn 0", "kn must be positive"},
                             {"-var mu -1", "gamman and mu must not be negative"},
                             {"-var restartevery -5", "restartevery must be a whole number"},
-                            {"-var layer sideways", "layer must be bulk or surface"}}) {
+                            {"-var layer sideways", "layer must be bulk or surface"},
+                            // a typo was the typical contact law; 2 was on for some switches
+                            {"-var contact stif", "contact must be typical, stiff or soft"},
+                            {"-var rheology 2", "are switches, 0 or 1: got measure"},
+                            {"-var measure 1 -var surface 2", "are switches, 0 or 1"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                        std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
     EXPECT_NE(r.exit_code, 0) << bad;
