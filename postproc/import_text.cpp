@@ -120,12 +120,15 @@ chutecorr::RunFile import_text(const TextImport &in) {
       std::istringstream head(line);
       long step;
       int nchunks;
-      if (!(head >> step >> nchunks))
+      if (!(head >> step >> nchunks) || nchunks < 1)
         throw chutecorr::RunFileError(in.profile_file + ":" + std::to_string(line_no) +
                                       ": expected 'Timestep Number-of-chunks ...' (fix ave/chunk)");
       auto rows = read_rows(p, nchunks, in.profile_file, line_no);
-      if (outputs == 0) count.assign(nchunks, 0), vx.assign(nchunks, 0);
-      for (int i = 0; i < nchunks && i < static_cast<int>(count.size()); ++i) {
+      // bin/1d chunks of a box whose top moves (boundary fm, the chute's) come and go with the
+      // pile: a chunk an output lacks held no grain then. (The chunks beyond the first output's
+      // were dropped, and with them the grains of a pile that grew.)
+      if (nchunks > static_cast<int>(count.size())) count.resize(nchunks, 0), vx.resize(nchunks, 0);
+      for (int i = 0; i < nchunks; ++i) {
         if (static_cast<int>(rows[i].size()) < std::max(3, in.profile_vx_column))
           throw chutecorr::RunFileError(in.profile_file + ": a chunk row lacks the v_x column");
         count[i] += rows[i][2];

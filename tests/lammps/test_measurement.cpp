@@ -558,6 +558,61 @@ INSTANTIATE_TEST_SUITE_P(
                  "mode must be create, append or overwrite"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
+// fitcorr import --profile: fix ave/chunk over bin/1d z of the free-streaming lattice (16 grains
+// in each plane z = k, v_x = 40 + 0.5 k) gives each bin its 16 grains and their v_x sum, and
+// phi_bulk = pi/6 (a grain's volume per unit cube). Chunks that a later output adds (a pile that
+// grew under a moving box top) are kept, averaged as empty where an output lacks them; they were
+// dropped with their grains.
+TEST(RunFileFromLammps, FixAveChunkProfilesImportedByFitcorrAreTheLatticesOwn) {
+  LmpRun r = run_lmp(free_streaming() + kMeasure +
+                     "fix A all ave/time 10 5 50 c_C[*] mode vector file corr.txt\n"
+                     "compute bins all chunk/atom bin/1d z lower 1.0 units box\n"
+                     "fix P all ave/chunk 10 5 50 bins vx file prof.txt\nrun 1000\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string import = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
+                             "/corr.txt --lags 10,200 --dt 0.001 --area 16 --bin 1 --z-layer 5 ";
+  ASSERT_EQ(std::system((import + "--profile " + r.dir + "/prof.txt -o " + r.dir +
+                         "/lattice.h5 > /dev/null")
+                            .c_str()),
+            0);
+  const chutecorr::Block lattice = chutecorr::read_run_file(r.dir + "/lattice.h5").blocks.front();
+  ASSERT_EQ(lattice.profile_count.size(), 10u);
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_DOUBLE_EQ(lattice.profile_count[k], 16) << k;
+    EXPECT_NEAR(lattice.profile_vx[k], 16 * (40 + 0.5 * k), 1e-9) << k;
+  }
+  {
+    std::ofstream grown(r.dir + "/grown.txt");
+    grown << "# Timestep Number-of-chunks Total-count\n100 2 32\n 1 0.5 16 40\n 2 1.5 16 40.5\n"
+             "200 3 48\n 1 0.5 16 40\n 2 1.5 16 40.5\n 3 2.5 16 41\n";
+  }
+  ASSERT_EQ(std::system(
+                (import + "--profile " + r.dir + "/grown.txt -o " + r.dir + "/grown.h5 > /dev/null")
+                    .c_str()),
+            0);
+  const chutecorr::Block grown = chutecorr::read_run_file(r.dir + "/grown.h5").blocks.front();
+  ASSERT_EQ(grown.profile_count.size(), 3u);
+  EXPECT_DOUBLE_EQ(grown.profile_count[2], 8);
+  EXPECT_DOUBLE_EQ(grown.profile_vx[2], 16 * 41 / 2.0);
+  // phi_bulk and the shear rate of the lattice's profile: a grain per unit cube, dv_x/dz
+  std::string said;
+  if (FILE *p = popen((std::string(CHUTECORR_FITCORR) + " fit " + r.dir +
+                       "/lattice.h5 --format json 2>/dev/null")
+                          .c_str(),
+                      "r")) {
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) said.append(buf, n);
+    pclose(p);
+  }
+  auto value_of = [&said](const std::string &key) {
+    const size_t at = said.find("\"" + key + "\"");
+    const size_t value = at == std::string::npos ? at : said.find("\"value\":", at);
+    return value == std::string::npos ? NAN : std::stod(said.substr(value + 8));
+  };
+  EXPECT_NEAR(value_of("phi_bulk"), M_PI / 6, 1e-9) << said;
+  EXPECT_NEAR(value_of("gammadot"), 0.5, 1e-9) << said;  // v_x = 40 + 0.5 z
+}
+
 TEST(RunFileFromLammps, RawLayerFramesHoldTheKnownVelocities) {
   // frames yes: every valid lag's layer is written as (id, x, y, u); in the free-streaming shear
   // u_x = 0.5 (z - 5) exactly for the layer z in {4, 5, 6}, u_y = u_z = 0
