@@ -346,6 +346,13 @@ void FixChuteH5::sample() {
       }
       try {
         writer_->append_frame(rec);
+        // written now if they are many (while a reader holds the file they wait, up to the
+        // bound on what is kept)
+        if (writer_->pending_bytes() > kFrameFlushBytes && !writer_->flush() &&
+            writer_->pending_bytes() > kMaxKeptBytes)
+          throw chutecorr::RunFileError(fmt::format(
+              "the file is held by another program, and {:.0f} MiB of frames wait in memory",
+              writer_->pending_bytes() / (1024.0 * 1024)));
       } catch (const chutecorr::RunFileError &e) {
         frames_ = false;
         error->warning(FLERR, "Fix chute/h5: could not write a layer frame ({}); frames are off",

@@ -35,6 +35,10 @@ class FixChuteH5 : public Fix {
   // reader as the cause
   static constexpr size_t kMaxKeptBlocks = 10000;
   static constexpr double kMaxKeptBytes = 1024.0 * 1024 * 1024;
+  // raw frames kept for the next block are written once they exceed this, without waiting for the
+  // block's end: a block of many samples (M is the user's) kept them all in memory (a 400-grain
+  // layer with 5 lags: 96 kB a sample, 10 GB for M = 100 000)
+  static constexpr double kFrameFlushBytes = 16.0 * 1024 * 1024;
   void refuse_a_file_in_use() const;
   void open_file();
   void sample();

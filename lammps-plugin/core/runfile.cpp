@@ -436,6 +436,7 @@ bool RunFileWriter::flush() {
   // reader sees a block only once its data are there
   for (const LayerFrameRecord &f : pending_frames_) write_frame(file, f);
   pending_frames_.clear();
+  pending_frame_values_ = 0;
   long row = nblocks_;
   for (const Block &b : pending_blocks_) {
     const double first = static_cast<double>(b.step_first), last = static_cast<double>(b.step_last);
@@ -461,13 +462,13 @@ double RunFileWriter::pending_bytes() const {
   // (fix chute/h5 asks at every block while a reader holds the file: no pass over the kept blocks)
   double per_block = 3;  // samples, step_first, step_last
   for (const BlockArray &f : Block::arrays(shape_)) per_block += static_cast<double>(f.size());
-  double values = per_block * static_cast<double>(pending_blocks_.size());
-  for (const LayerFrameRecord &f : pending_frames_) values += 6.0 * f.ids.size() + 4;
-  return values * sizeof(double);
+  const double values = per_block * static_cast<double>(pending_blocks_.size());
+  return (values + pending_frame_values_) * sizeof(double);
 }
 
 void RunFileWriter::append_frame(const LayerFrameRecord &f) {
-  pending_frames_.push_back(f);  // written with the next block
+  pending_frames_.push_back(f);  // written with the next block (or flush)
+  pending_frame_values_ += 6.0 * static_cast<double>(f.ids.size()) + 4;  // a row each, the index
 }
 
 void RunFileWriter::write_frame(long file, const LayerFrameRecord &f) {

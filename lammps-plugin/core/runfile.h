@@ -76,7 +76,7 @@ class RunFileWriter {
   size_t pending() const { return pending_blocks_.size(); }
   double pending_bytes() const;  // the data of the blocks and frames kept (what they will write)
   // Raw frames go to frames/index and frames/data, which exist if the metadata number "frames"
-  // was non-zero when the file was created; they are written with the next block.
+  // was non-zero when the file was created; they are written with the next block or flush.
   void append_frame(const LayerFrameRecord &f);
   long blocks() const { return nblocks_; }
   // A file attribute that the run updates (e.g. grains_below_base_max): written with each block.
@@ -90,6 +90,7 @@ class RunFileWriter {
   long nframes_ = 0, nframe_rows_ = 0;
   BlockShape shape_;
   std::vector<LayerFrameRecord> pending_frames_;
+  double pending_frame_values_ = 0;  // what they will write (counted as they come: asked per frame)
   std::vector<Block> pending_blocks_;
   std::map<std::string, double> updated_numbers_;
 };

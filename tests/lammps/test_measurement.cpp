@@ -613,6 +613,25 @@ TEST(RunFileFromLammps, FixAveChunkProfilesImportedByFitcorrAreTheLatticesOwn) {
   EXPECT_NEAR(value_of("gammadot"), 0.5, 1e-9) << said;  // v_x = 40 + 0.5 z
 }
 
+// Raw frames of a block of many samples are written once they are many (16 MiB), not all kept in
+// memory until the block's end: after 5000 samples of 2 lags of a 48-grain layer (23 MB of
+// frames) in a block of 100 000, a copy of the file taken mid-block holds most of them, and the
+// file at the end every one (before, the copy held none).
+TEST(RunFileFromLammps, FramesOfALongBlockAreWrittenBeforeItsEnd) {
+  LmpRun r = run_lmp(free_streaming() +
+                     "compute L all chute/layer every 1 lags 1 2 bulk 5 1.1\n"
+                     "compute C all chute/corr L dr 0.25\n"
+                     "fix H all chute/h5 1 100000 run.h5 corr C frames yes\nrun 5000\n"
+                     "shell cp run.h5 mid.h5\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto mid = chutecorr::read_layer_frames(r.dir + "/mid.h5");
+  const auto end = chutecorr::read_layer_frames(r.dir + "/run.h5");
+  EXPECT_EQ(end.size(), 5000u + 4999u);  // lag 1 from step 1, lag 2 from step 2
+  EXPECT_GT(mid.size(), 7000u);
+  EXPECT_LT(mid.size(), end.size());
+  for (const auto &f : mid) ASSERT_EQ(f.ids.size(), 48u);
+}
+
 TEST(RunFileFromLammps, RawLayerFramesHoldTheKnownVelocities) {
   // frames yes: every valid lag's layer is written as (id, x, y, u); in the free-streaming shear
   // u_x = 0.5 (z - 5) exactly for the layer z in {4, 5, 6}, u_y = u_z = 0
