@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <hdf5.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -28,6 +30,38 @@ struct QuietHdf5 {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   }
   ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
+};
+
+// A block's write takes a few ms, in which a killed writer can leave the file inconsistent (no
+// tool opens it again: every block lost). SIGTERM (kill, timeout, mpirun passing one on), SIGINT
+// (Ctrl-C) and SIGHUP (a closed terminal) arriving then are held until the file is closed, and
+// then take their course: the old handler, or the default end of the process. A handler, not a
+// signal mask: the mask is per thread, and an MPI library's own threads would take the signal.
+// (SIGKILL cannot be held; docs/run-file.md.)
+volatile sig_atomic_t g_held_signal = 0;
+extern "C" void hold_signal(int sig) {
+  g_held_signal = sig;
+}
+class SignalsHeldWhileWriting {
+ public:
+  SignalsHeldWhileWriting() {
+    struct sigaction hold {};
+    hold.sa_handler = hold_signal;
+    sigemptyset(&hold.sa_mask);
+    for (size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &hold, &old_[k]);
+  }
+  ~SignalsHeldWhileWriting() {
+    for (size_t k = 0; k < kSignals.size(); ++k) sigaction(kSignals[k], &old_[k], nullptr);
+    const int sig = g_held_signal;
+    g_held_signal = 0;
+    if (sig) raise(sig);
+  }
+  SignalsHeldWhileWriting(const SignalsHeldWhileWriting &) = delete;
+  SignalsHeldWhileWriting &operator=(const SignalsHeldWhileWriting &) = delete;
+
+ private:
+  static constexpr std::array<int, 3> kSignals{SIGTERM, SIGINT, SIGHUP};
+  std::array<struct sigaction, 3> old_{};
 };
 
 void check(herr_t status, const std::string &what) {
@@ -427,6 +461,7 @@ bool RunFileWriter::flush() {
                        " KiB): stopped before writing it, so the file keeps its " +
                        std::to_string(nblocks_) + " blocks");
   errno = 0;
+  const SignalsHeldWhileWriting held;  // declared first: released after the file is closed
   Hid file(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
   if (!file.valid()) {
     if (locked_by_another(path_)) return false;  // taken between the check and the open

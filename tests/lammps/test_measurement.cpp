@@ -901,6 +901,27 @@ TEST(RunFileFromLammps, AKilledRunsFileOpensInH5dump) {
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 
+// SIGTERM (kill, timeout, mpirun passing it on), SIGINT and SIGHUP are held while a block is
+// written and end the run once the file is closed. Here a block is written at every sample, so
+// the writer is almost always inside a write: before, about every second SIGTERM left a file
+// whose data h5dump and h5py could not read (5 of 10 by hand); now every one of 8 must be whole.
+TEST(RunFileFromLammps, ASigtermInsideABlocksWriteWaitsForTheFileToClose) {
+  const std::string in =
+      free_streaming() + kMeasure + "fix H all chute/h5 10 1 run.h5 corr C\nrun 100000000\n";
+  for (int k = 0; k < 8; ++k) {
+    const std::string after = std::to_string(1.0 + 0.13 * k);
+    LmpRun r = run_lmp(in, 1, "", "timeout --preserve-status -s TERM " + after);
+    ASSERT_EQ(r.exit_code, 128 + 15) << r.output;
+    chutecorr::RunFile f;
+    ASSERT_NO_THROW(f = chutecorr::read_run_file(r.dir + "/run.h5")) << "killed after " << after;
+    EXPECT_GE(f.blocks.size(), 1u);
+    // every dataset read whole, as h5py and h5dump read (fitcorr's SWMR-capable reader reads
+    // past the end the superblock records, so it passed over files that both refused)
+    const std::string cmd = "h5dump '" + r.dir + "/run.h5' > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << "h5dump refused the file killed after " << after;
+  }
+}
+
 // A leaking base (a grain below the lowest base grain) is flagged: a warning, the run file's
 // grains_below_base_max, and fitcorr's warning.
 TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
