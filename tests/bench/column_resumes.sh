@@ -3,7 +3,8 @@
 # file, passing over one that the kill cut short (LAMMPS writes a restart file in place, its magic
 # string last). The 25-degree h 20 column continued from its committed state in one chunk of
 # 20 000 steps (1000 measured, restart files every 2000): killed once both restart files exist,
-# the newer one cut to half its size, then run again to the chunk's end.
+# the newer one cut to half its size, then run again to the chunk's end (after a rerun whose own
+# copies differ from the tree's was refused).
 #   column_resumes.sh REPO BUILD
 set -euo pipefail
 repo=$1 build=$2
@@ -32,7 +33,15 @@ older_step=$("$build/lmp" -in "$tmp/step.in" -log none | awk '/^RESTART_STEP/ { 
 [ -n "$older_step" ] || fail "LAMMPS could not read the older restart file"
 truncate -s "$(( $(stat -c %s "$newer") / 2 ))" "$newer"
 touch "$newer"  # still the newest
-"${column[@]}" > "$tmp/second.out" 2>&1 || fail "the resumed column failed: $(tail -n 5 "$tmp/second.out")"
+# the column's own input no longer the tree's (as after the tree changed): a rerun stops, naming
+# it, and goes on with its own only when told
+echo "# the column's own copy" >> "$col/chute.in"
+if "${column[@]}" > "$tmp/changed.out" 2>&1; then fail "a column whose copies differ went on"; fi
+grep -q "column tcut's own chute.in differ from the tree's" "$tmp/changed.out" ||
+  fail "changed copies: $(cat "$tmp/changed.out")"
+COLUMN_COPIES=keep "${column[@]}" > "$tmp/second.out" 2>&1 ||
+  fail "the resumed column failed: $(tail -n 5 "$tmp/second.out")"
+tail -n 1 "$col/chute.in" | grep -q "the column's own copy" || fail "keep did not keep its chute.in"
 grep -q "chunk 0 resumed from its restart file" "$col/progress.log" || fail "not resumed"
 first_step=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' \
   "$col/log.chunk0.resume0")
