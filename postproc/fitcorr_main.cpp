@@ -212,6 +212,9 @@ void refuse_to_replace_a_run_file(const std::string &output,
                                   const std::vector<std::string> &inputs) {
   std::error_code ec;
   if (!std::filesystem::exists(output, ec)) return;
+  // a device or FIFO (/dev/null, /dev/stdout, a pipe) is written to, not replaced, and never
+  // opened here (H5Fis_hdf5 of a FIFO blocked until something wrote into it)
+  if (!std::filesystem::is_regular_file(output, ec)) return;
   for (const std::string &in : inputs)
     if (std::filesystem::equivalent(output, in, ec))
       throw Failure{kUsage,
@@ -325,16 +328,24 @@ int main(int argc, char **argv) {
                                     "each given once (as compute chute/layer takes them)"};
         text.lags_steps.push_back(v);
       }
+      // a device, FIFO or folder is never replaced by the file (nor opened: a FIFO blocks), a
+      // symbolic link's target is written
+      std::string destination;
+      try {
+        destination = chutecorr::run_file_destination(output);
+      } catch (const chutecorr::RunFileError &e) {
+        throw Failure{kUsage, std::string("-o: ") + e.what()};
+      }
       // never replace a file unasked: the output may be a run file of fix chute/h5
-      if (!overwrite && std::ifstream(output).good())
+      if (!overwrite && std::ifstream(destination).good())
         throw Failure{kUsage, output + " exists; --overwrite replaces it"};
       chutecorr::RunFile rf;
       try {
         rf = fitcorr::import_text(text);
         // a run file that a running fix chute/h5 writes is not replaced under it (--overwrite
         // or not): its next block would go into the imported file at its own row count
-        const chutecorr::RunFileLock output_lock(output);
-        std::string tmp = output + ".tmp";
+        const chutecorr::RunFileLock output_lock(destination);
+        std::string tmp = destination + ".tmp";
         {
           chutecorr::RunFileWriter w(tmp, chutecorr::RunFileWriter::Mode::overwrite, rf.shape,
                                      rf.meta);
@@ -342,10 +353,10 @@ int main(int argc, char **argv) {
             if (!w.append(b))  // a new temporary file: only another program could hold it
               throw chutecorr::RunFileError(tmp + " is held by another program");
         }
-        if (std::rename(tmp.c_str(), output.c_str()) != 0)
+        if (std::rename(tmp.c_str(), destination.c_str()) != 0)
           throw chutecorr::RunFileError("cannot write " + output);
       } catch (const chutecorr::RunFileError &e) {
-        std::remove((output + ".tmp").c_str());  // never a half-written file left behind
+        std::remove((destination + ".tmp").c_str());  // never a half-written file left behind
         throw Failure{kBadFile, e.what()};
       }
       if (format == "json")

@@ -11,6 +11,7 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -275,6 +276,16 @@ bool locked_by_another(const std::string &path, int how = LOCK_EX) {
   return held;
 }
 
+// What a path names, for the messages below.
+std::string kind_of(const struct stat &st) {
+  if (S_ISDIR(st.st_mode)) return "a folder";
+  if (S_ISCHR(st.st_mode)) return "a character device";
+  if (S_ISBLK(st.st_mode)) return "a block device";
+  if (S_ISFIFO(st.st_mode)) return "a FIFO";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  return "not a regular file";
+}
+
 // A reader's open: a run writing a block holds the file's exclusive lock for those few
 // milliseconds, and HDF5 refuses a reader then ("cannot open run file" for a file that is
 // fine): it waits for the writer, up to 5 s. SWMR read first, for files of chutecorr 0.2.
@@ -347,9 +358,10 @@ RunFileLock::~RunFileLock() {
 // between: a run killed at any other moment leaves a closed, consistent HDF5 file that every
 // tool opens as it is (no SWMR, whose consistency flag a killed writer leaves set, and the
 // default format bounds, whose superblock carries no such flag at all).
-RunFileWriter::RunFileWriter(const std::string &path, Mode mode, const BlockShape &shape,
+RunFileWriter::RunFileWriter(const std::string &given, Mode mode, const BlockShape &shape,
                              const RunMetadata &meta)
-    : lock_(path), path_(path), shape_(shape) {
+    : lock_(run_file_destination(given)), path_(run_file_destination(given)), shape_(shape) {
+  const std::string &path = path_;  // a symbolic link's target: the link stays
   QuietHdf5 quiet;
   bool exists = static_cast<bool>(std::ifstream(path));
   if (exists && mode == Mode::create)
@@ -620,8 +632,50 @@ BlockShape shape_of(const std::vector<double> &sh, const std::string &path) {
 
 }  // namespace
 
+void require_regular_file(const std::string &path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw RunFileError(path + " is " + kind_of(st) + ", not a run file (an HDF5 file on disk)");
+}
+
+namespace {
+std::string follow_links(const std::string &path, int links_followed) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return path;
+  if (links_followed >= 40)  // the kernel's own limit for a path (ELOOP): a loop of links
+    throw RunFileError("cannot write to " + path + ": too many symbolic links");
+  if (char *target = ::realpath(path.c_str(), nullptr)) {
+    std::string resolved(target);
+    std::free(target);
+    return resolved;
+  }
+  // a link to a file not there yet (or a loop): the file it names, beside the link if relative
+  std::string target(4096, '\0');
+  const ssize_t n = ::readlink(path.c_str(), target.data(), target.size());
+  if (n <= 0 || static_cast<size_t>(n) >= target.size()) return path;
+  target.resize(static_cast<size_t>(n));
+  const size_t slash = path.rfind('/');
+  if (target[0] != '/' && slash != std::string::npos) target = path.substr(0, slash + 1) + target;
+  return follow_links(target, links_followed + 1);
+}
+}  // namespace
+
+std::string follow_links(const std::string &path) {
+  return follow_links(path, 0);
+}
+
+std::string run_file_destination(const std::string &path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw RunFileError("cannot write a run file to " + path + ": it is " + kind_of(st) +
+                       " (a run file is an HDF5 file on disk, written under a temporary name and "
+                       "renamed onto its path, which would replace it)");
+  return follow_links(path);
+}
+
 RunFile read_run_file(const std::string &path) {
   QuietHdf5 quiet;
+  require_regular_file(path);  // before any open: a FIFO's blocks until something writes it
   if (!std::ifstream(path)) throw RunFileError("cannot open run file " + path + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw RunFileError(path + " is not an HDF5 file");
   Hid file(open_for_reading(path), H5Fclose);
@@ -714,6 +768,7 @@ RunFile read_run_file(const std::string &path) {
 
 std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
   QuietHdf5 quiet;
+  require_regular_file(path);
   std::vector<LayerFrameRecord> out;
   Hid file(open_for_reading(path), H5Fclose);
   if (!file.valid()) throw RunFileError("cannot open run file " + path);

@@ -107,6 +107,17 @@ struct RunFile {
 // Reads a whole run file; throws RunFileError with a clear message (missing file, not HDF5,
 // other schema version, inconsistent shapes).
 RunFile read_run_file(const std::string &path);
+// A reader's check, before any open: an existing path that is not a regular file is refused,
+// naming what it is (a FIFO blocked the open until something wrote into it: a hang).
+void require_regular_file(const std::string &path);
+// The path a run file is written to: a device, FIFO, socket or folder is refused (the finished
+// file is renamed onto its path: `-o /dev/null` replaced the device with a file, for the whole
+// machine when run as root); a symbolic link is followed, so that its target is written and the
+// link stays (it was replaced by a file).
+std::string run_file_destination(const std::string &path);
+// The file a path names through its symbolic links (a link to a file not there yet included), for
+// writers that rename a finished file onto it: renamed onto the link, the file replaced the link.
+std::string follow_links(const std::string &path);
 
 // The raw layer frames of a run file (empty if it has none).
 std::vector<LayerFrameRecord> read_layer_frames(const std::string &path);

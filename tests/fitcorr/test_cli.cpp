@@ -2,6 +2,7 @@
 // non-zero exit, and nothing half-written is left.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -216,6 +217,45 @@ TEST_F(FitcorrCli, FirstBlocksIsTheShorterRun) {
   auto jr = nlohmann::json::parse(ref.out);
   EXPECT_EQ(jp["lambda_yy"]["value"], jr["lambda_yy"]["value"]);
   EXPECT_EQ(jp["vx"]["value"], jr["vx"]["value"]);
+}
+
+// Outputs and inputs that are not regular files. A finished output is renamed onto its path:
+// onto a device (`-o /dev/null`) that replaced the device with a file, for the whole machine when
+// run as root; onto a symbolic link it replaced the link; a FIFO hung every reader (the open
+// blocks until something writes into it). Text goes into a device or FIFO as a shell's > would,
+// a run file is refused there, links are followed, and an input FIFO is refused at once.
+TEST_F(FitcorrCli, PathsThatAreNotRegularFilesAreNeverReplacedNorHang) {
+  namespace fs = std::filesystem;
+  const std::string fifo = dir + "/pipe";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  // the table into a FIFO that another program reads
+  ASSERT_EQ(std::system(("timeout 30 cat '" + fifo + "' > '" + dir + "/read.md' &").c_str()), 0);
+  Result into_fifo = run("table " + file + " -o " + fifo);
+  EXPECT_EQ(into_fifo.code, 0) << into_fifo.err;
+  for (int i = 0; i < 100 && !std::ifstream(dir + "/read.md").good(); ++i) ::usleep(50000);
+  ::usleep(200000);
+  std::stringstream got;
+  got << std::ifstream(dir + "/read.md").rdbuf();
+  EXPECT_NE(got.str().find("| quantity |"), std::string::npos) << got.str();
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  // a run file is refused on a FIFO, a device or a folder, each left as it was
+  for (const std::string &bad : {fifo, std::string("/dev/null"), dir}) {
+    Result r = run("import " + dir + "/none.txt --lags 10 --overwrite -o " + bad);
+    EXPECT_EQ(r.code, 1) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("cannot write a run file to " + bad), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  // an input FIFO: a message at once, not a hang (ctest's timeout would end one)
+  Result in = run("fit " + fifo);
+  EXPECT_EQ(in.code, 2);
+  EXPECT_NE(in.err.find("is a FIFO, not a run file"), std::string::npos) << in.err;
+  // a symbolic link (to a file not there yet): its target is written, the link stays
+  fs::create_symlink("table-target.md", dir + "/link.md");
+  Result through = run("table " + file + " -o " + dir + "/link.md");
+  EXPECT_EQ(through.code, 0) << through.err;
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.md"));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/table-target.md"));
 }
 
 TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {

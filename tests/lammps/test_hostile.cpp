@@ -361,6 +361,16 @@ INSTANTIATE_TEST_SUITE_P(
                  "was written with other lags"},
         // each fix counted its own rows: the second replaced the first's file (overwrite) or
         // wrote over its blocks (append), exit 0
+        // a finished file is renamed onto its path: onto a device it replaced the device, a
+        // FIFO hung the run's start (its open blocks until something writes into it)
+        BadInput{"OverwriteOntoAFifo",
+                 streaming(kLayer + "shell mkfifo x.h5\ncompute C all chute/corr L\nfix H all "
+                                    "chute/h5 10 5 x.h5 corr C mode overwrite\n"),
+                 "cannot write a run file to x.h5: it is a FIFO"},
+        BadInput{"AppendOntoAFolder",
+                 streaming(kLayer + "shell mkdir x.h5\ncompute C all chute/corr L\nfix H all "
+                                    "chute/h5 10 5 x.h5 corr C mode append\n"),
+                 "cannot write a run file to x.h5: it is a folder"},
         BadInput{"TwoFixesOnOneFile",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C mode overwrite\nfix H2 all chute/h5 10 5 ./x.h5 corr "
