@@ -91,6 +91,13 @@ LmpRun run_lmp(const std::string &input, int nprocs, const std::string &vars,
   return run;
 }
 
+std::string print_results(std::initializer_list<std::pair<const char *, const char *>> results) {
+  std::string lines;
+  for (const auto &[name, expression] : results)
+    lines += std::string("print \"RESULT ") + name + " $(" + expression + ":%.15g)\"\n";
+  return lines;
+}
+
 std::string chute_preamble(double lx, double ly, double zhi) {
   std::ostringstream s;
   s << "plugin load PLUGIN\n"

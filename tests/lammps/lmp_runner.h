@@ -1,9 +1,11 @@
 // Runs the LAMMPS the plugin was built for on a small input, in a fresh folder, and reads back
 // what the input printed as "RESULT name value" lines.
 #pragma once
+#include <initializer_list>
 #include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 
 // The run's folder is removed with it unless CHUTECORR_KEEP_TEST_DIRS is set.
 struct LmpRun {
@@ -26,6 +28,10 @@ struct LmpRun {
 // `wrapper` is put before the command, e.g. "timeout -s KILL 3".
 LmpRun run_lmp(const std::string &input, int nprocs = 1, const std::string &vars = "",
                const std::string &wrapper = "");
+
+// Input lines that print each {name, LAMMPS expression} as "RESULT name value" (15 digits),
+// which run_lmp reads back into `results`.
+std::string print_results(std::initializer_list<std::pair<const char *, const char *>> results);
 
 // The common head of test inputs: plugin, sphere atoms, chute boundaries, x-y decomposition.
 std::string chute_preamble(double lx, double ly, double zhi);

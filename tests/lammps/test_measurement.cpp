@@ -69,21 +69,17 @@ TEST(Layer, GrainsThatJoinTheGroupBetweenRunsGetExactLagVelocities) {
   // of travel unfollowed) and grains that leave it for 50 steps and come back must give
   // the exact lag velocities again once a lag has passed; the minimum-image step from where they
   // were last followed spans box lengths (before: "a grain moved more than a quarter box").
-  LmpRun r = run_lmp(free_streaming() +
-                     "region left block 0 2 INF INF INF INF\ngroup g region left\n"
-                     "compute L g chute/layer every 1 lags 100 bulk 5 1.1\n"
-                     "thermo_style custom step c_L[1][1]\nthermo 10\n"
-                     "run 150\ngroup g clear\ngroup g type 1\nrun 50\n"
-                     "print \"RESULT n_joined $(c_L[1][1])\"\n"
-                     "print \"RESULT vx_joined $(c_L[1][2]:%.15g)\"\n"
-                     "run 100\n"
-                     "print \"RESULT n_all $(c_L[1][1])\"\n"
-                     "print \"RESULT vx_all $(c_L[1][2]:%.15g)\"\n"
-                     "print \"RESULT u2x_all $(c_L[1][5]:%.15g)\"\n"
-                     "group g clear\ngroup g id 1:80\nrun 50\ngroup g type 1\nrun 50\n"
-                     "print \"RESULT n_back $(c_L[1][1])\"\n"
-                     "print \"RESULT vx_back $(c_L[1][2]:%.15g)\"\n"
-                     "print \"RESULT u2x_back $(c_L[1][5]:%.15g)\"\n");
+  LmpRun r = run_lmp(
+      free_streaming() +
+      "region left block 0 2 INF INF INF INF\ngroup g region left\n"
+      "compute L g chute/layer every 1 lags 100 bulk 5 1.1\n"
+      "thermo_style custom step c_L[1][1]\nthermo 10\n"
+      "run 150\ngroup g clear\ngroup g type 1\nrun 50\n" +
+      print_results({{"n_joined", "c_L[1][1]"}, {"vx_joined", "c_L[1][2]"}}) + "run 100\n" +
+      print_results({{"n_all", "c_L[1][1]"}, {"vx_all", "c_L[1][2]"}, {"u2x_all", "c_L[1][5]"}}) +
+      "group g clear\ngroup g id 1:80\nrun 50\ngroup g type 1\nrun 50\n" +
+      print_results(
+          {{"n_back", "c_L[1][1]"}, {"vx_back", "c_L[1][2]"}, {"u2x_back", "c_L[1][5]"}}));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // step 200: only the first members (x <= 2: 12 of each plane's 16) have a snapshot at step 100
   EXPECT_EQ(r.result("n_joined"), 36);
