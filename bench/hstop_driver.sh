@@ -41,8 +41,9 @@ if [ "$lx" != 20 ] || [ "$ly" != 10 ]; then tag+=_tile${lx}x$ly suffix+=_tile${l
 # drivers of other angles share the folder, and their LAMMPS runs read theirs meanwhile)
 one_run_at_a_time "$runs/t$theta$tag.lock" "the $theta-degree piles$tag are already being run"
 own=t$theta$tag.private
-private_copies "$own"
-replace_file "$build/data.chute" "$own/data.chute"
+# a pile resumed from its restart file runs on the copies it started with (COPIES: bench/resume.sh)
+own_copies "${COPIES:-ask}" "$own" "$here/inputs/chute.in" "$build/chuteplugin.so" \
+  "$build/data.chute"
 first_tsv=t$theta$tag.tsv
 tsv=$first_tsv
 continue=${CONTINUE:-0}

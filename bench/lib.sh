@@ -37,20 +37,9 @@ lammps_command() {
 }
 
 # private_copies [DIR]: chute.in and chuteplugin.so of the tree, copied into DIR (default: the
-# current folder, made if need be), each as a new file renamed over the old one: a job still
-# reading the old one (LAMMPS reads its input line by line while it runs) keeps it, and none
-# sees a file half written (an in-place `cp` truncates first: a line read then is an early EOF).
+# current folder) by own_copies (bench/resume.sh): renamed into place; copies that differ from
+# the tree's are replaced (COPIES=keep keeps them, COPIES=ask stops), as a rerun of a study
+# after a change of the tree wants.
 private_copies() {
-  local dir=${1:-.}
-  mkdir -p "$dir"
-  replace_file "$here/inputs/chute.in" "$dir/chute.in"
-  replace_file "$build/chuteplugin.so" "$dir/chuteplugin.so"
-}
-
-# replace_file SOURCE DEST: DEST becomes a copy of SOURCE by a rename (a new inode, never a
-# half-written file; the old one lives on for whoever has it open)
-replace_file() {
-  local tmp
-  tmp=$(mktemp "$2.XXXXXX")
-  cp "$1" "$tmp" && chmod 644 "$tmp" && mv -f "$tmp" "$2" || { rm -f "$tmp"; return 1; }
+  own_copies "${COPIES:-tree}" "${1:-.}" "$here/inputs/chute.in" "$build/chuteplugin.so"
 }

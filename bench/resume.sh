@@ -1,5 +1,6 @@
-# What a long run needs to stop and go on safely: one run at a time, and the restart file to go
-# on from. Sourced by lib.sh and by bench/validation/column.sh (and its private copy).
+# What a long run needs to stop and go on safely: one run at a time, its own copies of what it
+# reads, and the restart file to go on from. Sourced by lib.sh and by bench/validation/column.sh
+# (and its private copy).
 
 # one_run_at_a_time LOCKFILE MESSAGE: stops the script, saying MESSAGE, if another run holds
 # LOCKFILE. A second run (a chain started twice) would replace the private copies the first
@@ -8,6 +9,48 @@
 one_run_at_a_time() {
   exec 9> "$1"
   flock -n 9 || { echo "${0##*/}: $2 (its lock $1 is held)" >&2; exit 1; }
+}
+
+# own_copies POLICY DIR SOURCE...: DIR holds a private copy of each SOURCE (by its base name), so
+# that a running job never reads a file the tree may change. Each copy is a new file renamed into
+# place: a job still reading the old one (LAMMPS reads its input line by line) keeps it, and none
+# sees a file half written (an in-place cp truncates first: a line read then is an early EOF).
+# Copies that differ from their sources (the tree changed since the run started) are handled by
+# POLICY: tree takes the tree's, keep goes on with the run's own, ask stops naming them (a
+# resumed long run would otherwise run its rest on another version, without a word).
+own_copies() {
+  local policy=$1 dir=$2 src own differ=()
+  shift 2
+  mkdir -p "$dir"
+  for src; do
+    own=$dir/${src##*/}
+    if [ -f "$own" ] && ! cmp -s "$src" "$own"; then differ+=("${src##*/}"); fi
+  done
+  if [ ${#differ[@]} -gt 0 ]; then
+    case $policy in
+      tree) ;;
+      keep) echo "${0##*/}: goes on with its own ${differ[*]} in $dir (the tree's differ)" >&2 ;;
+      *)
+        echo "${0##*/}: the run's own ${differ[*]} in $dir differ from the tree's (the tree" \
+          "changed since it started): COPIES=keep goes on with its own, COPIES=tree takes the" \
+          "tree's from here on" >&2
+        exit 2
+        ;;
+    esac
+  fi
+  for src; do
+    own=$dir/${src##*/}
+    [ -f "$own" ] && [ "$policy" = keep ] && continue
+    replace_file "$src" "$own"
+  done
+}
+
+# replace_file SOURCE DEST: DEST becomes a copy of SOURCE by a rename (a new inode, never a
+# half-written file; the old one lives on for whoever has it open)
+replace_file() {
+  local tmp
+  tmp=$(mktemp "$2.XXXXXX")
+  cp "$1" "$tmp" && chmod 644 "$tmp" && mv -f "$tmp" "$2" || { rm -f "$tmp"; return 1; }
 }
 
 # LAMMPS writes a restart file in place and its magic string last (write_restart; read_restart's

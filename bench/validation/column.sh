@@ -17,8 +17,8 @@
 # part, and inside a chunk from its newest restart file (every RESTART_EVERY steps, default 2e5).
 # Everything goes to $CHUTECORR_RUNS/columns/NAME (outside git); the script runs from a private
 # copy of itself, of inputs/chute.in and of the plugin, so the tree may change meanwhile; a rerun
-# whose tree differs from those copies stops, naming them (COLUMN_COPIES=keep: go on with the
-# column's own; COLUMN_COPIES=tree: take the tree's).
+# whose tree differs from those copies stops, naming them (COPIES=keep: go on with the column's
+# own; COPIES=tree: take the tree's).
 set -euo pipefail
 name=$1 theta=$2 h=$3 parent=$4 np=${5:-1}
 here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
@@ -39,33 +39,10 @@ if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   one_run_at_a_time "$runs/column.lock" "column $name is already running"
   # private copies, then run the copy. A column runs on the copies it started with: resumed
   # after the tree changed, it took the tree's input and plugin mid-column without a word (one
-  # column, two versions). Copies that differ stop it, unless COLUMN_COPIES says which to use.
-  sources=("$here/bench/validation/column.sh" "$here/bench/validation/rebase_state.py"
-    "$here/bench/validation/stationarity.py" "$here/bench/resume.sh" "$here/inputs/chute.in"
-    "$build/chuteplugin.so")
-  differ=()
-  for src in "${sources[@]}"; do
-    own=$runs/${src##*/}
-    if [ -f "$own" ] && ! cmp -s "$src" "$own"; then differ+=("${src##*/}"); fi
-  done
-  if [ ${#differ[@]} -gt 0 ]; then
-    case ${COLUMN_COPIES:-} in
-      keep) echo "column.sh: $name goes on with its own ${differ[*]} (the tree's differ)" >&2 ;;
-      tree) echo "column.sh: $name takes the tree's ${differ[*]} from here on" >&2 ;;
-      *)
-        echo "column.sh: column $name's own ${differ[*]} differ from the tree's (the tree changed" \
-          "since it started): COLUMN_COPIES=keep goes on with its own, COLUMN_COPIES=tree" \
-          "takes the tree's from here on" >&2
-        exit 2
-        ;;
-    esac
-  fi
-  for src in "${sources[@]}"; do
-    own=$runs/${src##*/}
-    [ -f "$own" ] && [ "${COLUMN_COPIES:-}" = keep ] && continue
-    # a new file renamed into place: a LAMMPS run still reading the old one keeps it
-    tmp=$(mktemp "$own.XXXXXX") && cp "$src" "$tmp" && chmod 644 "$tmp" && mv -f "$tmp" "$own"
-  done
+  # column, two versions). Copies that differ stop it, unless COPIES=keep or tree says which.
+  own_copies "${COPIES:-ask}" "$runs" "$here/bench/validation/column.sh" \
+    "$here/bench/validation/rebase_state.py" "$here/bench/validation/stationarity.py" \
+    "$here/bench/resume.sh" "$here/inputs/chute.in" "$build/chuteplugin.so"
   # the LAMMPS binary itself, resolved now: build/lmp may later point at another LAMMPS version
   [ -f "$runs/lmp.path" ] || readlink -f "$build/lmp" > "$runs/lmp.path"
   [ -f "$runs/data.chute" ] || cp "$build/data.chute" "$runs/data.chute"

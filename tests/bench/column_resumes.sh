@@ -37,9 +37,9 @@ touch "$newer"  # still the newest
 # it, and goes on with its own only when told
 echo "# the column's own copy" >> "$col/chute.in"
 if "${column[@]}" > "$tmp/changed.out" 2>&1; then fail "a column whose copies differ went on"; fi
-grep -q "column tcut's own chute.in differ from the tree's" "$tmp/changed.out" ||
+grep -q "the run's own chute.in in $col differ from the tree's" "$tmp/changed.out" ||
   fail "changed copies: $(cat "$tmp/changed.out")"
-COLUMN_COPIES=keep "${column[@]}" > "$tmp/second.out" 2>&1 ||
+COPIES=keep "${column[@]}" > "$tmp/second.out" 2>&1 ||
   fail "the resumed column failed: $(tail -n 5 "$tmp/second.out")"
 tail -n 1 "$col/chute.in" | grep -q "the column's own copy" || fail "keep did not keep its chute.in"
 grep -q "chunk 0 resumed from its restart file" "$col/progress.log" || fail "not resumed"
