@@ -33,12 +33,12 @@ struct QuietHdf5 {
   ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
 };
 
-// A block's write takes a few ms, in which a killed writer can leave the file inconsistent (no
-// tool opens it again: every block lost). SIGTERM (kill, timeout, mpirun passing one on), SIGINT
-// (Ctrl-C) and SIGHUP (a closed terminal) arriving then are held until the file is closed, and
-// then take their course: the old handler, or the default end of the process. A handler, not a
-// signal mask: the mask is per thread, and an MPI library's own threads would take the signal.
-// (SIGKILL cannot be held; docs/run-file.md.)
+// A block's write takes a few ms, in which a killed writer can leave HDF5's metadata behind its
+// data (h5dump and h5py then refuse the data; docs/run-file.md). SIGTERM (kill, timeout, mpirun
+// passing one on), SIGINT (Ctrl-C) and SIGHUP (a closed terminal) arriving then are held until the
+// file is closed, and then take their course: the old handler, or the default end of the process. A
+// handler, not a signal mask: the mask is per thread, and an MPI library's own threads would take
+// the signal. (SIGKILL cannot be held; docs/run-file.md.)
 volatile sig_atomic_t g_held_signal = 0;
 extern "C" void hold_signal(int sig) {
   g_held_signal = sig;
