@@ -14,6 +14,11 @@ std::string base_line(const std::string &args) {
   return chute_preamble(8, 8, 16) + "fix s all chute/base " + args + "\n";
 }
 const std::string kBase = "25 btype 2 seed 1 fill 40 ";
+// The same in another unit style.
+std::string in_units(const std::string &style, std::string input) {
+  input.replace(input.find("units lj"), 8, "units " + style);
+  return input;
+}
 std::string scene_run(const std::string &extra_fix_args, const std::string &after = "run 0\n") {
   return base_line(kBase + extra_fix_args) +
          "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
@@ -121,6 +126,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BoundaryMadePeriodicInZBetweenRuns",
                  scene_run("", "run 0\nchange_box all boundary p p p\nrun 0\n"),
                  "Fix chute/base requires periodic boundaries in x and y and a non-periodic z"},
+        // the defaults are the paper's d = m = g = 1 (units lj): in units si they were g = 1 m/s^2
+        // and a grain of 1 m, without a word
+        BadInput{"UnitsSiWithoutTheScales", in_units("si", base_line(kBase)),
+                 "in units si give g, diameter, density"},
+        BadInput{"UnitsMetalWithoutDensity",
+                 in_units("metal", base_line(kBase + "g 9.81e-20 diameter 1")),
+                 "in units metal give density"},
         BadInput{"StationaryWindowNaN", base_line(kBase + "stationary nan 0.01"),
                  "instead of 'nan' || stationary needs a window"},
         BadInput{"StationaryWindowNegative", base_line(kBase + "stationary -5 0.01"),
