@@ -45,6 +45,8 @@ ComputeChuteCorr::ComputeChuteCorr(LAMMPS *lmp, int narg, char **arg) : Compute(
         a.unknown();
       }
     }
+    // dr 0.25 and width 0.4 are in grain diameters
+    a.require_unless_lj(update->unit_style, {{"dr"}, {"width"}});
     // mean time: u as for instant, plus the mixed sums that let fitcorr subtract the
     // time-averaged mean instead, exactly (Block::time_mean_correlation)
     request.spec.mixed_sums = mean_ == Mean::time;

@@ -78,6 +78,8 @@ ComputeChuteLayer::ComputeChuteLayer(LAMMPS *lmp, int narg, char **arg) : Comput
         a.unknown();
       }
     }
+    // the default layer, bulk 0 0.5, is in grain diameters
+    a.require_unless_lj(update->unit_style, {{"bulk", "surface"}});
   } catch (const chutecorr::ArgumentError &e) {
     error->all(FLERR, "Compute chute/layer: {}", e.what());
   }

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <string>
-#include <vector>
 
 #include "atom.h"
 #include "domain.h"
@@ -54,12 +52,6 @@ void FixChuteBase::parse_keywords(int narg, char **arg) {
              std::to_string(atom->ntypes) + ")");
     return static_cast<int>(t);
   };
-  // the scales a unit style other than lj must give (their defaults are the paper's d = m = g = 1)
-  std::vector<std::string> scales_missing{"g", "diameter", "density"};
-  auto given = [&scales_missing](const char *name) {
-    scales_missing.erase(std::remove(scales_missing.begin(), scales_missing.end(), name),
-                         scales_missing.end());
-  };
   while (a.next()) {
     if (generated_.parse_keyword(a) || base_file_.parse_keyword(a) || fill_.parse_keyword(a) ||
         steady_.parse_keyword(a) || stationary_.parse_keyword(a) ||
@@ -67,17 +59,14 @@ void FixChuteBase::parse_keywords(int narg, char **arg) {
       continue;
     if (a.is("g", 1)) {
       g_ = positive();
-      given("g");
     } else if (a.is("type", 1)) {
       flow_type_ = atom_type();
     } else if (a.is("btype", 1)) {
       base_type_ = atom_type();
     } else if (a.is("diameter", 1)) {
       diameter_ = positive();
-      given("diameter");
     } else if (a.is("density", 1)) {
       density_ = positive();
-      given("density");
     } else if (a.is("zbase", 1)) {
       zbase_ = a.number(1);
     } else if (a.is("seed", 1)) {
@@ -99,15 +88,8 @@ void FixChuteBase::parse_keywords(int narg, char **arg) {
       a.unknown();
     }
   }
-  // In units lj the defaults are the paper's (d = m = g = 1); in any other unit style they were
-  // taken as they stand: g = 1 m/s^2 in units si, a grain of 1 m, without a word.
-  if (std::strcmp(update->unit_style, "lj") != 0 && !scales_missing.empty()) {
-    std::string names;
-    for (const std::string &n : scales_missing) names += (names.empty() ? "" : ", ") + n;
-    a.fail(std::string("in units ") + update->unit_style + " give " + names +
-           " (the defaults g 1, diameter 1, density 6/pi are the paper's d = m = g = 1 of units "
-           "lj)");
-  }
+  // g 1, diameter 1, density 6/pi: in units si they were g = 1 m/s^2 and a grain of 1 m
+  a.require_unless_lj(update->unit_style, {{"g"}, {"diameter"}, {"density"}});
   nevery = steady_.every;
   check_combinations();
 }

@@ -63,6 +63,8 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
         a.unknown();
       }
     }
+    // profile 0.9 is in grain diameters (hist is of u / sqrt(<u^2>): in no unit)
+    a.require_unless_lj(update->unit_style, {{"profile"}});
     profile_bin_ = profile.bin;
   } catch (const chutecorr::ArgumentError &e) {
     error->all(FLERR, "Fix chute/h5: {}", e.what());

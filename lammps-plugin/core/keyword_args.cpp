@@ -1,5 +1,6 @@
 #include "keyword_args.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -19,7 +20,27 @@ bool KeywordArgs::is(const char *name, int nvalues) {
   if (at_ + nvalues >= narg_)
     fail(std::string("keyword ") + name + " needs " + std::to_string(nvalues) + " value(s)");
   next_ = at_ + 1 + nvalues;
+  given_.emplace_back(name);
   return true;
+}
+
+void KeywordArgs::require_unless_lj(
+    const char *unit_style,
+    std::initializer_list<std::initializer_list<const char *>> needed) const {
+  if (std::strcmp(unit_style, "lj") == 0) return;
+  std::string missing;
+  for (const auto &any_of : needed) {
+    bool found = false;
+    std::string names;
+    for (const char *name : any_of) {
+      found = found || std::find(given_.begin(), given_.end(), name) != given_.end();
+      names += (names.empty() ? "" : " or ") + std::string(name);
+    }
+    if (!found) missing += (missing.empty() ? "" : ", ") + names;
+  }
+  if (!missing.empty())
+    fail(std::string("in units ") + unit_style + " give " + missing +
+         " (the defaults are in the paper's d = m = g = 1 of units lj)");
 }
 
 double KeywordArgs::number(int i) const {

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace chutecorr {
 
@@ -43,6 +44,12 @@ class KeywordArgs {
   bool has(int i) const { return at_ + i < narg_; }
   void take(int nvalues) { next_ = at_ + 1 + nvalues; }
   [[noreturn]] void unknown() const;  // "unknown keyword K"
+  // In a unit style other than lj, the style's keywords whose defaults are lengths, speeds or
+  // masses in the paper's d = m = g = 1 must be given (they stood as they are: a 0.4 m kernel,
+  // g = 1 m/s^2 in units si). Each entry of `needed` is satisfied by any one of its keywords
+  // (bulk or surface); an error names those not given.
+  void require_unless_lj(const char *unit_style,
+                         std::initializer_list<std::initializer_list<const char *>> needed) const;
   [[noreturn]] static void fail(const std::string &message) { throw ArgumentError(message); }
   // A number as error messages print it (shortest of %g and the argument's text).
   static std::string show(double v);
@@ -51,6 +58,7 @@ class KeywordArgs {
   int narg_;
   char **arg_;
   int at_ = -1, next_;
+  std::vector<std::string> given_;  // the keywords matched so far
 };
 
 }  // namespace chutecorr

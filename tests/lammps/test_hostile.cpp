@@ -250,6 +250,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BoundaryMadePeriodicInZBetweenRuns",
                  streaming(kLayer + "run 20\nchange_box all boundary p p p\n"),
                  "Compute chute/layer requires a non-periodic z boundary"},
+        // the default layer, bulk 0 0.5, is in grain diameters
+        BadInput{"UnitsSiWithoutALayer", in_units("si", layer("every 10 lags 10")),
+                 "in units si give bulk or surface"},
         BadInput{"HistoryByHandBadLag", streaming("fix h all chute/history 10 15 snapshots 3\n"),
                  "must be a positive multiple of every"},
         BadInput{"HistoryByHandHuge",
@@ -260,6 +263,8 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     ChuteCorr, HostileInput,
     ::testing::Values(
+        BadInput{"UnitsSiWithoutDrAndWidth", in_units("si", corr("")),
+                 "in units si give dr, width"},
         BadInput{"DrTiny", corr("dr 1e-12"), "r points up to rmax"},
         BadInput{"DrNaN", corr("dr nan"), "instead of 'nan' || dr must be positive"},
         BadInput{"DrInf", corr("dr inf"), "instead of 'inf' || dr must be positive"},
@@ -383,6 +388,10 @@ INSTANTIATE_TEST_SUITE_P(
                  streaming(kLayer + "shell mkdir x.h5\ncompute C all chute/corr L\nfix H all "
                                     "chute/h5 10 5 x.h5 corr C mode append\n"),
                  "cannot write a run file to x.h5: it is a folder"},
+        BadInput{"UnitsSiWithoutAProfileBin",
+                 in_units("si", streaming(kLayer + "compute C all chute/corr L dr 0.25 width 0.4\n"
+                                                   "fix H all chute/h5 10 5 x.h5 corr C\n")),
+                 "in units si give profile"},
         BadInput{"TwoFixesOnOneFile",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C mode overwrite\nfix H2 all chute/h5 10 5 ./x.h5 corr "
