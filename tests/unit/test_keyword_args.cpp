@@ -88,6 +88,31 @@ TEST(KeywordArgs, ErrorsNameTheKeyword) {
   EXPECT_EQ(error({"colour", "red"}, 1, 3), "unknown keyword colour");
 }
 
+// In a unit style other than lj, whose d = m = g = 1 the defaults are in, those keywords must be
+// given: each entry by any one of its keywords, the error naming the entries not given.
+TEST(KeywordArgs, UnitsOtherThanLjNeedTheKeywordsOfLengthAndMass) {
+  auto walked = [](Line &line) {
+    KeywordArgs a = line.args();
+    while (a.next())
+      if (!a.is("bulk", 2) && !a.is("surface", 1) && !a.is("dr", 1)) a.unknown();
+    return a;
+  };
+  Line some({"surface", "400", "dr", "0.25"});
+  const KeywordArgs a = walked(some);
+  EXPECT_NO_THROW(a.require_unless_lj("lj", {{"width"}}));
+  EXPECT_NO_THROW(a.require_unless_lj("si", {{"bulk", "surface"}, {"dr"}}));
+  try {
+    a.require_unless_lj("si", {{"bulk", "surface"}, {"width"}, {"g"}});
+    FAIL() << "no error";
+  } catch (const ArgumentError &e) {
+    EXPECT_EQ(std::string(e.what()),
+              "in units si give width, g (the defaults are in the paper's d = m = g = 1 of units "
+              "lj)");
+  }
+  Line none({});
+  EXPECT_THROW(walked(none).require_unless_lj("metal", {{"bulk", "surface"}}), ArgumentError);
+}
+
 TEST(KeywordParsers, LayerSpecReadsBulkAndSurface) {
   Line line({"bulk", "11.5", "0.5", "surface", "400"});
   KeywordArgs a = line.args();
