@@ -261,6 +261,7 @@ chutecorr::RunMetadata FixChuteH5::scene_metadata() const {
   if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr) {
     d.theta = base->theta_degrees();
     d.g = base->gravity();
+    d.diameter = base->diameter();
   }
   return d.to_metadata();
 }

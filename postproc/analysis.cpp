@@ -239,6 +239,15 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   ctx.bin = d.profile_bin;
   ctx.zlo = d.profile_zlo;
   ctx.g = std::isfinite(d.g) ? d.g : 1.0;
+  // fitcorr's windows, fit spacing and I (gamma-dot d / sqrt(P / rho)) take the grain diameter as
+  // the unit of length, the paper's d = 1 of units lj: grains of another diameter (a run in units
+  // si, say) would get I and sigma^2 off by that factor, and windows in the wrong unit
+  if (std::isfinite(d.diameter) && std::fabs(d.diameter - opt.diameter) > 1e-9 * opt.diameter)
+    throw RunFileError(
+        "the run's grains have diameter " + KeywordArgs::show(d.diameter) +
+        ": fitcorr measures lengths in grain diameters (d = " + KeywordArgs::show(opt.diameter) +
+        ", the paper's units lj); its windows, fit spacing and I would be in the "
+        "wrong unit");
   ctx.theta = d.theta;
   ctx.z_layer = d.layer_zcenter;
 

@@ -102,8 +102,9 @@ void check_description(const RunMetadata &m, const BlockShape &shape) {
     if (it != m.numbers.end() && !(it->second > 0 && std::isfinite(it->second)))
       fail(name, "positive", it->second);
   };
-  for (const char *name : {"dt", "every", "samples_per_block", "dr", "width", "area", "g",
-                           "hist_range", "tolerance", "fft_tolerance", "map_dx", "map_dy", "h"})
+  for (const char *name :
+       {"dt", "every", "samples_per_block", "dr", "width", "area", "g", "diameter", "hist_range",
+        "tolerance", "fft_tolerance", "map_dx", "map_dy", "h"})
     positive(name);
   if (shape.nz > 0) positive("profile_bin");
   for (const char *name : {"layer_half", "snapshots", "frames", "grains_below_base_max"}) {

@@ -17,7 +17,8 @@ struct RunDescription {
   std::string creator, lammps_version, plugin_version, pair_style;
   // the scene (fix chute/base), in the run file's z frame
   double theta = NAN, g = NAN, zbase = 0, area = NAN;  // g NaN: not given (readers take 1)
-  std::vector<double> box;                             // xlo xhi ylo yhi zlo zhi
+  double diameter = NAN;    // of the flowing grains; NaN: not given (readers take 1, units lj)
+  std::vector<double> box;  // xlo xhi ylo yhi zlo zhi
   // sampling
   double dt = NAN, every = NAN, samples_per_block = NAN;
   std::vector<double> lags_steps, lags_tau;
@@ -103,6 +104,7 @@ inline const std::vector<Field> &fields() {
       str("pair_style", &R::pair_style, kDescribes),
       num("theta", &R::theta, kMeasures),
       num("g", &R::g, kMeasures),
+      num("diameter", &R::diameter, kMeasures),
       num("zbase", &R::zbase, kMeasures),
       num("area", &R::area, kMeasures),
       arr("box", &R::box, kDescribes),

@@ -258,6 +258,27 @@ TEST_F(FitcorrCli, PathsThatAreNotRegularFilesAreNeverReplacedNorHang) {
   EXPECT_TRUE(fs::is_regular_file(dir + "/table-target.md"));
 }
 
+// fitcorr measures lengths in grain diameters (the paper's units lj): a run of grains of another
+// diameter (units si, say) had its I and sigma^2 off by that factor and its windows in the wrong
+// unit, exit 0. A file of unit diameter, or without the attribute, is read as before.
+TEST_F(FitcorrCli, ARunOfGrainsOfAnotherDiameterIsRefused) {
+  SyntheticRun si;
+  si.diameter = 0.001;
+  si.write(dir + "/si.h5");
+  Result r = run("fit " + dir + "/si.h5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("the run's grains have diameter 0.001"), std::string::npos) << r.err;
+  SyntheticRun unit;  // the fixture's run, with the attribute
+  unit.noise = 0.01;
+  unit.diameter = 1;
+  unit.write(dir + "/unit.h5");
+  Result one = run("fit " + dir + "/unit.h5 --format json");
+  ASSERT_EQ(one.code, 0) << one.err;
+  Result none = run("fit " + file + " --format json");
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_EQ(nlohmann::json::parse(one.out)["I"], nlohmann::json::parse(none.out)["I"]);
+}
+
 TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   Result missing = run("fit " + dir + "/nope.h5");
   EXPECT_NE(missing.code, 0);

@@ -35,6 +35,7 @@ struct SyntheticRun {
   double phi = 0.58, bagnold_a = 0.3, h = 20, bin = 0.9, theta = 25, z_layer = 11.5;
   int nz = 25;
   double area = 400;
+  double diameter = NAN;  // the run file's diameter attribute (NaN: none, as imported files)
 
   double lambda(int c, int l) const { return lambda0[c] + lambda_slope * std::log(lags_tau[l]); }
   double vx(double z) const {
@@ -54,6 +55,7 @@ struct SyntheticRun {
     d.profile_zlo = 0;
     d.theta = theta;
     d.g = 1;
+    d.diameter = diameter;
     d.user["h"] = h;
     d.layer_zcenter = z_layer;
     d.lags_tau = lags_tau;
