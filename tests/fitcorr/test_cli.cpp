@@ -260,14 +260,9 @@ TEST_F(FitcorrCli, PathsThatAreNotRegularFilesAreNeverReplacedNorHang) {
 
 // fitcorr measures lengths in grain diameters (the paper's units lj): a run of grains of another
 // diameter (units si, say) had its I and sigma^2 off by that factor and its windows in the wrong
-// unit, exit 0. A file of unit diameter, or without the attribute, is read as before.
-TEST_F(FitcorrCli, ARunOfGrainsOfAnotherDiameterIsRefused) {
-  SyntheticRun si;
-  si.diameter = 0.001;
-  si.write(dir + "/si.h5");
-  Result r = run("fit " + dir + "/si.h5");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("the run's grains have diameter 0.001"), std::string::npos) << r.err;
+// unit, exit 0 (refused: BadFilesEndInAMessageAndANonZeroExit). A file of unit diameter reads as
+// one without the attribute.
+TEST_F(FitcorrCli, AFileOfUnitDiameterReadsAsOneWithoutTheAttribute) {
   SyntheticRun unit;  // the fixture's run, with the attribute
   unit.noise = 0.01;
   unit.diameter = 1;
@@ -289,27 +284,27 @@ TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   EXPECT_NE(text.code, 0);
   EXPECT_NE(text.err.find("not an HDF5 file"), std::string::npos) << text.err;
 
+  // synthetic runs that fitcorr fit must refuse, each with its message
+  auto refused = [this](const SyntheticRun &s, const std::string &name,
+                        const std::string &message) {
+    s.write(dir + "/" + name);
+    Result r = run("fit " + dir + "/" + name);
+    EXPECT_NE(r.code, 0) << name;
+    EXPECT_NE(r.err.find(message), std::string::npos) << name << ": " << r.err;
+  };
   SyntheticRun few;
   few.nr = 3;
-  few.write(dir + "/few.h5");
-  Result f = run("fit " + dir + "/few.h5");
-  EXPECT_NE(f.code, 0);
-  EXPECT_NE(f.err.find("r points"), std::string::npos) << f.err;
-
+  refused(few, "few.h5", "r points");
   SyntheticRun neg;
   neg.c0 = -0.2;  // C(0) < 0 everywhere
-  neg.write(dir + "/neg.h5");
-  Result n = run("fit " + dir + "/neg.h5");
-  EXPECT_NE(n.code, 0);
-  EXPECT_NE(n.err.find("non-positive"), std::string::npos) << n.err;
-
+  refused(neg, "neg.h5", "non-positive");
   SyntheticRun empty;  // a layer above the pile: no grain, C = 0
   empty.layer_grains = 0;
   empty.c0 = 0;
-  empty.write(dir + "/empty.h5");
-  Result e = run("fit " + dir + "/empty.h5");
-  EXPECT_NE(e.code, 0);
-  EXPECT_NE(e.err.find("the layer held no grain in any sample"), std::string::npos) << e.err;
+  refused(empty, "empty.h5", "the layer held no grain in any sample");
+  SyntheticRun si;  // grains of 1 mm (units si): fitcorr's unit of length is the grain diameter
+  si.diameter = 0.001;
+  refused(si, "si.h5", "the run's grains have diameter 0.001");
 
   // --mean time on a file without the time-mean sums: says what is missing
   Result tm = run("fit " + file + " --mean time");
