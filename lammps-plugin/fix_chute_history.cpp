@@ -211,7 +211,7 @@ void FixChuteHistory::advance(bigint now, bool integrating) {
   int too_far = 0;
   // A grain that moves (k + f) box lengths between samples looks, modulo the box, like one that
   // moved f: with |f| < 1/4 the check on d alone passed, and k box lengths went silently missing
-  // from its lag displacement (free streaming at 4.25 box lengths a sample: v_x 2.5 for 42.5).
+  // from its lag displacement (free streaming at 4.25 d a sample in a 4 d box: v_x 2.5 for 42.5).
   // While integrating, its velocity times the time since the last sample predicts the move to
   // far better than a quarter box (in a dense flow the velocity changes by O(1) in a time of
   // O(1)), so a d that disagrees with it by a quarter box is such a grain. (Not in setup: a rerun

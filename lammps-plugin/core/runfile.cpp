@@ -675,7 +675,7 @@ std::string run_file_destination(const std::string &path) {
 
 RunFile read_run_file(const std::string &path) {
   QuietHdf5 quiet;
-  require_regular_file(path);  // before any open: a FIFO's blocks until something writes it
+  require_regular_file(path);  // before any open: a FIFO's open blocks until something writes it
   if (!std::ifstream(path)) throw RunFileError("cannot open run file " + path + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw RunFileError(path + " is not an HDF5 file");
   Hid file(open_for_reading(path), H5Fclose);
