@@ -30,12 +30,7 @@ FixChuteBase::FixChuteBase(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
   if (domain->dimension != 3) error->all(FLERR, "Fix chute/base requires a 3d simulation");
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix chute/base requires atom_style sphere");
-  if (!domain->xperiodic || !domain->yperiodic)
-    error->all(FLERR, "Fix chute/base requires periodic boundaries in x and y");
-  if (domain->zperiodic)
-    error->all(FLERR,
-               "Fix chute/base requires a non-periodic z boundary (z is normal to the base)");
-  if (domain->triclinic) error->all(FLERR, "Fix chute/base does not support triclinic boxes");
+  check_box();
 
   density_ = 6.0 / MathConst::MY_PI;                  // m = 1 for d = 1
   box_height_ = domain->boxhi[2] - domain->boxlo[2];  // as defined: a shrink-wrapped top grows
@@ -106,14 +101,20 @@ void FixChuteBase::init() {
 
 // The base tiles the plane of the box the fix was defined in; a change_box between runs or a fix
 // deform during one stretched the frozen base (gaps the flow leaks through) without a word.
-void FixChuteBase::check_plane() const {
-  if (domain->triclinic)
-    error->all(FLERR,
-               "Fix chute/base does not support triclinic boxes (change_box all triclinic?)");
+// The box the scene needs, when the fix is defined and at every run (a change_box between runs
+// can tilt it or make z periodic).
+void FixChuteBase::check_box() const {
   if (!domain->xperiodic || !domain->yperiodic || domain->zperiodic)
     error->all(FLERR,
                "Fix chute/base requires periodic boundaries in x and y and a non-periodic z "
-               "boundary (change_box all boundary?)");
+               "boundary (z is normal to the base; change_box all boundary?)");
+  if (domain->triclinic)
+    error->all(FLERR,
+               "Fix chute/base does not support triclinic boxes (change_box all triclinic?)");
+}
+
+void FixChuteBase::check_plane() const {
+  check_box();
   if (std::fabs(domain->xprd - plane_lx_) > 1e-12 * plane_lx_ ||
       std::fabs(domain->yprd - plane_ly_) > 1e-12 * plane_ly_)
     error->all(FLERR,

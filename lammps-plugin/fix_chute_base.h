@@ -84,7 +84,8 @@ class FixChuteBase : public Fix {
     double nflow = 0, height = 0, vx = 0, froude = 0, ke = 0, below_base = 0;
     bool finite = true;
   };
-  void check_plane() const;
+  void check_box() const;    // orthogonal, x and y periodic, z not
+  void check_plane() const;  // the box as check_box says, and its plane the fix's
   void check_stability(double max_transverse) const;
   void parse(int narg, char **arg);  // parse_keywords, errors as LAMMPS errors
   void parse_keywords(int narg, char **arg);
