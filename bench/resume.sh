@@ -21,6 +21,10 @@ one_run_at_a_time() {
 own_copies() {
   local policy=$1 dir=$2 src own differ=()
   shift 2
+  case $policy in
+    tree | keep | ask) ;;
+    *) echo "${0##*/}: COPIES must be tree, keep or ask, got '$policy'" >&2; exit 2 ;;
+  esac
   mkdir -p "$dir"
   for src; do
     own=$dir/${src##*/}
@@ -30,7 +34,7 @@ own_copies() {
     case $policy in
       tree) ;;
       keep) echo "${0##*/}: goes on with its own ${differ[*]} in $dir (the tree's differ)" >&2 ;;
-      *)
+      ask)
         echo "${0##*/}: the run's own ${differ[*]} in $dir differ from the tree's (the tree" \
           "changed since it started): COPIES=keep goes on with its own, COPIES=tree takes the" \
           "tree's from here on" >&2

@@ -3,7 +3,8 @@
 # 1. a study started while it still runs (its lock held) stops at once, before it copies anything;
 # 2. private copies replace a file by a rename: a reader of the old one (LAMMPS reads its input
 #    line by line) goes on reading it whole, and the new one is the tree's;
-# 3. bench/hstop_driver.sh, whose angles share one folder, keeps its private copies per angle.
+# 3. bench/hstop_driver.sh, whose angles share one folder, keeps its private copies per angle
+#    (and an unknown COPIES policy is refused).
 #   study_lock.sh REPO BUILD
 set -euo pipefail
 repo=$1 build=$2
@@ -35,6 +36,12 @@ exec 8>&-
   cmp -s chuteplugin.so "$build/chuteplugin.so" || fail "chuteplugin.so is not the build's"
   [ -z "$(find . -maxdepth 1 -name '*.??????')" ] || fail "temporary files left: $(ls)"
 )
+
+# an unknown COPIES is refused, naming it (a typo was "ask" or "tree" by chance)
+if (source "$repo/bench/lib.sh"; cd "$tmp"; COPIES=kep private_copies) > "$tmp/out" 2>&1; then
+  fail "COPIES=kep accepted"
+fi
+grep -q "COPIES must be tree, keep or ask, got 'kep'" "$tmp/out" || fail "COPIES: $(cat "$tmp/out")"
 
 # 3. two angles' private copies apart (a short pile at each; nothing at the folder's top level)
 export BASES=generated
