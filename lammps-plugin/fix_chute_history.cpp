@@ -64,6 +64,7 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+  positions_step_ = update->ntimestep;
 }
 
 double FixChuteHistory::values_per_grain(const std::vector<bigint> &lags, bigint every,
@@ -122,7 +123,8 @@ void FixChuteHistory::setup(int) {
   // every - 1 steps after its last snapshot); a setup elsewhere means the time line was reset
   // (reset_timestep). Checked once per run: rerun's frames each call setup, and may skip steps.
   const bigint now = update->ntimestep;
-  if (expected_from_ >= 0 && (now < expected_from_ || now > expected_to_))
+  const bool continuing = expected_from_ >= 0;
+  if (continuing && (now < expected_from_ || now > expected_to_))
     forget_snapshots(
         fmt::format("step {} does not follow step {} of its history (the timestep "
                     "was reset)",
@@ -133,6 +135,7 @@ void FixChuteHistory::setup(int) {
         "the timestep changed from {} to {} since its snapshots were taken", dt_, update->dt));
   dt_ = update->dt;
   expected_from_ = expected_to_ = -1;
+  if (continuing) restart_moved_grains();
   follow_newcomers();
   if (now % every_ == 0) advance(now, false);
 }
@@ -149,8 +152,50 @@ void FixChuteHistory::follow_newcomers() {
   }
 }
 
+// Between runs only the dynamics should have moved a grain, so each run's positions are brought
+// to its last step (the next run's setup compares them with the grains'). A minimization moves
+// grains without a time that a lag could span.
 void FixChuteHistory::post_run() {
-  expected_from_ = expected_to_ = update->ntimestep;
+  const bigint now = update->ntimestep;
+  if (update->whichflag == 2)
+    forget_snapshots("a minimization moved the grains");
+  else if (positions_step_ >= 0 && positions_step_ != now)
+    stop_if_too_far(follow(now, false), now - positions_step_, false);  // (false: rerun, too)
+  expected_from_ = expected_to_ = now;
+}
+
+// A grain whose position at this run's start is not where the last run (or the restart file) left
+// it was moved by a command between runs (displace_atoms, set, read_dump, change_box … remap): a
+// lag displacement spanning that move would hold it (`displace_atoms all move 0.3 0 0` gave
+// <v_x> = 45.5 for 42.5 at a lag of 0.1, exit 0). Such a grain starts again from its image flags,
+// without snapshots. The tolerance is far above the rounding of the unwrapping (a few ulp of the
+// unwrapped coordinate; the remap into the box, one ulp of the box length) and far below a move.
+void FixChuteHistory::restart_moved_grains() {
+  const bigint now = update->ntimestep;
+  if (positions_step_ != now) return;  // a restart file written between two samples: not known
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  bigint moved = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double *p = &arrays_[0][3 * static_cast<size_t>(row_[i])];
+    if (!(atom->mask[i] & groupbit) || std::isnan(p[0])) continue;
+    bool here = true;
+    for (int a = 0; a < 3; ++a) {
+      double d = atom->x[i][a] - p[a];
+      if (periodic[a]) d -= prd[a] * std::nearbyint(d / prd[a]);
+      here = here && std::fabs(d) <= 1e-9 * prd[a] + 1e-13 * std::fabs(p[a]);
+    }
+    if (here) continue;
+    start_row(i);
+    ++moved;
+  }
+  bigint total = 0;
+  MPI_Allreduce(&moved, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (total && comm->me == 0)
+    error->warning(FLERR,
+                   "Compute chute/layer: {} grains moved between runs, not by a run "
+                   "(displace_atoms, set, read_dump?): their lag snapshots start afresh",
+                   total);
 }
 
 // The snapshots are stamped with their steps. After a jump of the time line a stamp of the old one
@@ -162,6 +207,7 @@ void FixChuteHistory::forget_snapshots(const std::string &why) {
   for (auto &stamps : stamp_) std::fill(stamps.begin(), stamps.end(), bigint(-1));
   // the unwrapped positions start anew from the image flags too (a rerun may jump anywhere)
   for (int i = 0; i < atom->nlocal; ++i) start_row(i);
+  positions_step_ = update->ntimestep;
   if (comm->me == 0)
     error->warning(FLERR, "Compute chute/layer: {}: the lag snapshots start afresh", why);
   last_update_ = -1;
@@ -190,11 +236,6 @@ void FixChuteHistory::advance(bigint now, bool integrating) {
                    "between frames has no velocities, and lags of fewer than {} steps none at all",
                    every_, now, last_update_, gap, gap);
   gap_reported_ = gap_reported_ || gap > every_;
-  double **x = atom->x;
-  double **v = atom->v;
-  const int *mask = atom->mask;
-  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
-  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   // the snapshot columns written this step, one per lag whose stride divides it
   std::vector<int> due;
   for (int l = 0; l < nlags(); ++l) {
@@ -203,20 +244,35 @@ void FixChuteHistory::advance(bigint now, bool integrating) {
     due.push_back(slot_array(l, slot));
     stamp_[l][slot] = now;
   }
-  // the positions, one streaming pass; then each due slot is a copy of them. A grain outside
-  // the group is not followed: its position is NaN, and so are its snapshots (setup starts it
-  // again if it joins the group).
+  // the positions, one streaming pass; then each due slot is a copy of them
+  const bool too_far = follow(now, integrating);
+  // (rows no atom holds are copied too: one streaming copy of the whole array)
+  for (int k : due) std::memcpy(arrays_[k].data(), arrays_[0].data(), 3 * sizeof(double) * rows_);
+  stop_if_too_far(too_far, gap > every_ ? gap : every_, gap > every_);
+  last_update_ = now;
+}
+
+// The unwrapped positions advanced to `now` by minimum-image steps. A grain outside the group is
+// not followed: its position is NaN, and so are its snapshots (setup starts it again if it joins
+// the group). True if a grain (on this rank) moved too far to be followed.
+bool FixChuteHistory::follow(bigint now, bool integrating) {
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
   const int n = atom->nlocal;
   double *pos = arrays_[0].data();
-  int too_far = 0;
+  bool too_far = false;
   // A grain that moves (k + f) box lengths between samples looks, modulo the box, like one that
   // moved f: with |f| < 1/4 the check on d alone passed, and k box lengths went silently missing
   // from its lag displacement (free streaming at 4.25 d a sample in a 4 d box: v_x 2.5 for 42.5).
-  // While integrating, its velocity times the time since the last sample predicts the move to
+  // While integrating, its velocity times the time since the positions' step predicts the move to
   // far better than a quarter box (in a dense flow the velocity changes by O(1) in a time of
   // O(1)), so a d that disagrees with it by a quarter box is such a grain. (Not in setup: a rerun
   // comes through there, whose dump may hold no velocities.)
-  const double span = integrating && last_update_ >= 0 ? (now - last_update_) * update->dt : 0.0;
+  const double span =
+      integrating && positions_step_ >= 0 ? (now - positions_step_) * update->dt : 0.0;
   for (int i = 0; i < n; ++i) {
     double *p = pos + 3 * static_cast<size_t>(row_[i]);
     if (!(mask[i] & groupbit)) {
@@ -226,21 +282,23 @@ void FixChuteHistory::advance(bigint now, bool integrating) {
     for (int a = 0; a < 3; ++a) {
       double d = x[i][a] - p[a];
       if (periodic[a]) d -= prd[a] * std::nearbyint(d / prd[a]);
-      if (std::fabs(d) > 0.25 * prd[a]) too_far = 1;
-      if (periodic[a] && std::fabs(d - v[i][a] * span) > 0.25 * prd[a]) too_far = 1;
+      if (std::fabs(d) > 0.25 * prd[a]) too_far = true;
+      if (periodic[a] && std::fabs(d - v[i][a] * span) > 0.25 * prd[a]) too_far = true;
       p[a] += d;
     }
   }
-  // (rows no atom holds are copied too: one streaming copy of the whole array)
-  for (int k : due) std::memcpy(arrays_[k].data(), pos, 3 * sizeof(double) * rows_);
-  int any = 0;
-  MPI_Allreduce(&too_far, &any, 1, MPI_INT, MPI_MAX, world);
+  positions_step_ = now;
+  return too_far;
+}
+
+void FixChuteHistory::stop_if_too_far(bool too_far, bigint steps, bool rerun_hint) {
+  int mine = too_far ? 1 : 0, any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
     error->all(FLERR,
                "Compute chute/layer: a grain moved more than a quarter box length in {} "
                "steps; sample more often (keyword every{})",
-               gap > every_ ? gap : every_, gap > every_ ? ", or a dump written more often" : "");
-  last_update_ = now;
+               steps, rerun_hint ? ", or a dump written more often" : "");
 }
 
 bool FixChuteHistory::lag_ready(int l, bigint now) const {
@@ -319,7 +377,8 @@ int FixChuteHistory::maxsize_restart() {
 }
 
 void FixChuteHistory::write_restart(FILE *fp) {
-  // layout: n, every, then per lag: lag, slots, stamps...
+  // layout: count, every, nlags, last update, then per lag: lag, slots, stamps...; then the
+  // positions' step (files written before it was kept end with the stamps)
   std::vector<double> buf{0.0, static_cast<double>(every_), static_cast<double>(nlags()),
                           static_cast<double>(last_update_)};
   for (int l = 0; l < nlags(); ++l) {
@@ -327,6 +386,7 @@ void FixChuteHistory::write_restart(FILE *fp) {
     buf.push_back(slots_[l]);
     for (bigint s : stamp_[l]) buf.push_back(static_cast<double>(s));
   }
+  buf.push_back(static_cast<double>(positions_step_));
   buf[0] = static_cast<double>(buf.size() - 1);
   if (comm->me == 0) {
     int size = static_cast<int>(buf.size() * sizeof(double));
@@ -337,6 +397,7 @@ void FixChuteHistory::write_restart(FILE *fp) {
 
 void FixChuteHistory::restart(char *raw) {
   auto *buf = reinterpret_cast<double *>(raw);
+  const int count = static_cast<int>(buf[0]);
   int m = 1;
   int every = static_cast<int>(buf[m++]);
   int n = static_cast<int>(buf[m++]);
@@ -358,6 +419,7 @@ void FixChuteHistory::restart(char *raw) {
   last_update_ = last;
   expected_from_ = last;
   expected_to_ = last + every_ - 1;
+  positions_step_ = m <= count ? static_cast<bigint>(buf[m]) : -1;  // -1: an older file
 }
 
 double FixChuteHistory::memory_usage() {

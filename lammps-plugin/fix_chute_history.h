@@ -67,6 +67,10 @@ class FixChuteHistory : public Fix {
 
  private:
   void advance(bigint now, bool integrating);  // integrating: not a setup, not a rerun frame
+  // the positions brought to `now` (no snapshot); whether a grain moved too far to be followed
+  bool follow(bigint now, bool integrating);
+  void stop_if_too_far(bool too_far, bigint steps, bool rerun_hint);
+  void restart_moved_grains();  // grains moved between runs, not by the dynamics
   void forget_snapshots(const std::string &why);
   void follow_newcomers();  // grains that joined the group between runs
   // the array of lag l's snapshot slot (array 0 holds the unwrapped positions)
@@ -85,6 +89,7 @@ class FixChuteHistory : public Fix {
   bool gap_reported_ = false;                     // a sample step skipped (rerun): said once
   double dt_ = -1;                                // the timestep of the snapshots
   bigint expected_from_ = -1, expected_to_ = -1;  // where the next run's setup should be
+  bigint positions_step_ = -1;                    // the positions' step (-1: not known)
   std::vector<std::vector<double> > arrays_;      // [array][3 row + a]
   std::vector<int> row_;                          // local atom -> its row in every array
   std::vector<int> free_rows_;                    // rows known to be no atom's

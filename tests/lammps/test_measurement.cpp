@@ -92,6 +92,57 @@ TEST(Layer, GrainsThatJoinTheGroupBetweenRunsGetExactLagVelocities) {
   }
 }
 
+TEST(Layer, GrainsMovedBetweenRunsStartTheirLagsAfresh) {
+  // displace_atoms between runs moved the grains without time passing: a lag spanning it held the
+  // move (`move 0.3 0 0`: <v_x> = 45.5 for 42.5 at lag 0.1, exit 0). The moved grains (z <= 4:
+  // 80 grains, of the layer its lowest plane) have no snapshots until a lag has passed; the others
+  // keep theirs.
+  const std::string measure =
+      "region low block INF INF INF INF INF 4.5\ngroup low region low\n"
+      "compute L all chute/layer every 1 lags 100 bulk 5 1.1\n"
+      "thermo_style custom step c_L[1][1]\nthermo 10\n";
+  LmpRun r =
+      run_lmp(free_streaming() + measure + "run 150\ndisplace_atoms low move 0.3 0 0\nrun 50\n" +
+              print_results({{"n_after", "c_L[1][1]"}, {"vx_after", "c_L[1][2]"}}) + "run 100\n" +
+              print_results({{"n_later", "c_L[1][1]"}, {"vx_later", "c_L[1][2]"}}));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("80 grains moved between runs"), std::string::npos) << r.output;
+  // step 200: the planes z = 5 and 6 only, v_x = 40 + 0.5 * 5.5
+  EXPECT_EQ(r.result("n_after"), 32);
+  EXPECT_LT(rel(r.result("vx_after"), 42.75), 1e-10);
+  // step 300: all three planes again, exact
+  EXPECT_EQ(r.result("n_later"), 48);
+  EXPECT_LT(rel(r.result("vx_later"), 42.5), 1e-10);
+  // runs that follow each other, through a restart file too, move nothing: no alarm, all exact
+  LmpRun plain =
+      run_lmp(free_streaming() + measure +
+              "run 150\nrun 37\nrun 13\nwrite_restart s.restart\nclear\nplugin load PLUGIN\n"
+              "read_restart s.restart\npair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
+              "timestep 0.001\nneigh_modify delay 0 every 1 check yes\nfix nve all nve\n" +
+              measure + "run 50\n" + print_results({{"n", "c_L[1][1]"}, {"vx", "c_L[1][2]"}}));
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  EXPECT_EQ(plain.output.find("moved between runs"), std::string::npos) << plain.output;
+  EXPECT_EQ(plain.result("n"), 48);
+  EXPECT_LT(rel(plain.result("vx"), 42.5), 1e-10);
+  // moved after the restart file was read, before the run: caught from the file's positions
+  LmpRun restarted =
+      run_lmp(free_streaming() + measure +
+              "run 150\nwrite_restart s.restart\nclear\nplugin load PLUGIN\n"
+              "read_restart s.restart\npair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
+              "timestep 0.001\nneigh_modify delay 0 every 1 check yes\nfix nve all nve\n" +
+              measure + "set group low y 0.25\nrun 50\n" +
+              print_results({{"n", "c_L[1][1]"}, {"vy", "c_L[1][3]"}}));
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
+  EXPECT_EQ(restarted.result("n"), 32);
+  EXPECT_LT(rel(restarted.result("vy"), 3.0), 1e-10);
+  // a minimization moves grains without a time a lag could span: every snapshot starts afresh
+  LmpRun minimized = run_lmp(free_streaming() + measure + "run 150\nminimize 0 0 10 10\nrun 50\n" +
+                             print_results({{"n", "c_L[1][1]"}}));
+  ASSERT_EQ(minimized.exit_code, 0) << minimized.output;
+  EXPECT_NE(minimized.output.find("a minimization moved the grains"), std::string::npos);
+  EXPECT_EQ(minimized.result("n"), 0);
+}
+
 TEST(Layer, EmptyLayerGivesZeroCountsAndNoNaN) {
   LmpRun r = run_lmp(free_streaming() +
                      "compute L all chute/layer every 10 lags 10 bulk 50 0.5\n"
