@@ -138,7 +138,9 @@ FixChuteH5::~FixChuteH5() {
     if (logfile) fputs(line.c_str(), logfile);
   };
   try {
-    // a partial block is kept too: its sample count says how many it holds
+    // a partial block is kept too: its sample count says how many it holds, and the attributes
+    // say the pile's state at the last run's end (a leak, or a grain thrown up, in it included)
+    if (last_run_attributes_) note_block_attributes(*last_run_attributes_);
     bool written = block_.samples > 0 ? writer_->append(block_) : writer_->flush();
     // blocks kept while another program held the file: wait for it a little (10 s)
     for (int tries = 0; !written && tries < 20; ++tries) {
@@ -395,9 +397,63 @@ void FixChuteH5::sample() {
     if (comm->me == 0) {
       p.raw() = total;
       block_.add_profile(p);
+      note_grains_above_profiles(p.above_top());
     }
   }
   if (block_.samples >= per_block_) write_block();
+}
+
+// A grain thrown above the profiles' top (the box top when the fix was defined, about 2 h; the
+// shrink-wrapped box rises with such a grain, the grid does not) is in no bin: its volume and
+// velocity are missing from phi(z), v_x(z) and the weight the analysis takes for the pressure.
+void FixChuteH5::note_grains_above_profiles(long long count) {
+  above_profiles_max_ = std::max(above_profiles_max_, static_cast<double>(count));
+  if (count == 0 || above_profiles_reported_) return;
+  above_profiles_reported_ = true;
+  error->warning(FLERR,
+                 "Fix chute/h5: {} grains above the profiles' top at step {} (z = {:.4g} above "
+                 "the base, the box top when the fix was defined) are in no profile bin; the run "
+                 "file records the most in one sample (grains_above_profiles_max)",
+                 count, update->ntimestep, grid_.zlo + grid_.nbins * grid_.bin);
+}
+
+// The pile's state as of now: the description's per-block attributes. A leaking base and grains
+// above the profiles are noted in the file, so that fitcorr can warn of them; without fix
+// chute/base its attributes are not known (NaN: not written).
+chutecorr::RunDescription FixChuteH5::block_attributes() const {
+  chutecorr::RunDescription now;
+  if (shape_.nz > 0) now.grains_above_profiles_max = above_profiles_max_;
+  now.grains_below_base_max = now.stationarity_verdict = NAN;
+  int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
+  if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr) {
+    now.grains_below_base_max = base->below_base_max();
+    now.stationarity_verdict = base->stationarity();
+    using Q = FixChuteBase::MonitorQuantity;
+    now.drift_h = base->drift_per_million(Q::kMonitorHeight, false);
+    now.drift_h_err = base->drift_per_million(Q::kMonitorHeight, true);
+    now.drift_vx = base->drift_per_million(Q::kMonitorVx, false);
+    now.drift_vx_err = base->drift_per_million(Q::kMonitorVx, true);
+    now.drift_ke = base->drift_per_million(Q::kMonitorKe, false);
+    now.drift_ke_err = base->drift_per_million(Q::kMonitorKe, true);
+  }
+  return now;
+}
+
+void FixChuteH5::note_block_attributes(const chutecorr::RunDescription &now) {
+  const chutecorr::RunMetadata m = now.to_metadata();
+  for (const std::string &name : chutecorr::RunDescription::per_block_names()) {
+    if (!m.numbers.count(name)) continue;
+    if (chutecorr::RunDescription::is_running_max(name))
+      writer_->raise_number(name, m.numbers.at(name));
+    else
+      writer_->set_number(name, m.numbers.at(name));
+  }
+}
+
+// The partial block that the destructor writes gets the attributes as of the last run's end:
+// then fix chute/base still exists (at LAMMPS's exit it may be deleted before this fix).
+void FixChuteH5::post_run() {
+  if (comm->me == 0 && writer_) last_run_attributes_ = block_attributes();
 }
 
 void FixChuteH5::write_block() {
@@ -405,24 +461,7 @@ void FixChuteH5::write_block() {
   std::string message;
   if (comm->me == 0) {
     try {
-      // a leaking base is noted in the file, so that fitcorr can warn of it
-      int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
-      if (auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr) {
-        // the pile's state as of this block: the description's per-block attributes
-        chutecorr::RunDescription now;
-        now.grains_below_base_max = base->below_base_max();
-        now.stationarity_verdict = base->stationarity();
-        using Q = FixChuteBase::MonitorQuantity;
-        now.drift_h = base->drift_per_million(Q::kMonitorHeight, false);
-        now.drift_h_err = base->drift_per_million(Q::kMonitorHeight, true);
-        now.drift_vx = base->drift_per_million(Q::kMonitorVx, false);
-        now.drift_vx_err = base->drift_per_million(Q::kMonitorVx, true);
-        now.drift_ke = base->drift_per_million(Q::kMonitorKe, false);
-        now.drift_ke_err = base->drift_per_million(Q::kMonitorKe, true);
-        const chutecorr::RunMetadata m = now.to_metadata();
-        for (const std::string &name : chutecorr::RunDescription::per_block_names())
-          if (m.numbers.count(name)) writer_->set_number(name, m.numbers.at(name));
-      }
+      note_block_attributes(block_attributes());
       const size_t kept_before = writer_->pending();
       if (!writer_->append(block_)) {
         // a reader holds the file (h5py, say): no reason to stop the run; the blocks wait

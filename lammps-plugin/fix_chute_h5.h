@@ -12,9 +12,11 @@ FixStyle(chute/h5,FixChuteH5);
 #define LMP_FIX_CHUTE_H5_H
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/profile.h"
+#include "core/run_description.h"
 #include "core/runfile.h"
 #include "fix.h"
 
@@ -27,6 +29,7 @@ class FixChuteH5 : public Fix {
   int setmask() override;
   void init() override;
   void end_of_step() override;
+  void post_run() override;
 
  private:
   // blocks kept in memory while another program holds the file, at most (a day of blocks of
@@ -48,6 +51,13 @@ class FixChuteH5 : public Fix {
   chutecorr::RunMetadata scene_metadata() const;  // what the run file says of the scene
   chutecorr::BlockShape request_shape() const;    // a block's shape for the computes' request
   void check_request_unchanged() const;
+  // grains above the profiles' top (rank 0): said once, their most in a sample kept for the file
+  void note_grains_above_profiles(long long count);
+  chutecorr::RunDescription block_attributes() const;  // the per-block attributes, as of now
+  void note_block_attributes(const chutecorr::RunDescription &now);  // for the next block
+  std::optional<chutecorr::RunDescription> last_run_attributes_;     // rank 0
+  double above_profiles_max_ = 0;
+  bool above_profiles_reported_ = false;
   double dt_at_open_ = 0;
   chutecorr::RunMetadata opened_;  // metadata() when the file was opened
 

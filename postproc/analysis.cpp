@@ -275,6 +275,11 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
         "up to " + std::to_string(static_cast<long>(d.grains_below_base_max)) +
         " grains were below the base during the run: the base leaked (contacts too soft for its "
         "gaps?), so this is not the chute flow it describes");
+  if (d.grains_above_profiles_max > 0)
+    out.warnings.push_back(
+        "up to " + std::to_string(static_cast<long>(d.grains_above_profiles_max)) +
+        " grains were above the profiles' top during the run, in no profile bin: phi, v_x(z) and "
+        "the pressure miss them (a flow that throws grains so high is not a dense chute flow)");
   Point est = evaluate(ctx, total);
 
   // Moving-block bootstrap: resample runs of `group` consecutive file blocks with replacement,

@@ -52,7 +52,7 @@ void add_checked(long long &sum, long long term) {
 }
 }  // namespace
 
-ProfileSample::ProfileSample(const ProfileGrid &g) : grid_(g), raw_(8 * g.nbins, 0) {}
+ProfileSample::ProfileSample(const ProfileGrid &g) : grid_(g), raw_(8 * g.nbins + 1, 0) {}
 
 long long ProfileSample::partial_limit(int nranks) {
   return kSumLimit / std::max(1, nranks);
@@ -60,16 +60,20 @@ long long ProfileSample::partial_limit(int nranks) {
 
 void ProfileSample::add(double z, double radius, const double v[3]) {
   if (grid_.nbins <= 0) return;
-  int first = std::max(0, static_cast<int>(std::floor((z - radius - grid_.zlo) / grid_.bin)));
-  int last =
-      std::min(grid_.nbins - 1, static_cast<int>(std::floor((z + radius - grid_.zlo) / grid_.bin)));
+  // the bins the sphere overlaps, clamped as doubles (a grain thrown far up is beyond an int)
+  const double lowest = std::floor((z - radius - grid_.zlo) / grid_.bin);
+  const double highest = std::floor((z + radius - grid_.zlo) / grid_.bin);
+  const int first = static_cast<int>(std::max(0.0, lowest));
+  const int last = static_cast<int>(std::min(grid_.nbins - 1.0, highest));
   for (int i = first; i <= last; ++i) {
     double a = grid_.zlo + i * grid_.bin;
     add_checked(raw_[8 * i],
                 to_fixed(sphere_slab_volume(radius, z, a, a + grid_.bin), kVolumeScale));
   }
-  int c = static_cast<int>(std::floor((z - grid_.zlo) / grid_.bin));
-  if (c < 0 || c >= grid_.nbins) return;
+  const double centre_bin = std::floor((z - grid_.zlo) / grid_.bin);  // (a double, as above)
+  if (centre_bin >= grid_.nbins) add_checked(raw_.back(), 1);
+  if (!(centre_bin >= 0 && centre_bin < grid_.nbins)) return;
+  const int c = static_cast<int>(centre_bin);
   long long *p = &raw_[8 * c];
   add_checked(p[1], 1);
   for (int k = 0; k < 3; ++k) {

@@ -49,10 +49,13 @@ class ProfileSample {
   void add_raw(const std::vector<long long> &other);
   // the largest |sum| a rank's partial may hold so that NRANKS partials cannot overflow
   static long long partial_limit(int nranks);
+  // grains whose centre is at or above the top of the last bin: in no bin (the grid ends where
+  // the box top was when it was made, and a thrown grain can rise beyond it)
+  long long above_top() const { return raw_.back(); }
 
  private:
   ProfileGrid grid_;
-  // per bin: volume, count, sum v[3], sum v^2[3], in fixed point
+  // per bin: volume, count, sum v[3], sum v^2[3], in fixed point; then the count above the top
   std::vector<long long> raw_;
 };
 

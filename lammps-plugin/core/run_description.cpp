@@ -107,7 +107,8 @@ void check_description(const RunMetadata &m, const BlockShape &shape) {
         "tolerance", "fft_tolerance", "map_dx", "map_dy", "h"})
     positive(name);
   if (shape.nz > 0) positive("profile_bin");
-  for (const char *name : {"layer_half", "snapshots", "frames", "grains_below_base_max"}) {
+  for (const char *name : {"layer_half", "snapshots", "frames", "grains_below_base_max",
+                           "grains_above_profiles_max"}) {
     auto it = m.numbers.find(name);
     if (it != m.numbers.end() && !(it->second >= 0 && std::isfinite(it->second)))
       fail(name, "zero or positive", it->second);
@@ -148,8 +149,9 @@ void check_description(const RunMetadata &m, const BlockShape &shape) {
 
 const std::vector<std::string> &RunDescription::per_block_names() {
   static const std::vector<std::string> names = {
-      "grains_below_base_max", "stationarity_verdict", "drift_per_1e6_h",  "drift_per_1e6_h_err",
-      "drift_per_1e6_vx",      "drift_per_1e6_vx_err", "drift_per_1e6_ke", "drift_per_1e6_ke_err"};
+      "grains_below_base_max", "stationarity_verdict", "drift_per_1e6_h",
+      "drift_per_1e6_h_err",   "drift_per_1e6_vx",     "drift_per_1e6_vx_err",
+      "drift_per_1e6_ke",      "drift_per_1e6_ke_err", "grains_above_profiles_max"};
   return names;
 }
 

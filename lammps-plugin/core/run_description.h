@@ -34,6 +34,8 @@ struct RunDescription {
   double hist_range = 6.0, profile_bin = 0, profile_zlo = 0, frames = 0;
   // updated with every block (fix chute/h5 from fix chute/base)
   double grains_below_base_max = 0, stationarity_verdict = 0;
+  // ... and from its profiles: the most grains in one sample above their top (NaN: not known)
+  double grains_above_profiles_max = NAN;
   double drift_h = NAN, drift_h_err = NAN, drift_vx = NAN, drift_vx_err = NAN, drift_ke = NAN,
          drift_ke_err = NAN;  // relative, per 1e6 steps (fix chute/base elements 14-19)
   // the user's `attr NAME value` (e.g. h, kn, gamman, mu): never one of the names above
@@ -48,8 +50,12 @@ struct RunDescription {
   // The attributes that say what the blocks measure: a file's blocks must agree on them
   // (appending checks them).
   static const std::vector<std::string> &measurement_names();
-  // Attributes rewritten with each block (fix chute/h5's set_number).
+  // Attributes rewritten with each block (fix chute/h5's set_number); those named *_max say the
+  // most ever seen, so that a run appending to a file keeps an earlier run's (raise_number).
   static const std::vector<std::string> &per_block_names();
+  static bool is_running_max(const std::string &name) {
+    return name.size() > 4 && name.compare(name.size() - 4, 4, "_max") == 0;
+  }
 };
 
 // Throws RunFileError naming the first root attribute that cannot describe blocks of `shape`:
@@ -134,6 +140,7 @@ inline const std::vector<Field> &fields() {
       num("profile_zlo", &R::profile_zlo, kMeasures),
       num("frames", &R::frames, kDescribes),
       num("grains_below_base_max", &R::grains_below_base_max, kDescribes),
+      num("grains_above_profiles_max", &R::grains_above_profiles_max, kDescribes),
       num("stationarity_verdict", &R::stationarity_verdict, kDescribes),
       num("drift_per_1e6_h", &R::drift_h, kDescribes),
       num("drift_per_1e6_h_err", &R::drift_h_err, kDescribes),

@@ -494,6 +494,17 @@ bool RunFileWriter::flush() {
     append_row(file, "blocks/step_last", {}, row, &last);
     ++row;
   }
+  for (const auto &[name, v] : raised_numbers_) {
+    double held = -INFINITY;  // what an earlier run (appended to) recorded; a bad one is ignored
+    if (H5Aexists(file, name.c_str()) > 0) {
+      Hid a(H5Aopen(file, name.c_str(), H5P_DEFAULT), H5Aclose);
+      Hid space(a.valid() ? H5Aget_space(a) : -1, H5Sclose);
+      if (!space.valid() || H5Sget_simple_extent_npoints(space) != 1 ||
+          H5Aread(a, H5T_NATIVE_DOUBLE, &held) < 0)
+        held = -INFINITY;
+    }
+    updated_numbers_[name] = std::max(v, held);  // (a NaN held is v)
+  }
   for (const auto &[name, v] : updated_numbers_) {
     if (H5Aexists(file, name.c_str()) > 0) H5Adelete(file, name.c_str());
     write_attr_number(file, name, v);

@@ -79,8 +79,12 @@ class RunFileWriter {
   // was non-zero when the file was created; they are written with the next block or flush.
   void append_frame(const LayerFrameRecord &f);
   long blocks() const { return nblocks_; }
-  // A file attribute that the run updates (e.g. grains_below_base_max): written with each block.
+  // A file attribute that the run updates (e.g. stationarity_verdict): written with each block.
   void set_number(const std::string &name, double v) { updated_numbers_[name] = v; }
+  // One that says the most of something ever seen (grains_below_base_max): written with each
+  // block as the larger of v and what the file holds, so that a run appending to a file keeps
+  // an earlier run's alarm.
+  void raise_number(const std::string &name, double v) { raised_numbers_[name] = v; }
 
  private:
   void write_frame(long file, const LayerFrameRecord &f);
@@ -92,7 +96,7 @@ class RunFileWriter {
   std::vector<LayerFrameRecord> pending_frames_;
   double pending_frame_values_ = 0;  // what they will write (counted as they come: asked per frame)
   std::vector<Block> pending_blocks_;
-  std::map<std::string, double> updated_numbers_;
+  std::map<std::string, double> updated_numbers_, raised_numbers_;
 };
 
 struct RunFile {

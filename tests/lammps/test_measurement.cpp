@@ -995,6 +995,47 @@ TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
   EXPECT_NE(text.find("below the base during the run"), std::string::npos) << text;
 }
 
+// A grain thrown above the profiles' top (the box top when fix chute/h5 was defined) is in no
+// profile bin: it was left out without a word. Now a warning, the run file's
+// grains_above_profiles_max, and fitcorr's warning; a run without one records 0.
+TEST(InputScript, GrainsAboveTheProfilesAreFlaggedInTheRunFileAndByFitcorr) {
+  const std::string scene = chute_preamble(6, 6, 12) +
+                            "fix s all chute/base 25 btype 2 seed 3 fill 60\n"
+                            "group flow type 1\n"
+                            "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\n"
+                            "pair_coeff * *\nneigh_modify exclude type 2 2\ntimestep 1e-4\n"
+                            "fix i flow nve/sphere\n"
+                            "compute L flow chute/layer every 10 lags 10 bulk 2 0.5\n"
+                            "compute C flow chute/corr L\n"
+                            "fix H flow chute/h5 10 5 run.h5 corr C\n";
+  // one grain at z = 8, thrown up at 50 sqrt(g d) through the fill's falling grains: it, or one
+  // it knocks up, passes the top (z = 12) within the run. Blocks of 1000 samples: the file's only
+  // block is the partial one written at the end, whose attributes were those of the file's start
+  std::string partial = scene;
+  partial.replace(partial.find("10 5 run.h5"), 11, "10 1000 run.h5");
+  LmpRun r = run_lmp(partial +
+                         "group old type 1 2\ncreate_atoms 1 single 3.0 3.0 8.0\n"
+                         "group thrown subtract all old\n"
+                         "set group thrown density 1.90985931710274\n"
+                         "velocity thrown set 0 0 50\ngroup flow type 1\nrun 2000\n",
+                     1);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("grains above the profiles' top at step"), std::string::npos)
+      << r.output;
+  auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
+  EXPECT_GE(rf.meta.number("grains_above_profiles_max"), 1);
+  std::string cmd =
+      std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 > " + r.dir + "/fit.txt 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream f(r.dir + "/fit.txt");
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("above the profiles' top"), std::string::npos) << text;
+  LmpRun calm = run_lmp(scene + "run 200\n", 1);
+  ASSERT_EQ(calm.exit_code, 0) << calm.output;
+  EXPECT_EQ(chutecorr::read_run_file(calm.dir + "/run.h5").meta.number("grains_above_profiles_max"),
+            0);
+}
+
 // The crash: 2 ranks, grains migrating with a long history (many lags), a surface layer
 // and several bulk layers at once. Before maxexchange was declared this aborted in
 // CommBrick::exchange ("realloc(): invalid next size") or silently corrupted memory.

@@ -75,6 +75,37 @@ TEST(RunFile, CreateRefusesAnExistingFileAndAppendContinuesIt) {
   std::remove(path.c_str());
 }
 
+// A run appending to a file rewrote grains_below_base_max with its own count, so that an earlier
+// run's leaking base (or grains thrown above the profiles) was no longer in the file, nor in
+// fitcorr's warning. A raised number keeps the most the file ever held.
+TEST(RunFile, ARaisedNumberKeepsAnEarlierRunsAlarmWhenAppendedTo) {
+  SyntheticRun s;
+  s.blocks = 1;
+  std::string path = temp_path("raised.h5");
+  s.write(path);
+  BlockShape shape{4, 6, s.nr, 0, s.nz};
+  auto append_with = [&](double v) {
+    RunFileWriter w(path, RunFileWriter::Mode::append, shape, {});
+    Block b;
+    b.resize(shape);
+    b.samples = 1;
+    w.raise_number("grains_below_base_max", v);
+    w.set_number("stationarity_verdict", v);
+    w.append(b);
+  };
+  append_with(3);
+  append_with(0);  // a later run without a leak: the 3 stays, a set number follows the run
+  RunFile rf = read_run_file(path);
+  EXPECT_EQ(rf.meta.number("grains_below_base_max"), 3);
+  EXPECT_EQ(rf.meta.number("stationarity_verdict"), 0);
+  append_with(5);
+  EXPECT_EQ(read_run_file(path).meta.number("grains_below_base_max"), 5);
+  EXPECT_TRUE(RunDescription::is_running_max("grains_below_base_max"));
+  EXPECT_TRUE(RunDescription::is_running_max("grains_above_profiles_max"));
+  EXPECT_FALSE(RunDescription::is_running_max("stationarity_verdict"));
+  std::remove(path.c_str());
+}
+
 // One writer per file: a second writer (another LAMMPS run on the same file, mode append) put
 // its blocks at its own row count, over the first's, both ending without a word (400 blocks of
 // 800 in the file). It is refused while the first lives, and free again once it is gone.
