@@ -11,9 +11,11 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_chute_base.h"
 #include "fix_chute_history.h"
 #include "group.h"
 #include "keyword_args.h"
+#include "lammps_compat.h"
 #include "memory.h"
 #include "modify.h"
 #include "mpi_gather.h"
@@ -159,6 +161,30 @@ void ComputeChuteLayer::init() {
                  "{}: that layer is the whole pile, not its surface",
                  layer_.surface_count, grains, group->names[igroup]);
   }
+  check_no_base_grains();
+}
+
+// A group that holds fix chute/base's frozen base grains (`compute L all chute/layer`) and a bulk
+// layer that reaches them: their zero velocities were taken into the layer's (`bulk 0 0.5` with
+// group all: 17 grains, all of the base, v_x = 0, exit 0). The base does not move, so one look
+// at each run's start finds them.
+void ComputeChuteLayer::check_no_base_grains() const {
+  if (layer_.kind != chutecorr::LayerSpec::Kind::bulk) return;
+  const int ib = chutecorr::compat::first_fix_by_style(modify, "^chute/base");
+  const auto *base = ib >= 0 ? dynamic_cast<FixChuteBase *>(modify->fix[ib]) : nullptr;
+  if (!base) return;
+  bigint mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && (atom->mask[i] & base->base_groupbit()) &&
+        std::fabs(atom->x[i][2] - zbase_ - layer_.zcenter) <= layer_.half)
+      ++mine;
+  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all)
+    error->all(FLERR,
+               "Compute chute/layer: its layer (bulk {} {}) holds {} frozen base grains of group "
+               "{}: their zero velocities would be measured with the flow's; use the flowing "
+               "grains' group (e.g. group flow type 1)",
+               layer_.zcenter, layer_.half, all, group->names[igroup]);
 }
 
 void ComputeChuteLayer::ensure_current() {

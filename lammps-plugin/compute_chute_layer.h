@@ -47,7 +47,8 @@ class ComputeChuteLayer : public Compute {
   void ensure_current();
 
  private:
-  void check_box() const;  // orthogonal, z not periodic
+  void check_box() const;             // orthogonal, z not periodic
+  void check_no_base_grains() const;  // of fix chute/base, in a bulk layer
   void gather_layers(bigint now, bool with_velocities);
   void set_instantaneous(std::vector<chutecorr::Vec3> v);
   std::vector<const double *> gather_by_tag(const std::vector<double> &mine, int per,

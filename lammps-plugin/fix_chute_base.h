@@ -71,7 +71,8 @@ class FixChuteBase : public Fix {
   double zbase() const { return zbase_; }
   double theta_degrees() const { return theta_deg_; }
   double gravity() const { return g_; }
-  double diameter() const { return diameter_; }  // of the flowing grains
+  double diameter() const { return diameter_; }         // of the flowing grains
+  int base_groupbit() const { return base_groupbit_; }  // the frozen base grains' group
   // Most flowing grains seen below the lowest base-grain centre at once (a leaking base).
   double below_base_max() const { return below_base_max_; }
   // The stationarity verdict (0 unknown, 1 stationary, 2 relaxing) and, for quantity q = 0 (h),

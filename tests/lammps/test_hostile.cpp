@@ -253,6 +253,10 @@ INSTANTIATE_TEST_SUITE_P(
         // the default layer, bulk 0 0.5, is in grain diameters
         BadInput{"UnitsSiWithoutALayer", in_units("si", layer("every 10 lags 10")),
                  "in units si give bulk or surface"},
+        // group all holds the frozen base: a layer at the base measured it (17 grains, v_x 0)
+        BadInput{"BulkLayerInTheBaseOfGroupAll",
+                 scene_run("", "compute L all chute/layer every 10 lags 10 bulk 0 0.5\nrun 0\n"),
+                 "frozen base grains of group all"},
         BadInput{"HistoryByHandBadLag", streaming("fix h all chute/history 10 15 snapshots 3\n"),
                  "must be a positive multiple of every"},
         BadInput{"HistoryByHandHuge",
