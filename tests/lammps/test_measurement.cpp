@@ -1,6 +1,7 @@
 // compute chute/layer, compute chute/corr and fix chute/h5 in LAMMPS, on motions with known
 // answers, across restarts and rank counts, and with bad input.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -889,6 +890,40 @@ TEST(InputScript, AnOutputPathThatCannotBeWrittenStopsBeforeTheRun) {
   EXPECT_EQ(r.output.find("Loop time"), std::string::npos) << r.output;
 }
 
+// The end state replaces its file whole, never in place: write_data and write_restart wrote into
+// ${out}.data and ${out}.restart, so a kill in that write (or a full disk) cut them, and with
+// -var start ${out}.data that was the state the run started from. A hard link to the old file
+// tells the two apart: a rename leaves it as it was, a write in place changes it too.
+TEST(InputScript, TheEndStateReplacesItsFileWholeNeverInPlace) {
+  const std::string state = "-var measure 0 -var restartevery 5";
+  LmpRun first = run_lmp("include SOURCE/inputs/chute.in\n", 1, tiny_chute_vars("s", state, "10"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string s = first.dir + "/s";
+  auto bytes = [](const std::string &path) {
+    std::ifstream f(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  for (const char *kind : {".data", ".restart"})
+    ASSERT_EQ(link((s + kind).c_str(), (s + ".old" + kind).c_str()), 0) << kind;
+  const std::string data_before = bytes(s + ".data"), restart_before = bytes(s + ".restart");
+  // continued under its own name, on 2 ranks
+  LmpRun again =
+      run_lmp("include SOURCE/inputs/chute.in\n", 2,
+              "-var start " + s + ".data -var h5mode overwrite " + tiny_chute_vars(s, state, "10"));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("WARNING: Shell command"), std::string::npos) << again.output;
+  EXPECT_EQ(bytes(s + ".old.data"), data_before);
+  EXPECT_EQ(bytes(s + ".old.restart"), restart_before);
+  EXPECT_NE(bytes(s + ".data"), data_before);  // the new state, whole: a third run reads it
+  EXPECT_NE(bytes(s + ".restart"), restart_before);
+  std::ifstream part(s + ".data.part");
+  EXPECT_FALSE(part.good());
+  LmpRun third =
+      run_lmp("include SOURCE/inputs/chute.in\n", 1,
+              "-var restart " + s + ".restart " + tiny_chute_vars(s, state + " -var upto 1", "30"));
+  EXPECT_EQ(third.exit_code, 0) << third.output;
+}
+
 // No silent data loss: a second run with the same -var out refuses to replace the run file (and
 // names the variable that would allow it), and leaves the first file as it was.
 TEST(InputScript, ChuteInNeverReplacesARunFileUnasked) {
@@ -1020,8 +1055,7 @@ TEST(InputScript, GrainsAboveTheProfilesAreFlaggedInTheRunFileAndByFitcorr) {
                          "velocity thrown set 0 0 50\ngroup flow type 1\nrun 2000\n",
                      1);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("grains above the profiles' top at step"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("grains above the profiles' top at step"), std::string::npos) << r.output;
   auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
   EXPECT_GE(rf.meta.number("grains_above_profiles_max"), 1);
   std::string cmd =
