@@ -1,6 +1,8 @@
 #include "fix_chute_h5.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,8 +59,20 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
       } else if (a.is("frames", 1)) {
         frames_ = a.yes_no(1);
       } else if (a.is("attr", 2)) {
-        user_attrs_.numbers[a.text(1)] =
-            a.number_or(2, std::string("attr ") + a.text(1) + " must be finite, got " + a.text(2));
+        // a name fitcorr and h5py can take as a word; given twice, the first value was lost
+        const std::string name = a.text(1);
+        const bool word = !name.empty() &&
+                          (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+                          std::all_of(name.begin(), name.end(), [](char c) {
+                            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' ||
+                                   c == '-' || c == '.';
+                          });
+        if (!word)
+          a.fail("attr name must be a word (a letter or _, then letters, digits, _ - .), got '" +
+                 name + "'");
+        if (user_attrs_.numbers.count(name)) a.fail("attr " + name + " is given twice");
+        user_attrs_.numbers[name] =
+            a.number_or(2, std::string("attr ") + name + " must be finite, got " + a.text(2));
       } else {
         a.unknown();
       }

@@ -405,6 +405,9 @@ INSTANTIATE_TEST_SUITE_P(
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C\nrun 20\ntimestep 0.02\n"),
                  "the timestep changed from 0.01 to 0.02"},
+        // given twice, the first value was dropped without a word; an empty name failed in HDF5
+        BadInput{"AttrGivenTwice", h5("attr kn 1e5 attr kn 2e5"), "attr kn is given twice"},
+        BadInput{"AttrNameNotAWord", h5("attr ' ' 5"), "attr name must be a word"},
         BadInput{"AttrThetaOfTheScene",
                  scene_run("",
                            "compute L all chute/layer every 10 lags 10 bulk 2 1\n"
