@@ -137,7 +137,8 @@ void FixChuteHistory::setup(int) {
   expected_from_ = expected_to_ = -1;
   if (continuing) restart_moved_grains();
   follow_newcomers();
-  if (now % every_ == 0) advance(now, false);
+  // (a minimization's setup takes no snapshot: its steps are no time)
+  if (now % every_ == 0 && update->whichflag != 2) advance(now, false);
 }
 
 // A grain that joined the group since the last run (`group` redefined) starts from its image
@@ -204,11 +205,12 @@ void FixChuteHistory::restart_moved_grains() {
 // afresh, so each lag is ready again one lag after the jump. LAMMPS 2021 cannot be told to refuse
 // reset_timestep (time_depend also stops rerun there), so the history handles it.
 void FixChuteHistory::forget_snapshots(const std::string &why) {
+  const bool had = has_snapshots();  // none yet (minimize, reset_timestep 0, run): nothing to say
   for (auto &stamps : stamp_) std::fill(stamps.begin(), stamps.end(), bigint(-1));
   // the unwrapped positions start anew from the image flags too (a rerun may jump anywhere)
   for (int i = 0; i < atom->nlocal; ++i) start_row(i);
   positions_step_ = update->ntimestep;
-  if (comm->me == 0)
+  if (had && comm->me == 0)
     error->warning(FLERR, "Compute chute/layer: {}: the lag snapshots start afresh", why);
   last_update_ = -1;
 }
@@ -299,6 +301,13 @@ void FixChuteHistory::stop_if_too_far(bool too_far, bigint steps, bool rerun_hin
                "Compute chute/layer: a grain moved more than a quarter box length in {} "
                "steps; sample more often (keyword every{})",
                steps, rerun_hint ? ", or a dump written more often" : "");
+}
+
+bool FixChuteHistory::has_snapshots() const {
+  for (const auto &stamps : stamp_)
+    for (bigint s : stamps)
+      if (s >= 0) return true;
+  return false;
 }
 
 bool FixChuteHistory::lag_ready(int l, bigint now) const {

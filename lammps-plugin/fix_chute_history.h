@@ -72,6 +72,7 @@ class FixChuteHistory : public Fix {
   void stop_if_too_far(bool too_far, bigint steps, bool rerun_hint);
   void restart_moved_grains();  // grains moved between runs, not by the dynamics
   void forget_snapshots(const std::string &why);
+  bool has_snapshots() const;
   void follow_newcomers();  // grains that joined the group between runs
   // the array of lag l's snapshot slot (array 0 holds the unwrapped positions)
   int slot_array(int l, int slot) const { return 1 + offset_[l] + slot; }

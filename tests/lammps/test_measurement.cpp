@@ -142,6 +142,14 @@ TEST(Layer, GrainsMovedBetweenRunsStartTheirLagsAfresh) {
   ASSERT_EQ(minimized.exit_code, 0) << minimized.output;
   EXPECT_NE(minimized.output.find("a minimization moved the grains"), std::string::npos);
   EXPECT_EQ(minimized.result("n"), 0);
+  // LAMMPS's idiom before a first run (minimize, reset_timestep 0, run): nothing to forget, no
+  // warning, exact lags
+  LmpRun first = run_lmp(free_streaming() + measure + "minimize 0 0 10 10\nreset_timestep 0\n" +
+                         "run 150\n" + print_results({{"n", "c_L[1][1]"}, {"vx", "c_L[1][2]"}}));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  EXPECT_EQ(first.output.find("start afresh"), std::string::npos) << first.output;
+  EXPECT_EQ(first.result("n"), 48);
+  EXPECT_LT(rel(first.result("vx"), 42.5), 1e-10);
 }
 
 TEST(Layer, EmptyLayerGivesZeroCountsAndNoNaN) {
