@@ -100,6 +100,7 @@ class FixChuteBase : public Fix {
   Diagnostics measure() const;
   void watch_breathing(double height);
   void restart_monitors_after_a_time_jump();
+  void check_restored_timestep();
 
   // scene
   double theta_deg_, g_ = 1.0;
@@ -132,6 +133,7 @@ class FixChuteBase : public Fix {
   Diagnostics diag_;
   double last_sample_step_ = -1;  // of the monitors (a gap other than nevery: a time jump)
   bool time_jump_reported_ = false;
+  double restored_dt_ = -1;  // the timestep of a restart file's window, until the first setup
 
   // breathing-mode detector on the flow height
   chutecorr::BreathingOptions breathing_options_;

@@ -136,15 +136,25 @@ double FixChuteBase::drift_per_million(int q, bool error) const {
   return (error ? d.drift_se : d.drift) * 1e6 / stationarity_->window_steps();
 }
 
+namespace {
+// closes the scene the window's samples were taken in (files written before it end with samples)
+constexpr double kSceneMark = 7.0e300;
+bool differ(double a, double b) {
+  return std::fabs(a - b) > 1e-12 * std::max(std::fabs(a), std::fabs(b));
+}
+}  // namespace
+
 // The stationarity window goes into restart files, so a chunked run keeps its verdict; the
 // flow-state and breathing windows start anew. Layout: count of the values that follow, the
-// window in steps (0: none yet), then the samples (step, h, <v_x>, ke).
+// window in steps (0: none yet), then the samples (step, h, <v_x>, ke), then the scene they were
+// taken in (theta, g, dt) and kSceneMark.
 void FixChuteBase::write_restart(FILE *fp) {
   std::vector<double> buf{0.0, stationarity_ ? stationarity_->window_steps() : 0.0};
   if (stationarity_) {
     std::vector<double> flat = stationarity_->pack();
     buf.insert(buf.end(), flat.begin(), flat.end());
   }
+  buf.insert(buf.end(), {theta_deg_, g_, update->dt, kSceneMark});
   buf[0] = static_cast<double>(buf.size() - 1);
   if (comm->me == 0) {
     int size = static_cast<int>(buf.size() * sizeof(double));
@@ -157,7 +167,37 @@ void FixChuteBase::restart(char *raw) {
   const double *buf = reinterpret_cast<const double *>(raw);
   const size_t n = static_cast<size_t>(buf[0]);
   if (n < 1 || !(buf[1] > 0)) return;
+  size_t end = n + 1;  // one past the last sample value
+  if (n >= 5 && buf[n] == kSceneMark) {
+    // A state continued at another angle or gravity (-var restart with another -var theta) is a
+    // pile that relaxes: the old scene's window said "stationary" of it until it slid past.
+    const double theta = buf[n - 3], g = buf[n - 2];
+    end = n - 3;
+    if (differ(theta, theta_deg_) || differ(g, g_)) {
+      if (comm->me == 0)
+        error->warning(FLERR,
+                       "Fix chute/base: the restart file's pile ran at theta {} and g {}, this "
+                       "scene's are {} and {}: its stationarity verdict starts afresh",
+                       theta, g, theta_deg_, g_);
+      return;
+    }
+    restored_dt_ = buf[n - 1];  // the timestep is set after this fix: checked at setup
+  }
   const double w = stationary_.window > 0 ? stationary_.window : buf[1];
   stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
-  stationarity_->unpack(std::vector<double>(buf + 2, buf + 1 + n));
+  stationarity_->unpack(std::vector<double>(buf + 2, buf + end));
+}
+
+// The window's samples are so many steps apart; at another timestep a drift per step means
+// another drift per time.
+void FixChuteBase::check_restored_timestep() {
+  if (restored_dt_ > 0 && stationarity_ && differ(update->dt, restored_dt_)) {
+    stationarity_->clear();
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix chute/base: the restart file's pile ran at timestep {}, this run's is "
+                     "{}: its stationarity verdict starts afresh",
+                     restored_dt_, update->dt);
+  }
+  restored_dt_ = -1;
 }

@@ -324,6 +324,43 @@ TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
   EXPECT_NE(next.result("verdict"), 0);
 }
 
+// A state continued from a restart file at another angle (or timestep) is a pile that relaxes:
+// the restored window, of the old scene, said "stationary" (or "relaxing") of it until it slid
+// past. The window now starts afresh, with a warning; the same scene keeps it (test above).
+TEST(ChuteBase, ARestartAtAnotherAngleOrTimestepStartsTheVerdictAfresh) {
+  LmpRun r = run_lmp(small_scene(25, "steady 100 8 0.02 stationary 2500 0.01") +
+                     "thermo 500\nrun 3000\nprint \"RESULT verdict $(f_scene[13])\"\n"
+                     "write_restart s.restart\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_NE(r.result("verdict"), 0);
+  auto continued = [&](const char *theta, const char *dt) {
+    return run_lmp("plugin load PLUGIN\nread_restart " + r.dir +
+                   "/s.restart\ngroup flow type 1\n"
+                   "fix scene flow chute/base " +
+                   theta +
+                   " btype 2 steady 100 8 0.02 stationary 2500 0.01\n"
+                   "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+                   "neigh_modify exclude type 2 2\ntimestep " +
+                   dt + "\nfix integrate flow nve/sphere\nrun 100\n" +
+                   print_results({{"verdict", "f_scene[13]"}}));
+  };
+  LmpRun tilted = continued("24", "1.0e-4");
+  ASSERT_EQ(tilted.exit_code, 0) << tilted.output;
+  EXPECT_NE(tilted.output.find("ran at theta 25 and g 1, this scene's are 24 and 1"),
+            std::string::npos)
+      << tilted.output;
+  EXPECT_EQ(tilted.result("verdict"), 0);
+  LmpRun faster = continued("25", "2.0e-4");
+  ASSERT_EQ(faster.exit_code, 0) << faster.output;
+  EXPECT_NE(faster.output.find("ran at timestep 0.0001, this run's is 0.0002"), std::string::npos)
+      << faster.output;
+  EXPECT_EQ(faster.result("verdict"), 0);
+  LmpRun same = continued("25", "1.0e-4");
+  ASSERT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_EQ(same.output.find("verdict starts afresh"), std::string::npos) << same.output;
+  EXPECT_NE(same.result("verdict"), 0);
+}
+
 // reset_timestep between runs: the verdict's window held samples of the old time line, and a
 // drift across the jump would be meaningless; the windows start afresh, with a warning.
 TEST(ChuteBase, AResetTimestepStartsTheVerdictAfresh) {
