@@ -43,7 +43,8 @@ struct Context {
   std::vector<double> r, lags_tau, lags_steps;
   std::vector<std::string> names;
   double area, bin, zlo, g, theta, z_layer;
-  int yy = -1;  // index of the yy component, -1 if absent
+  int yy = -1;                 // index of the yy component, -1 if absent
+  std::vector<char> phi_bins;  // the bins averaged into phi_bulk: in the window, in the pile
 };
 
 // C(r_k) of component c at lag l, with the instantaneous or the time-averaged mean subtracted
@@ -101,7 +102,7 @@ Point evaluate(const Context &ctx, const Block &b) {
     double sum = 0;
     int n = 0;
     for (size_t i = 0; i < prof.z.size(); ++i)
-      if (std::fabs(prof.z[i] - ctx.z_layer) <= ctx.opt.phi_window && std::isfinite(prof.phi[i])) {
+      if (ctx.phi_bins[i] && std::isfinite(prof.phi[i])) {
         sum += prof.phi[i];
         ++n;
       }
@@ -218,7 +219,7 @@ BlockingChoice choose_group(const Context &ctx, const std::vector<Block> &blocks
 
 RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   if (run.blocks.empty()) throw RunFileError("the run file holds no finished block yet");
-  Context ctx{run, opt, {}, {}, {}, {}, 0, 0, 0, 1, 0, 0};
+  Context ctx{run, opt, {}, {}, {}, {}, 0, 0, 0, 1, 0, 0, -1, {}};
   const RunMetadata &m = run.meta;
   check_description(m, run.shape);  // as read_run_file does: a run built in memory too
   const RunDescription d = RunDescription::from_metadata(m);
@@ -259,8 +260,32 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
     ctx.z_layer = top_layer_height(per_sample, ctx.zlo, ctx.bin, d.layer_surface_count);
   }
 
+  // phi_bulk averages the bins within --phi-window of the layer that the pile ever reached: a
+  // window beyond the pile's surface averaged its empty bins in (--phi-window 1e300: 0.241 for
+  // 0.585, exit 0; a surface layer's default window reaches above the pile too)
+  std::vector<std::string> notes;
+  ctx.phi_bins.assign(run.shape.nz, 0);
+  int empty = 0;
+  double empty_from = INFINITY;
+  for (int i = 0; i < run.shape.nz; ++i) {
+    const double z = ctx.zlo + (i + 0.5) * ctx.bin;
+    if (!(std::fabs(z - ctx.z_layer) <= opt.phi_window)) continue;
+    if (total.profile_volume[i] > 0) {
+      ctx.phi_bins[i] = 1;
+    } else {
+      ++empty;
+      empty_from = std::min(empty_from, z);
+    }
+  }
+  if (empty > 0)
+    notes.push_back("the phi window (" + KeywordArgs::show(ctx.z_layer) + " +- " +
+                    KeywordArgs::show(opt.phi_window) + ") reaches " + std::to_string(empty) +
+                    " bins from z = " + KeywordArgs::show(empty_from) +
+                    " that no grain reached: phi_bulk leaves them out");
+
   RunAnalysis out;
   out.time_mean = opt.time_mean;
+  out.warnings.insert(out.warnings.end(), notes.begin(), notes.end());
   out.theta = ctx.theta;
   out.z_layer = ctx.z_layer;
   out.h_nominal = d.user_number("h");

@@ -96,8 +96,14 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
     throw Failure{kBadFile, e.what()};
   }
   if (meta) *meta = run.meta;
-  if (opt.first_blocks > 0 && static_cast<long>(run.blocks.size()) > opt.first_blocks)
-    run.blocks.resize(opt.first_blocks);
+  // a fit window that holds no r (before: "no correlation function could be fitted", as if the
+  // data were to blame)
+  if (!(opt.fit_rmin < opt.fit_rmax))
+    throw Failure{kUsage, "--rmin " + chutecorr::KeywordArgs::show(opt.fit_rmin) +
+                              " must be below --rmax " +
+                              chutecorr::KeywordArgs::show(opt.fit_rmax)};
+  const long held = static_cast<long>(run.blocks.size());
+  if (opt.first_blocks > 0 && held > opt.first_blocks) run.blocks.resize(opt.first_blocks);
   int stride = 1;
   try {
     stride = chutecorr::fit_stride(opt, chutecorr::RunDescription::from_metadata(run.meta).dr);
@@ -114,6 +120,10 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
   } catch (const chutecorr::RunFileError &e) {
     throw Failure{kBadFile, path + ": " + e.what()};
   }
+  // what a shorter run would have given, asked of a run that is not longer: say so
+  if (opt.first_blocks > held)
+    a.warnings.push_back("--first-blocks " + std::to_string(opt.first_blocks) +
+                         ": the file holds " + std::to_string(held) + " blocks, all of them used");
   // an empty layer (a bulk range above the pile, say) leaves C = 0: say so, not "no decay".
   // A file imported from fix ave/time text records no layer statistics (no samples): it is
   // not said to be empty

@@ -83,6 +83,18 @@ TEST_F(FitcorrCli, FitJsonParsesWithStableKeys) {
   EXPECT_TRUE(j["lambda_yy"]["err"].is_number());
 }
 
+// --first-blocks asks what a shorter run would have given: asked beyond the file's blocks, it
+// used them all without a word
+TEST_F(FitcorrCli, FirstBlocksBeyondTheFileIsSaid) {
+  Result r = run("fit " + file + " --first-blocks 1000 --bootstrap 0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE((r.out + r.err).find("--first-blocks 1000: the file holds"), std::string::npos)
+      << r.out << r.err;
+  Result fewer = run("fit " + file + " --first-blocks 2 --bootstrap 0");
+  ASSERT_EQ(fewer.code, 0) << fewer.err;
+  EXPECT_EQ((fewer.out + fewer.err).find("--first-blocks"), std::string::npos) << fewer.out;
+}
+
 TEST_F(FitcorrCli, TableInEveryFormat) {
   Result md = run("table " + file + " " + file + " --bootstrap 10");
   ASSERT_EQ(md.code, 0) << md.err;
@@ -749,6 +761,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"PointsText", "fit FILE --points four", "--points"},
         BadOption{"BootstrapNegative", "fit FILE --bootstrap -1", "--bootstrap"},
         BadOption{"BootstrapHuge", "fit FILE --bootstrap 2000000000", "--bootstrap"},
+        // a window that holds no r was blamed on the data ("no correlation function could be
+        // fitted", exit 3)
+        BadOption{"RminAboveRmax", "fit FILE --rmin 3 --rmax 1", "--rmin 3 must be below --rmax 1"},
         BadOption{"BootstrapBlockHuge", "fit FILE --bootstrap-block 2000000000",
                   "--bootstrap-block"},
         BadOption{"FirstBlocksNegative", "fit FILE --first-blocks -3", "--first-blocks"},

@@ -67,6 +67,22 @@ TEST(Analysis, ShearRateStrainAndInertialNumberOnABagnoldProfile) {
   EXPECT_NEAR(a.u2[1], 0.11, 1e-12);
 }
 
+// A phi window beyond the pile's surface averaged its empty bins in (--phi-window 1e300: 0.241 for
+// 0.585 on a real run, exit 0). The synthetic pile fills 22 of 25 bins at phi = 0.58.
+TEST(Analysis, PhiBulkLeavesOutBinsThatNoGrainReached) {
+  SyntheticRun s;
+  AnalysisOptions wide;
+  wide.phi_window = 1e300;
+  RunAnalysis a = analyse_synthetic(s, wide);
+  EXPECT_NEAR(a.phi_bulk, s.phi, 1e-12);
+  bool said = false;
+  for (const auto &w : a.warnings)
+    said = said || w.find("3 bins from z = 20.25") != std::string::npos;
+  EXPECT_TRUE(said);
+  RunAnalysis usual = analyse_synthetic(s);  // the default window lies in the pile: no word
+  for (const auto &w : usual.warnings) EXPECT_EQ(w.find("phi window"), std::string::npos) << w;
+}
+
 TEST(Analysis, BootstrapErrorBarsCoverTheTruthAbout68PercentOfTheTime) {
   int covered = 0, trials = 100;
   AnalysisOptions opt;
