@@ -53,9 +53,10 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
         corr_id_ = a.text(1);
       } else if (a.is("mode", 1)) {
         using Mode = chutecorr::RunFileWriter::Mode;
-        mode_ =
-            std::array<Mode, 3>{Mode::create, Mode::append,
-                                Mode::overwrite}[a.choice(1, {"create", "append", "overwrite"})];
+        // rewind: append, dropping the blocks after this run's start (an older restart file)
+        const int m = a.choice(1, {"create", "append", "overwrite", "rewind"});
+        mode_ = std::array<Mode, 4>{Mode::create, Mode::append, Mode::overwrite, Mode::append}[m];
+        rewind_ = m == 3;
       } else if (a.is("frames", 1)) {
         frames_ = a.yes_no(1);
       } else if (a.is("attr", 2)) {
@@ -300,6 +301,14 @@ void FixChuteH5::open_file() {
   if (comm->me == 0) {
     try {
       writer_ = std::make_unique<chutecorr::RunFileWriter>(path_, mode_, shape_, opened_);
+      // the file's blocks must end where this run starts: from an older restart file they
+      // counted the steps after it twice (silently, before)
+      const long dropped = writer_->continue_from(update->ntimestep, rewind_);
+      if (dropped > 0)
+        error->warning(FLERR,
+                       "Fix chute/h5 (mode rewind): the {} blocks of {} after step {} are "
+                       "dropped when this run's first block is written",
+                       dropped, path_, update->ntimestep);
     } catch (const chutecorr::RunFileError &e) {
       ok = 0;
       message = e.what();

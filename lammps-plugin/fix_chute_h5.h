@@ -66,6 +66,7 @@ class FixChuteH5 : public Fix {
   class ComputeChuteCorr *corr_ = nullptr;
   class ComputeChuteLayer *layer_ = nullptr;
   chutecorr::RunFileWriter::Mode mode_ = chutecorr::RunFileWriter::Mode::create;
+  bool rewind_ = false;            // mode rewind
   chutecorr::HistogramSpec hist_;  // histogram of u / sqrt(<u^2>) over [-range, range)
   double profile_bin_ = 0.9;
   bool frames_ = false;

@@ -249,6 +249,19 @@ void append_rows(hid_t file, const std::string &name, hsize_t cols, hsize_t have
   d.close("write " + name);
 }
 
+// Cuts an extendible dataset to its first `rows` rows (its other dimensions kept).
+void shrink_rows(hid_t file, const std::string &name, hsize_t rows) {
+  Hid d(checked(H5Dopen2(file, name.c_str(), H5P_DEFAULT), "open " + name), H5Dclose);
+  Hid space(checked(H5Dget_space(d), "shape of " + name), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 1) throw RunFileError("cannot read the shape of dataset " + name);
+  std::vector<hsize_t> size(static_cast<size_t>(rank));
+  H5Sget_simple_extent_dims(space, size.data(), nullptr);
+  size[0] = std::min(size[0], rows);
+  check_write(H5Dset_extent(d, size.data()), "shrink " + name);
+  check_write(H5Dflush(d), "shrink " + name);
+}
+
 void create_table(hid_t file, const std::string &name, hsize_t cols, hsize_t chunk_rows) {
   create_chunked(file, name, {0, cols}, {H5S_UNLIMITED, cols}, {chunk_rows, cols});
 }
@@ -387,6 +400,7 @@ RunFileWriter::RunFileWriter(const std::string &given, Mode mode, const BlockSha
                          " was written by an older chutecorr (no layer/u2_inst); append to a "
                          "new file instead");
     nblocks_ = static_cast<long>(old.blocks.size());
+    for (const Block &b : old.blocks) held_last_steps_.push_back(static_cast<double>(b.step_last));
     Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file.valid()) throw RunFileError("cannot open " + path + " for appending");
     // continue the frame tables after their last complete frame
@@ -401,6 +415,10 @@ RunFileWriter::RunFileWriter(const std::string &given, Mode mode, const BlockSha
         check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, idx.data()),
               "read frames/index");
         nframe_rows_ = static_cast<long>(idx[4 * (dims[0] - 1) + 2] + idx[4 * (dims[0] - 1) + 3]);
+      }
+      for (hsize_t f = 0; f < dims[0]; ++f) {
+        held_frame_steps_.push_back(idx[4 * f]);
+        held_frame_row_ends_.push_back(idx[4 * f + 2] + idx[4 * f + 3]);
       }
     }
     return;
@@ -479,6 +497,20 @@ bool RunFileWriter::flush() {
     if (locked_by_another(path_)) return false;  // taken between the check and the open
     throw RunFileError("cannot open " + path_ + " to write a block");
   }
+  if (shrink_index_) {
+    // mode rewind, before anything new is written: the block index first (step_last, a block's
+    // completion mark, before the others), then the blocks' data and the frame tables, so that
+    // a reader (or a kill) sees the kept rows only, never old rows past the rewind point
+    for (const char *name : {"blocks/step_last", "blocks/step_first", "blocks/samples"})
+      shrink_rows(file, name, static_cast<hsize_t>(nblocks_));
+    for (const BlockArray &f : Block::arrays(shape_))
+      shrink_rows(file, f.name, static_cast<hsize_t>(nblocks_));
+    if (H5Lexists(file, "frames", H5P_DEFAULT) > 0) {
+      shrink_rows(file, "frames/index", static_cast<hsize_t>(nframes_));
+      shrink_rows(file, "frames/data", static_cast<hsize_t>(nframe_rows_));
+    }
+    shrink_index_ = false;
+  }
   // the frames sampled since the last block, then the blocks' data, then their step index: a
   // reader sees a block only once its data are there
   for (const LayerFrameRecord &f : pending_frames_) write_frame(file, f);
@@ -513,6 +545,29 @@ bool RunFileWriter::flush() {
   nblocks_ = row;
   pending_blocks_.clear();
   return true;
+}
+
+long RunFileWriter::continue_from(std::int64_t from, bool rewind) {
+  long kept = 0;
+  while (kept < nblocks_ && held_last_steps_[kept] <= static_cast<double>(from)) ++kept;
+  if (kept == nblocks_) return 0;
+  if (!rewind)
+    throw RunFileError(
+        "run file " + path_ + " holds blocks up to step " +
+        KeywordArgs::show(held_last_steps_.back()) + ", but this run goes on from step " +
+        std::to_string(from) +
+        " (a restart file older than the file's last block?): the steps after it would be "
+        "counted twice. Go on from a newer restart file, or drop those blocks with mode rewind "
+        "(inputs/chute.in: -var h5mode rewind)");
+  const long dropped = nblocks_ - kept;
+  nblocks_ = kept;
+  held_last_steps_.resize(kept);
+  long frames = 0;
+  while (frames < nframes_ && held_frame_steps_[frames] <= static_cast<double>(from)) ++frames;
+  nframes_ = frames;
+  nframe_rows_ = frames ? static_cast<long>(held_frame_row_ends_[frames - 1]) : 0;
+  shrink_index_ = true;
+  return dropped;
 }
 
 double RunFileWriter::pending_bytes() const {

@@ -79,6 +79,12 @@ class RunFileWriter {
   // was non-zero when the file was created; they are written with the next block or flush.
   void append_frame(const LayerFrameRecord &f);
   long blocks() const { return nblocks_; }
+  // A run that goes on from step `from` (its restart file's): blocks the file holds beyond it
+  // would count those steps twice (a continuation from a restart file older than the file's last
+  // block). Refused with a RunFileError naming both steps; with `rewind`, they (and the raw frames
+  // after `from`) are dropped instead, when the first new block is written (until then the file
+  // is as it was). Returns the number of blocks dropped.
+  long continue_from(std::int64_t from, bool rewind);
   // A file attribute that the run updates (e.g. stationarity_verdict): written with each block.
   void set_number(const std::string &name, double v) { updated_numbers_[name] = v; }
   // One that says the most of something ever seen (grains_below_base_max): written with each
@@ -92,6 +98,9 @@ class RunFileWriter {
   std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;
+  // of an appended file: each block's last step, each frame's step and its first row after it
+  std::vector<double> held_last_steps_, held_frame_steps_, held_frame_row_ends_;
+  bool shrink_index_ = false;  // blocks were dropped: the block index shrinks before new rows
   BlockShape shape_;
   std::vector<LayerFrameRecord> pending_frames_;
   double pending_frame_values_ = 0;  // what they will write (counted as they come: asked per frame)

@@ -611,7 +611,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"H5BadMode",
                  "compute L all chute/layer every 10 lags 10\ncompute C all chute/corr L\nfix H "
                  "all chute/h5 10 5 x.h5 corr C mode keep\n",
-                 "mode must be create, append or overwrite"}),
+                 "mode must be create, append, overwrite or rewind"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
 // fitcorr import --profile: fix ave/chunk over bin/1d z of the free-streaming lattice (16 grains
@@ -973,6 +973,39 @@ TEST(InputScript, RestartContinuationAppendsToTheRunFile) {
   }
   // the continuation's blocks follow on in time
   EXPECT_EQ(after.blocks[5].step_first, before.blocks[4].step_last + 10);
+}
+
+// The recovery path after a kill: going on from the older of the two restart files. Its blocks
+// were appended after those the file already held for the same steps (2010 .. 2810 twice in the
+// step list), exit 0. Now append refuses it, naming both steps and mode rewind, and leaves the
+// file as it was; -var h5mode rewind drops the blocks after the restart's step and goes on.
+TEST(InputScript, AContinuationFromAnOlderRestartFileIsRefusedOrRewound) {
+  LmpRun first = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                         tiny_chute_vars("t", "-var restartevery 1000", "3000"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string out = first.dir + "/t";
+  const auto before = chutecorr::read_run_file(out + ".h5");
+  ASSERT_EQ(before.blocks.size(), 15u);
+  ASSERT_EQ(before.blocks.back().step_last, 3000);
+  // restart 1000 t.restart.a t.restart.b: a at 1000 and 3000, b at 2000
+  const std::string older = "-var restart " + out + ".restart.b";
+  LmpRun refused = run_lmp("include SOURCE/inputs/chute.in\n", 1, tiny_chute_vars(out, older));
+  expect_lammps_error(refused, "holds blocks up to step 3000, but this run goes on from step 2000");
+  expect_lammps_error(refused, "mode rewind");
+  const auto kept = chutecorr::read_run_file(out + ".h5");
+  ASSERT_EQ(kept.blocks.size(), 15u);
+  EXPECT_EQ(kept.total().corr_numerator, before.total().corr_numerator);
+  LmpRun rewound = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                           tiny_chute_vars(out, older + " -var h5mode rewind"));
+  ASSERT_EQ(rewound.exit_code, 0) << rewound.output;
+  EXPECT_NE(rewound.output.find("the 5 blocks of"), std::string::npos) << rewound.output;
+  const auto after = chutecorr::read_run_file(out + ".h5");
+  ASSERT_EQ(after.blocks.size(), 15u);  // 10 kept (to step 2000), 5 from 2010 to 3000
+  for (size_t b = 0; b < 10; ++b)
+    EXPECT_EQ(after.blocks[b].corr_numerator, before.blocks[b].corr_numerator) << b;
+  for (size_t b = 1; b < after.blocks.size(); ++b)
+    EXPECT_EQ(after.blocks[b].step_first, after.blocks[b - 1].step_last + 10) << b;
+  EXPECT_EQ(after.blocks.back().step_last, 3000);
 }
 
 // A killed run's file opens with the standard tools as it is (no h5clear).

@@ -36,6 +36,7 @@ struct SyntheticRun {
   int nz = 25;
   double area = 400;
   double diameter = NAN;  // the run file's diameter attribute (NaN: none, as imported files)
+  bool frames = false;    // raw frames: one of two grains at each block's last step
 
   double lambda(int c, int l) const { return lambda0[c] + lambda_slope * std::log(lags_tau[l]); }
   double vx(double z) const {
@@ -56,6 +57,7 @@ struct SyntheticRun {
     d.theta = theta;
     d.g = 1;
     d.diameter = diameter;
+    d.frames = frames ? 1 : 0;
     d.user["h"] = h;
     d.layer_zcenter = z_layer;
     d.lags_tau = lags_tau;
@@ -101,6 +103,9 @@ struct SyntheticRun {
         blk.profile_count[i] = inside * 100 * samples_per_block;
         blk.profile_vx[i] = blk.profile_count[i] * vx(zc);
       }
+      if (frames)
+        w.append_frame(
+            {blk.step_last, 0, {1, 2}, {0.5, 1.5}, {2, 3}, {double(b), double(b)}, {0, 0}, {0, 0}});
       w.append(blk);
     }
   }

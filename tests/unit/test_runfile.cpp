@@ -75,6 +75,82 @@ TEST(RunFile, CreateRefusesAnExistingFileAndAppendContinuesIt) {
   std::remove(path.c_str());
 }
 
+// A run continued from a restart file older than the file's last block (the documented
+// recovery after a kill, from ${out}.restart.a or .b) appended its blocks after those the file
+// already held for the same steps: they were counted twice, without a word. The writer now
+// refuses it, naming both steps; mode rewind drops the blocks (and raw frames) after the run's
+// start instead, once the run writes, and leaves no row of them in any dataset.
+TEST(RunFile, AnAppendFromAnOlderStepIsRefusedOrRewound) {
+  SyntheticRun s;
+  s.blocks = 4;  // steps 0..999, ..., 3000..3999
+  s.frames = true;
+  std::string path = temp_path("rewind.h5");
+  s.write(path);
+  const RunFile before = read_run_file(path);
+  BlockShape shape{4, 6, s.nr, 0, s.nz};
+  {
+    RunFileWriter w(path, RunFileWriter::Mode::append, shape, {});
+    EXPECT_EQ(w.continue_from(3999, false), 0);  // goes on after the last block: nothing to do
+    try {
+      w.continue_from(2000, false);
+      ADD_FAILURE() << "an append from step 2000 onto blocks up to 3999 was accepted";
+    } catch (const RunFileError &e) {
+      EXPECT_NE(std::string(e.what()).find("holds blocks up to step 3999, but this run goes on "
+                                           "from step 2000"),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("mode rewind"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(w.continue_from(2000, true), 2);
+    // nothing is dropped before the run writes
+    EXPECT_EQ(read_run_file(path).blocks.size(), 4u);
+    Block b;
+    b.resize(shape);
+    b.step_first = 2001;
+    b.step_last = 2500;
+    b.samples = 7;
+    w.append_frame({2500, 0, {1, 2}, {0.5, 1.5}, {2, 3}, {9, 9}, {0, 0}, {0, 0}});
+    w.append(b);
+  }
+  const RunFile after = read_run_file(path);
+  ASSERT_EQ(after.blocks.size(), 3u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(after.blocks[k].step_last, before.blocks[k].step_last);
+    EXPECT_EQ(after.blocks[k].corr_numerator, before.blocks[k].corr_numerator);
+  }
+  EXPECT_EQ(after.blocks[2].step_first, 2001);
+  EXPECT_EQ(after.blocks[2].samples, 7);
+  // the frames at 999 and 1999 kept, those at 2999 and 3999 gone, the new one after them
+  const std::vector<LayerFrameRecord> frames = read_layer_frames(path);
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[1].step, 1999);
+  EXPECT_EQ(frames[2].step, 2500);
+  EXPECT_EQ(frames[2].ux, (std::vector<double>{9, 9}));
+  // no dataset keeps a row of the dropped blocks (a reader reading one whole saw them)
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  for (const BlockArray &a : Block::arrays(shape)) {
+    hid_t d = H5Dopen2(f, a.name, H5P_DEFAULT);
+    hid_t space = H5Dget_space(d);
+    hsize_t dims[8];
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    EXPECT_EQ(dims[0], 3u) << a.name;
+    H5Sclose(space);
+    H5Dclose(d);
+  }
+  for (const char *name : {"frames/data", "frames/index"}) {
+    hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    hid_t space = H5Dget_space(d);
+    hsize_t dims[2];
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    EXPECT_EQ(dims[0], std::string(name) == "frames/data" ? 6u : 3u) << name;
+    H5Sclose(space);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  std::remove(path.c_str());
+}
+
 // A run appending to a file rewrote grains_below_base_max with its own count, so that an earlier
 // run's leaking base (or grains thrown above the profiles) was no longer in the file, nor in
 // fitcorr's warning. A raised number keeps the most the file ever held.
