@@ -157,11 +157,15 @@ void check_replicas(const std::vector<std::string> &files,
                     const std::vector<chutecorr::RunMetadata> &metas,
                     const std::vector<chutecorr::RunAnalysis> &runs) {
   // one file twice (or a copy) is no independent replica: its scatter of zero would shrink the bar
+  // (a value no fit gave is NaN in both: the same too, or two copies of a run too short for a
+  // fit passed as independent)
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
   for (size_t i = 0; i < files.size(); ++i)
     for (size_t j = i + 1; j < files.size(); ++j) {
       const auto &a = runs[i], &b = runs[j];
-      if (a.samples == b.samples && a.vx == b.vx && a.gammadot == b.gammadot &&
-          a.lambda_yy_eps == b.lambda_yy_eps && a.u2[0] == b.u2[0])
+      if (a.samples == b.samples && same(a.vx, b.vx) && same(a.gammadot, b.gammadot) &&
+          same(a.lambda_yy_eps, b.lambda_yy_eps) && same(a.u2[0], b.u2[0]) &&
+          same(a.phi_bulk, b.phi_bulk))
         throw Failure{kUsage, "--replicas: " + files[i] + " and " + files[j] +
                                   " hold the same data (one file twice, or a copy): not "
                                   "independent replicas"};

@@ -715,6 +715,11 @@ TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
   EXPECT_NE(twice.err.find("hold the same data"), std::string::npos) << twice.err;
   ASSERT_EQ(std::system(("cp " + files[1] + " " + dir + "/copy.h5").c_str()), 0);
   EXPECT_EQ(run("table " + files[0] + " " + files[1] + " " + dir + "/copy.h5 --replicas").code, 1);
+  // the same where a value is NaN (a strain beyond the lags: no lambda_yy(eps), which compares
+  // unequal): two copies were averaged, their scatter of 0 given as the replica bar
+  Result nan_copies = run("table " + files[1] + " " + dir + "/copy.h5 --replicas --epsilon 1000");
+  EXPECT_EQ(nan_copies.code, 1);
+  EXPECT_NE(nan_copies.err.find("hold the same data"), std::string::npos) << nan_copies.err;
   SyntheticRun bigger;  // another block size alone: still a replica
   bigger.samples_per_block = 80;
   bigger.write(dir + "/bigger.h5");
