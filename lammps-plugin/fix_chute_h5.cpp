@@ -309,12 +309,14 @@ void FixChuteH5::open_file() {
                        "Fix chute/h5 (mode rewind): the {} blocks of {} after step {} are "
                        "dropped when this run's first block is written",
                        dropped, path_, update->ntimestep);
+      measured_up_to_ = writer_->last_step();
     } catch (const chutecorr::RunFileError &e) {
       ok = 0;
       message = e.what();
     }
   }
   fail_together(ok, message, "");
+  MPI_Bcast(&measured_up_to_, 1, MPI_INT64_T, 0, world);
 }
 
 void FixChuteH5::init() {
@@ -331,6 +333,17 @@ void FixChuteH5::init() {
                "in tau0 and strains would be wrong. Start a new run file (unfix, fix anew)",
                dt_at_open_, update->dt, path_);
   check_request_unchanged();  // after the timestep's own, clearer message
+  // the blocks' steps go forward: after reset_timestep to an earlier step a block spanned the
+  // reset (step_last before step_first) and the file's steps went back (4010 ... 5000, then
+  // 10 ... 1000), which a later continuation's step check cannot read (a run only: init also
+  // comes with write_restart, which writes no block)
+  const std::int64_t measured = std::max<std::int64_t>(measured_up_to_, last_sample_);
+  if (update->whichflag == 1 && update->ntimestep < measured)
+    error->all(FLERR,
+               "Fix chute/h5: the run starts at step {}, before step {} already measured into "
+               "{} (reset_timestep to an earlier step?): its blocks' steps would go back. Use "
+               "a new run file (unfix, fix anew), or reset_timestep to {} or later",
+               update->ntimestep, measured, path_, measured);
 }
 
 void FixChuteH5::end_of_step() {

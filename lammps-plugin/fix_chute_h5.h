@@ -77,6 +77,8 @@ class FixChuteH5 : public Fix {
   chutecorr::RunMetadata user_attrs_;
   std::unique_ptr<chutecorr::RunFileWriter> writer_;
   bigint last_sample_ = -1;
+  // the last step of the file's blocks when it was opened (an appended file's; none: kNoStep)
+  std::int64_t measured_up_to_ = chutecorr::RunFileWriter::kNoStep;
 };
 
 }  // namespace LAMMPS_NS

@@ -401,6 +401,7 @@ RunFileWriter::RunFileWriter(const std::string &given, Mode mode, const BlockSha
                          "new file instead");
     nblocks_ = static_cast<long>(old.blocks.size());
     for (const Block &b : old.blocks) held_last_steps_.push_back(static_cast<double>(b.step_last));
+    if (!old.blocks.empty()) last_step_ = old.blocks.back().step_last;
     Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file.valid()) throw RunFileError("cannot open " + path + " for appending");
     // continue the frame tables after their last complete frame
@@ -524,6 +525,7 @@ bool RunFileWriter::flush() {
     append_row(file, "blocks/samples", {}, row, &b.samples);
     append_row(file, "blocks/step_first", {}, row, &first);
     append_row(file, "blocks/step_last", {}, row, &last);
+    last_step_ = b.step_last;
     ++row;
   }
   for (const auto &[name, v] : raised_numbers_) {
@@ -562,6 +564,7 @@ long RunFileWriter::continue_from(std::int64_t from, bool rewind) {
   const long dropped = nblocks_ - kept;
   nblocks_ = kept;
   held_last_steps_.resize(kept);
+  last_step_ = kept ? static_cast<std::int64_t>(held_last_steps_.back()) : kNoStep;
   long frames = 0;
   while (frames < nframes_ && held_frame_steps_[frames] <= static_cast<double>(from)) ++frames;
   nframes_ = frames;

@@ -405,6 +405,12 @@ INSTANTIATE_TEST_SUITE_P(
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C\nrun 20\ntimestep 0.02\n"),
                  "the timestep changed from 0.01 to 0.02"},
+        // reset_timestep back between runs: the file's steps went back (4010 ... 5000, then
+        // 10 ... 1000) and a block spanned the reset, exit 0
+        BadInput{"TimestepResetBackMidFile",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\nrun 100\nreset_timestep 0\n"),
+                 "the run starts at step 0, before step 100 already measured into x.h5"},
         // given twice, the first value was dropped without a word; an empty name failed in HDF5
         BadInput{"AttrGivenTwice", h5("attr kn 1e5 attr kn 2e5"), "attr kn is given twice"},
         BadInput{"AttrNameNotAWord", h5("attr ' ' 5"), "attr name must be a word"},
