@@ -1045,29 +1045,44 @@ TEST(RunFileFromLammps, ASigtermInsideABlocksWriteWaitsForTheFileToClose) {
   }
 }
 
+namespace {
+// A 6 d x 6 d pile of 60 grains on fix chute/base, measured into run.h5 (a block every 5
+// samples); `grains` come after the fill, before the flow group is made, `fixes` after the
+// integrator.
+std::string small_measured_scene(const std::string &grains = "", const std::string &fixes = "") {
+  return chute_preamble(6, 6, 12) + "fix s all chute/base 25 btype 2 seed 3 fill 60\n" + grains +
+         "group flow type 1\n"
+         "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\n"
+         "pair_coeff * *\nneigh_modify exclude type 2 2\ntimestep 1e-4\n"
+         "fix i flow nve/sphere\n" +
+         fixes +
+         "compute L flow chute/layer every 10 lags 10 bulk 2 0.5\n"
+         "compute C flow chute/corr L\n"
+         "fix H flow chute/h5 10 5 run.h5 corr C\n";
+}
+
+// What `fitcorr fit FILE` prints (its output and its warnings); it must exit 0.
+std::string fitcorr_fit_of(const std::string &file) {
+  const std::string out = file + ".fit.txt";
+  const std::string cmd = std::string(CHUTECORR_FITCORR) + " fit " + file + " > " + out + " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream f(out);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+}  // namespace
+
 // A leaking base (a grain below the lowest base grain) is flagged: a warning, the run file's
 // grains_below_base_max, and fitcorr's warning.
 TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
-  LmpRun r = run_lmp(chute_preamble(6, 6, 12) +
-                         "fix s all chute/base 25 btype 2 seed 3 fill 60\n"
-                         "create_atoms 1 single 3.0 3.0 -2.5\n"  // under the base
-                         "group flow type 1\n"
-                         "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\n"
-                         "pair_coeff * *\nneigh_modify exclude type 2 2\ntimestep 1e-4\n"
-                         "fix i flow nve/sphere\nfix s2 all setforce NULL NULL NULL\n"
-                         "compute L flow chute/layer every 10 lags 10 bulk 2 0.5\n"
-                         "compute C flow chute/corr L\n"
-                         "fix H flow chute/h5 10 5 run.h5 corr C\nrun 2000\n",
+  LmpRun r = run_lmp(small_measured_scene("create_atoms 1 single 3.0 3.0 -2.5\n",  // under the base
+                                          "fix s2 all setforce NULL NULL NULL\n") +
+                         "run 2000\n",
                      1);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("below the lowest base grain"), std::string::npos) << r.output;
   auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
   EXPECT_GE(rf.meta.number("grains_below_base_max"), 1);
-  std::string cmd =
-      std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 > " + r.dir + "/fit.txt 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  std::ifstream f(r.dir + "/fit.txt");
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string text = fitcorr_fit_of(r.dir + "/run.h5");
   EXPECT_NE(text.find("below the base during the run"), std::string::npos) << text;
 }
 
@@ -1075,15 +1090,7 @@ TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
 // profile bin: it was left out without a word. Now a warning, the run file's
 // grains_above_profiles_max, and fitcorr's warning; a run without one records 0.
 TEST(InputScript, GrainsAboveTheProfilesAreFlaggedInTheRunFileAndByFitcorr) {
-  const std::string scene = chute_preamble(6, 6, 12) +
-                            "fix s all chute/base 25 btype 2 seed 3 fill 60\n"
-                            "group flow type 1\n"
-                            "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\n"
-                            "pair_coeff * *\nneigh_modify exclude type 2 2\ntimestep 1e-4\n"
-                            "fix i flow nve/sphere\n"
-                            "compute L flow chute/layer every 10 lags 10 bulk 2 0.5\n"
-                            "compute C flow chute/corr L\n"
-                            "fix H flow chute/h5 10 5 run.h5 corr C\n";
+  const std::string scene = small_measured_scene();
   // one grain at z = 8, thrown up at 50 sqrt(g d) through the fill's falling grains: it, or one
   // it knocks up, passes the top (z = 12) within the run. Blocks of 1000 samples: the file's only
   // block is the partial one written at the end, whose attributes were those of the file's start
@@ -1099,11 +1106,7 @@ TEST(InputScript, GrainsAboveTheProfilesAreFlaggedInTheRunFileAndByFitcorr) {
   EXPECT_NE(r.output.find("grains above the profiles' top at step"), std::string::npos) << r.output;
   auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
   EXPECT_GE(rf.meta.number("grains_above_profiles_max"), 1);
-  std::string cmd =
-      std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 > " + r.dir + "/fit.txt 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  std::ifstream f(r.dir + "/fit.txt");
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string text = fitcorr_fit_of(r.dir + "/run.h5");
   EXPECT_NE(text.find("above the profiles' top"), std::string::npos) << text;
   LmpRun calm = run_lmp(scene + "run 200\n", 1);
   ASSERT_EQ(calm.exit_code, 0) << calm.output;

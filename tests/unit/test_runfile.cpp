@@ -129,24 +129,18 @@ TEST(RunFile, AnAppendFromAnOlderStepIsRefusedOrRewound) {
   // no dataset keeps a row of the dropped blocks (a reader reading one whole saw them)
   hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
-  for (const BlockArray &a : Block::arrays(shape)) {
-    hid_t d = H5Dopen2(f, a.name, H5P_DEFAULT);
-    hid_t space = H5Dget_space(d);
-    hsize_t dims[8];
-    H5Sget_simple_extent_dims(space, dims, nullptr);
-    EXPECT_EQ(dims[0], 3u) << a.name;
-    H5Sclose(space);
-    H5Dclose(d);
-  }
-  for (const char *name : {"frames/data", "frames/index"}) {
+  auto rows = [f](const char *name) {
     hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
     hid_t space = H5Dget_space(d);
-    hsize_t dims[2];
+    hsize_t dims[8] = {0};
     H5Sget_simple_extent_dims(space, dims, nullptr);
-    EXPECT_EQ(dims[0], std::string(name) == "frames/data" ? 6u : 3u) << name;
     H5Sclose(space);
     H5Dclose(d);
-  }
+    return dims[0];
+  };
+  for (const BlockArray &a : Block::arrays(shape)) EXPECT_EQ(rows(a.name), 3u) << a.name;
+  EXPECT_EQ(rows("frames/index"), 3u);
+  EXPECT_EQ(rows("frames/data"), 6u);  // two grains a frame
   H5Fclose(f);
   std::remove(path.c_str());
 }
