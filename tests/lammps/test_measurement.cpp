@@ -114,25 +114,24 @@ TEST(Layer, GrainsMovedBetweenRunsStartTheirLagsAfresh) {
   // step 300: all three planes again, exact
   EXPECT_EQ(r.result("n_later"), 48);
   EXPECT_LT(rel(r.result("vx_later"), 42.5), 1e-10);
+  // `before`, a restart file written and read back into a new scene, the measurement again
+  const auto through_restart = [&](const std::string &before) {
+    return free_streaming() + measure + before +
+           "write_restart s.restart\nclear\nplugin load PLUGIN\n"
+           "read_restart s.restart\npair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
+           "timestep 0.001\nneigh_modify delay 0 every 1 check yes\nfix nve all nve\n" +
+           measure;
+  };
   // runs that follow each other, through a restart file too, move nothing: no alarm, all exact
-  LmpRun plain =
-      run_lmp(free_streaming() + measure +
-              "run 150\nrun 37\nrun 13\nwrite_restart s.restart\nclear\nplugin load PLUGIN\n"
-              "read_restart s.restart\npair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
-              "timestep 0.001\nneigh_modify delay 0 every 1 check yes\nfix nve all nve\n" +
-              measure + "run 50\n" + print_results({{"n", "c_L[1][1]"}, {"vx", "c_L[1][2]"}}));
+  LmpRun plain = run_lmp(through_restart("run 150\nrun 37\nrun 13\n") + "run 50\n" +
+                         print_results({{"n", "c_L[1][1]"}, {"vx", "c_L[1][2]"}}));
   ASSERT_EQ(plain.exit_code, 0) << plain.output;
   EXPECT_EQ(plain.output.find("moved between runs"), std::string::npos) << plain.output;
   EXPECT_EQ(plain.result("n"), 48);
   EXPECT_LT(rel(plain.result("vx"), 42.5), 1e-10);
   // moved after the restart file was read, before the run: caught from the file's positions
-  LmpRun restarted =
-      run_lmp(free_streaming() + measure +
-              "run 150\nwrite_restart s.restart\nclear\nplugin load PLUGIN\n"
-              "read_restart s.restart\npair_style zero 1.0\npair_coeff * *\ncomm_modify vel yes\n"
-              "timestep 0.001\nneigh_modify delay 0 every 1 check yes\nfix nve all nve\n" +
-              measure + "set group low y 0.25\nrun 50\n" +
-              print_results({{"n", "c_L[1][1]"}, {"vy", "c_L[1][3]"}}));
+  LmpRun restarted = run_lmp(through_restart("run 150\n") + "set group low y 0.25\nrun 50\n" +
+                             print_results({{"n", "c_L[1][1]"}, {"vy", "c_L[1][3]"}}));
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   EXPECT_EQ(restarted.result("n"), 32);
   EXPECT_LT(rel(restarted.result("vy"), 3.0), 1e-10);
