@@ -1060,13 +1060,20 @@ std::string small_measured_scene(const std::string &grains = "", const std::stri
          "fix H flow chute/h5 10 5 run.h5 corr C\n";
 }
 
-// What `fitcorr fit FILE` prints (its output and its warnings); it must exit 0.
-std::string fitcorr_fit_of(const std::string &file) {
-  const std::string out = file + ".fit.txt";
-  const std::string cmd = std::string(CHUTECORR_FITCORR) + " fit " + file + " > " + out + " 2>&1";
+// A run that ended well but saw something wrong with its pile is flagged three times: LAMMPS's
+// warning, the run file's attribute (at least one grain), and fitcorr fit's warning.
+void expect_flagged(const LmpRun &r, const std::string &warning, const std::string &attribute,
+                    const std::string &fitcorr_warning) {
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(warning), std::string::npos) << r.output;
+  EXPECT_GE(chutecorr::read_run_file(r.dir + "/run.h5").meta.number(attribute), 1);
+  const std::string out = r.dir + "/fit.txt";
+  const std::string cmd =
+      std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 > " + out + " 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream f(out);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(fitcorr_warning), std::string::npos) << text;
 }
 }  // namespace
 
@@ -1077,12 +1084,8 @@ TEST(InputScript, ALeakingBaseIsFlaggedInTheRunFileAndByFitcorr) {
                                           "fix s2 all setforce NULL NULL NULL\n") +
                          "run 2000\n",
                      1);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("below the lowest base grain"), std::string::npos) << r.output;
-  auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
-  EXPECT_GE(rf.meta.number("grains_below_base_max"), 1);
-  const std::string text = fitcorr_fit_of(r.dir + "/run.h5");
-  EXPECT_NE(text.find("below the base during the run"), std::string::npos) << text;
+  expect_flagged(r, "below the lowest base grain", "grains_below_base_max",
+                 "below the base during the run");
 }
 
 // A grain thrown above the profiles' top (the box top when fix chute/h5 was defined) is in no
@@ -1101,12 +1104,8 @@ TEST(InputScript, GrainsAboveTheProfilesAreFlaggedInTheRunFileAndByFitcorr) {
                          "set group thrown density 1.90985931710274\n"
                          "velocity thrown set 0 0 50\ngroup flow type 1\nrun 2000\n",
                      1);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("grains above the profiles' top at step"), std::string::npos) << r.output;
-  auto rf = chutecorr::read_run_file(r.dir + "/run.h5");
-  EXPECT_GE(rf.meta.number("grains_above_profiles_max"), 1);
-  const std::string text = fitcorr_fit_of(r.dir + "/run.h5");
-  EXPECT_NE(text.find("above the profiles' top"), std::string::npos) << text;
+  expect_flagged(r, "grains above the profiles' top at step", "grains_above_profiles_max",
+                 "above the profiles' top");
   LmpRun calm = run_lmp(scene + "run 200\n", 1);
   ASSERT_EQ(calm.exit_code, 0) << calm.output;
   EXPECT_EQ(chutecorr::read_run_file(calm.dir + "/run.h5").meta.number("grains_above_profiles_max"),
