@@ -44,9 +44,14 @@ struct SyntheticRun {
   }
   double gammadot(double z) const { return 1.5 * bagnold_a * std::sqrt(h - z); }
 
+  // the shape of its blocks (what a writer appending to its file must give)
+  chutecorr::BlockShape shape() const {
+    return {static_cast<int>(lags_tau.size()), static_cast<int>(comps.size()), nr, 0, nz};
+  }
+
   void write(const std::string &path) const {
     using namespace chutecorr;
-    BlockShape shape{static_cast<int>(lags_tau.size()), static_cast<int>(comps.size()), nr, 0, nz};
+    const BlockShape shape = this->shape();
     RunDescription d;
     for (size_t c = 0; c < comps.size(); ++c) d.components += (c ? "," : "") + comps[c];
     d.dr = dr;

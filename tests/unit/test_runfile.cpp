@@ -56,7 +56,7 @@ TEST(RunFile, CreateRefusesAnExistingFileAndAppendContinuesIt) {
   s.blocks = 2;
   std::string path = temp_path("append.h5");
   s.write(path);
-  BlockShape shape{4, 6, s.nr, 0, s.nz};
+  const BlockShape shape = s.shape();
   EXPECT_THROW(RunFileWriter(path, RunFileWriter::Mode::create, shape, {}), RunFileError);
   {
     RunFileWriter w(path, RunFileWriter::Mode::append, shape, {});
@@ -87,7 +87,7 @@ TEST(RunFile, AnAppendFromAnOlderStepIsRefusedOrRewound) {
   std::string path = temp_path("rewind.h5");
   s.write(path);
   const RunFile before = read_run_file(path);
-  BlockShape shape{4, 6, s.nr, 0, s.nz};
+  const BlockShape shape = s.shape();
   {
     RunFileWriter w(path, RunFileWriter::Mode::append, shape, {});
     EXPECT_EQ(w.continue_from(3999, false), 0);  // goes on after the last block: nothing to do
@@ -153,7 +153,7 @@ TEST(RunFile, ARaisedNumberKeepsAnEarlierRunsAlarmWhenAppendedTo) {
   s.blocks = 1;
   std::string path = temp_path("raised.h5");
   s.write(path);
-  BlockShape shape{4, 6, s.nr, 0, s.nz};
+  const BlockShape shape = s.shape();
   auto append_with = [&](double v) {
     RunFileWriter w(path, RunFileWriter::Mode::append, shape, {});
     Block b;
@@ -184,7 +184,7 @@ TEST(RunFile, ASecondWriterOfOneFileIsRefusedWhileTheFirstLives) {
   s.blocks = 2;
   const std::string path = temp_path("two_writers.h5");
   s.write(path);
-  const BlockShape shape{4, 6, s.nr, 0, s.nz};
+  const BlockShape shape = s.shape();
   Block b;
   b.resize(shape);
   b.samples = 3;
