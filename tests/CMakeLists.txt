@@ -78,6 +78,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME ColumnResumesFromTheNewestWholeRestartFile
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(ColumnResumesFromTheNewestWholeRestartFile PROPERTIES TIMEOUT 600)
+  # a column's run folder made anew from the repository (a new machine): column.sh goes on
+  add_test(NAME ColumnFolderIsMadeAnewFromTheRepository
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_from_git.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(ColumnFolderIsMadeAnewFromTheRepository PROPERTIES TIMEOUT 600)
   # a study started twice stops at once; private copies never change under a running job
   add_test(NAME BenchStudiesLockTheirFolderAndKeepTheirCopiesApart
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/study_lock.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
