@@ -333,9 +333,9 @@ void FixChuteH5::init() {
                "in tau0 and strains would be wrong. Start a new run file (unfix, fix anew)",
                dt_at_open_, update->dt, path_);
   check_request_unchanged();  // after the timestep's own, clearer message
-  // the blocks' steps go forward: after reset_timestep to an earlier step a block spanned the
-  // reset (step_last before step_first) and the file's steps went back (4010 ... 5000, then
-  // 10 ... 1000), which a later continuation's step check cannot read (a run only: init also
+  // the blocks' steps go forward: after reset_timestep to an earlier step the file's steps went
+  // back (4010 ... 5000, then 10 ... 1000), a block unfinished at a run's end would span the
+  // reset, and a later continuation's step check could not read the file (a run only: init also
   // comes with write_restart, which writes no block)
   const std::int64_t measured = std::max<std::int64_t>(measured_up_to_, last_sample_);
   if (update->whichflag == 1 && update->ntimestep < measured)

@@ -103,9 +103,8 @@ class RunFileWriter {
   long nframes_ = 0, nframe_rows_ = 0;
   // of an appended file: each block's last step, each frame's step and its first row after it
   std::vector<double> held_last_steps_, held_frame_steps_, held_frame_row_ends_;
-  bool shrink_index_ = false;
-  std::int64_t last_step_ =
-      kNoStep;  // blocks were dropped: the block index shrinks before new rows
+  bool shrink_index_ = false;  // blocks were dropped: the block index shrinks before new rows
+  std::int64_t last_step_ = kNoStep;
   BlockShape shape_;
   std::vector<LayerFrameRecord> pending_frames_;
   double pending_frame_values_ = 0;  // what they will write (counted as they come: asked per frame)
