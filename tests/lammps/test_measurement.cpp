@@ -1009,12 +1009,17 @@ TEST(InputScript, AContinuationFromAnOlderRestartFileIsRefusedOrRewound) {
 
 // A killed run's file opens with the standard tools as it is (no h5clear).
 TEST(RunFileFromLammps, AKilledRunsFileOpensInH5dump) {
-  // a block every 5 10^4 steps, ~2 s here (a write of a few ms: a kill lands inside one about
-  // once in 500 runs, where the file may be left inconsistent, as docs/run-file.md says; with a
-  // block every 0.2 s it did about once in 50)
-  std::string in =
-      free_streaming() + kMeasure + "fix H all chute/h5 10 5000 run.h5 corr C\nrun 100000000\n";
-  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 8");
+  // a block every 5 10^4 steps; killed just after the first, between two writes, at fix print's
+  // line of step 50010 (defined after step 0, at which it would print too). A kill inside a
+  // write, a few ms of each block, may leave the file inconsistent, as docs/run-file.md says. A
+  // kill after 8 s found no block written on a machine 3x slower, under load.
+  std::string in = free_streaming() + kMeasure +
+                   "fix H all chute/h5 10 5000 run.h5 corr C\nrun 10\n"
+                   "fix mark all print 50010 \"first block written\" file marker.txt screen no\n"
+                   "run 100000000\n";
+  LmpRun r = run_lmp(in, 1, "",
+                     std::string("bash ") + CHUTECORR_SOURCE_DIR +
+                         "/tests/lammps/kill_after_line.sh marker.txt 'first block written' 300");
   ASSERT_EQ(r.exit_code, 128 + 9) << r.output;
   ASSERT_GE(chutecorr::read_run_file(r.dir + "/run.h5").blocks.size(), 1u);
   std::string cmd = "h5dump -H '" + r.dir + "/run.h5' > '" + r.dir + "/dump.txt' 2>&1";
