@@ -393,13 +393,18 @@ TEST(RunFileFromLammps, TwoDimensionalMapOnOneAndTwoRanksAndItsHeatMaps) {
 // (docs/run-file.md): blocks of 500 samples (~0.4 s of this run apart, ~4 ms to write) keep the
 // chance of killing a write below 1 %, as in a real run (a block every ~10 s).
 TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
-  // 500 samples per block every 10 steps; SIGKILL after about five seconds of a long run
-  std::string in =
-      free_streaming() + kMeasure + "fix H all chute/h5 10 500 run.h5 corr C\nrun 100000000\n";
-  LmpRun r = run_lmp(in, 1, "", "timeout -s KILL 5");
+  // 500 samples per block every 10 steps; SIGKILL of a long run once five blocks are written
+  // (fix print's line at step 25010; after a fixed 5 s a slow, loaded machine had written none)
+  std::string in = free_streaming() + kMeasure +
+                   "fix H all chute/h5 10 500 run.h5 corr C\nrun 10\n"
+                   "fix mark all print 25010 \"five blocks written\" file marker.txt screen no\n"
+                   "run 100000000\n";
+  LmpRun r = run_lmp(in, 1, "",
+                     std::string("bash ") + CHUTECORR_SOURCE_DIR +
+                         "/tests/lammps/kill_after_line.sh marker.txt 'five blocks written' 300");
   EXPECT_EQ(r.exit_code, 128 + 9) << r.output;
   chutecorr::RunFile rf = chutecorr::read_run_file(r.dir + "/run.h5");
-  ASSERT_GE(rf.blocks.size(), 1u);
+  ASSERT_GE(rf.blocks.size(), 5u);
   for (const auto &b : rf.blocks) EXPECT_EQ(b.samples, 500);
   EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
 }
