@@ -389,19 +389,29 @@ TEST(RunFileFromLammps, TwoDimensionalMapOnOneAndTwoRanksAndItsHeatMaps) {
   EXPECT_NE(header.find("dx / d"), std::string::npos) << header;
 }
 
+namespace {
+// The free-streaming run measured into run.h5 (a block every `per_block` samples, a sample every
+// 10 steps), SIGKILLed once `blocks` blocks are written: at fix print's line of the step just
+// after them (the fix defined after step 0, at which it would print too), not after a time (a
+// fixed 8 s found no block written on a machine 3x slower, under load).
+LmpRun killed_after_blocks(int per_block, int blocks) {
+  const std::string at = std::to_string(10 * per_block * blocks + 10);
+  const std::string in = free_streaming() + kMeasure + "fix H all chute/h5 10 " +
+                         std::to_string(per_block) + " run.h5 corr C\nrun 10\n" +
+                         "fix mark all print " + at +
+                         " \"blocks written\" file marker.txt screen no\nrun 100000000\n";
+  return run_lmp(in, 1, "",
+                 std::string("bash ") + CHUTECORR_SOURCE_DIR +
+                     "/tests/lammps/kill_after_line.sh marker.txt 'blocks written' 300");
+}
+}  // namespace
+
 // A kill lands between blocks in all but the few milliseconds a block takes to be written
 // (docs/run-file.md): blocks of 500 samples (~0.4 s of this run apart, ~4 ms to write) keep the
 // chance of killing a write below 1 %, as in a real run (a block every ~10 s).
 TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
   // 500 samples per block every 10 steps; SIGKILL of a long run once five blocks are written
-  // (fix print's line at step 25010; after a fixed 5 s a slow, loaded machine had written none)
-  std::string in = free_streaming() + kMeasure +
-                   "fix H all chute/h5 10 500 run.h5 corr C\nrun 10\n"
-                   "fix mark all print 25010 \"five blocks written\" file marker.txt screen no\n"
-                   "run 100000000\n";
-  LmpRun r = run_lmp(in, 1, "",
-                     std::string("bash ") + CHUTECORR_SOURCE_DIR +
-                         "/tests/lammps/kill_after_line.sh marker.txt 'five blocks written' 300");
+  LmpRun r = killed_after_blocks(500, 5);
   EXPECT_EQ(r.exit_code, 128 + 9) << r.output;
   chutecorr::RunFile rf = chutecorr::read_run_file(r.dir + "/run.h5");
   ASSERT_GE(rf.blocks.size(), 5u);
@@ -1014,17 +1024,9 @@ TEST(InputScript, AContinuationFromAnOlderRestartFileIsRefusedOrRewound) {
 
 // A killed run's file opens with the standard tools as it is (no h5clear).
 TEST(RunFileFromLammps, AKilledRunsFileOpensInH5dump) {
-  // a block every 5 10^4 steps; killed just after the first, between two writes, at fix print's
-  // line of step 50010 (defined after step 0, at which it would print too). A kill inside a
-  // write, a few ms of each block, may leave the file inconsistent, as docs/run-file.md says. A
-  // kill after 8 s found no block written on a machine 3x slower, under load.
-  std::string in = free_streaming() + kMeasure +
-                   "fix H all chute/h5 10 5000 run.h5 corr C\nrun 10\n"
-                   "fix mark all print 50010 \"first block written\" file marker.txt screen no\n"
-                   "run 100000000\n";
-  LmpRun r = run_lmp(in, 1, "",
-                     std::string("bash ") + CHUTECORR_SOURCE_DIR +
-                         "/tests/lammps/kill_after_line.sh marker.txt 'first block written' 300");
+  // a block every 5 10^4 steps; killed just after the first, between two writes (a kill inside
+  // a write, a few ms of each block, may leave the file inconsistent, as docs/run-file.md says)
+  LmpRun r = killed_after_blocks(5000, 1);
   ASSERT_EQ(r.exit_code, 128 + 9) << r.output;
   ASSERT_GE(chutecorr::read_run_file(r.dir + "/run.h5").blocks.size(), 1u);
   std::string cmd = "h5dump -H '" + r.dir + "/run.h5' > '" + r.dir + "/dump.txt' 2>&1";
