@@ -400,8 +400,7 @@ RunFileWriter::RunFileWriter(const std::string &given, Mode mode, const BlockSha
                          " was written by an older chutecorr (no layer/u2_inst); append to a "
                          "new file instead");
     nblocks_ = static_cast<long>(old.blocks.size());
-    for (const Block &b : old.blocks) held_last_steps_.push_back(static_cast<double>(b.step_last));
-    if (!old.blocks.empty()) last_step_ = old.blocks.back().step_last;
+    for (const Block &b : old.blocks) block_last_steps_.push_back(b.step_last);
     Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file.valid()) throw RunFileError("cannot open " + path + " for appending");
     // continue the frame tables after their last complete frame
@@ -525,7 +524,7 @@ bool RunFileWriter::flush() {
     append_row(file, "blocks/samples", {}, row, &b.samples);
     append_row(file, "blocks/step_first", {}, row, &first);
     append_row(file, "blocks/step_last", {}, row, &last);
-    last_step_ = b.step_last;
+    block_last_steps_.push_back(b.step_last);
     ++row;
   }
   for (const auto &[name, v] : raised_numbers_) {
@@ -551,20 +550,19 @@ bool RunFileWriter::flush() {
 
 long RunFileWriter::continue_from(std::int64_t from, bool rewind) {
   long kept = 0;
-  while (kept < nblocks_ && held_last_steps_[kept] <= static_cast<double>(from)) ++kept;
+  while (kept < nblocks_ && block_last_steps_[kept] <= from) ++kept;
   if (kept == nblocks_) return 0;
   if (!rewind)
     throw RunFileError(
         "run file " + path_ + " holds blocks up to step " +
-        KeywordArgs::show(held_last_steps_.back()) + ", but this run goes on from step " +
+        std::to_string(block_last_steps_.back()) + ", but this run goes on from step " +
         std::to_string(from) +
         " (a restart file older than the file's last block?): the steps after it would be "
         "counted twice. Go on from a newer restart file, or drop those blocks with mode rewind "
         "(inputs/chute.in: -var h5mode rewind)");
   const long dropped = nblocks_ - kept;
   nblocks_ = kept;
-  held_last_steps_.resize(kept);
-  last_step_ = kept ? static_cast<std::int64_t>(held_last_steps_.back()) : kNoStep;
+  block_last_steps_.resize(kept);
   long frames = 0;
   while (frames < nframes_ && held_frame_steps_[frames] <= static_cast<double>(from)) ++frames;
   nframes_ = frames;

@@ -81,7 +81,9 @@ class RunFileWriter {
   long blocks() const { return nblocks_; }
   // the last step of the file's last block, kept or written (kNoStep: none)
   static constexpr std::int64_t kNoStep = INT64_MIN;
-  std::int64_t last_step() const { return last_step_; }
+  std::int64_t last_step() const {
+    return block_last_steps_.empty() ? kNoStep : block_last_steps_.back();
+  }
   // A run that goes on from step `from` (its restart file's): blocks the file holds beyond it
   // would count those steps twice (a continuation from a restart file older than the file's last
   // block). Refused with a RunFileError naming both steps; with `rewind`, they (and the raw frames
@@ -101,10 +103,10 @@ class RunFileWriter {
   std::string path_;
   long nblocks_ = 0;
   long nframes_ = 0, nframe_rows_ = 0;
-  // of an appended file: each block's last step, each frame's step and its first row after it
-  std::vector<double> held_last_steps_, held_frame_steps_, held_frame_row_ends_;
+  std::vector<std::int64_t> block_last_steps_;  // of every block, held or written
+  // of an appended file: each frame's step and its first row after it
+  std::vector<double> held_frame_steps_, held_frame_row_ends_;
   bool shrink_index_ = false;  // blocks were dropped: the block index shrinks before new rows
-  std::int64_t last_step_ = kNoStep;
   BlockShape shape_;
   std::vector<LayerFrameRecord> pending_frames_;
   double pending_frame_values_ = 0;  // what they will write (counted as they come: asked per frame)
