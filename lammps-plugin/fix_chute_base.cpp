@@ -147,7 +147,7 @@ void FixChuteBase::setup(int vflag) {
       atom->v[i][0] = atom->v[i][1] = atom->v[i][2] = 0.0;
       atom->omega[i][0] = atom->omega[i][1] = atom->omega[i][2] = 0.0;
     }
-  check_restored_timestep();
+  check_restored_scene();
   post_force(vflag);
 }
 

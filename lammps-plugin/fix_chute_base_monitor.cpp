@@ -2,6 +2,10 @@
 // detector, the stationarity verdict and what of it goes into restart files.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "atom.h"
 #include "comm.h"
@@ -10,6 +14,8 @@
 #include "core/steady_state.h"
 #include "error.h"
 #include "fix_chute_base.h"
+#include "force.h"
+#include "pair.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -137,24 +143,62 @@ double FixChuteBase::drift_per_million(int q, bool error) const {
 }
 
 namespace {
-// closes the scene the window's samples were taken in (files written before it end with samples)
+// close the scene the window's samples were taken in: kSceneMark after theta, g, dt (older
+// files), kSceneAndContactMark after theta, g, dt and the contact law (older still: no mark)
 constexpr double kSceneMark = 7.0e300;
+constexpr double kSceneAndContactMark = 7.5e300;
+
+// A style and its accelerated variants (-sf omp, ...) are one contact law.
+std::string without_accelerator_suffix(std::string style) {
+  for (const char *suffix : {"/kk/host", "/kk/device", "/kk", "/omp", "/opt", "/intel", "/gpu"}) {
+    const std::string s(suffix);
+    if (style.size() > s.size() && style.compare(style.size() - s.size(), s.size(), s) == 0)
+      return style.substr(0, style.size() - s.size());
+  }
+  return style;
+}
 bool differ(double a, double b) {
   return std::fabs(a - b) > 1e-12 * std::max(std::fabs(a), std::fabs(b));
 }
 }  // namespace
 
+// The contact law as a number: a hash (FNV-1a, 64 bits) of the pair style's name and of the
+// record it writes into restart files itself (its settings and per-type coefficients, e.g. kn,
+// kt, gamma_n, gamma_t, mu of gran/hertz/history), so a change of any of them is seen without this
+// fix knowing any style's members. 0: no pair style.
+std::uint64_t FixChuteBase::contact_law() const {
+  if (!force->pair || !force->pair_style) return 0;
+  std::string record = without_accelerator_suffix(force->pair_style);
+  record.push_back('\0');
+  if (force->pair->restartinfo) {
+    char *data = nullptr;
+    size_t size = 0;
+    FILE *fp = open_memstream(&data, &size);
+    if (fp) {
+      force->pair->write_restart(fp);
+      fclose(fp);
+      record.append(data, size);
+    }
+    free(data);
+  }
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (unsigned char c : record) hash = (hash ^ c) * 1099511628211ULL;
+  return hash;
+}
+
 // The stationarity window goes into restart files, so a chunked run keeps its verdict; the
 // flow-state and breathing windows start anew. Layout: count of the values that follow, the
 // window in steps (0: none yet), then the samples (step, h, <v_x>, ke), then the scene they were
-// taken in (theta, g, dt) and kSceneMark.
+// taken in (theta, g, dt, the contact law as two exact 32-bit halves) and kSceneAndContactMark.
 void FixChuteBase::write_restart(FILE *fp) {
   std::vector<double> buf{0.0, stationarity_ ? stationarity_->window_steps() : 0.0};
   if (stationarity_) {
     std::vector<double> flat = stationarity_->pack();
     buf.insert(buf.end(), flat.begin(), flat.end());
   }
-  buf.insert(buf.end(), {theta_deg_, g_, update->dt, kSceneMark});
+  const std::uint64_t law = contact_law();
+  buf.insert(buf.end(), {theta_deg_, g_, update->dt, static_cast<double>(law >> 32),
+                         static_cast<double>(law & 0xffffffffULL), kSceneAndContactMark});
   buf[0] = static_cast<double>(buf.size() - 1);
   if (comm->me == 0) {
     int size = static_cast<int>(buf.size() * sizeof(double));
@@ -168,11 +212,13 @@ void FixChuteBase::restart(char *raw) {
   const size_t n = static_cast<size_t>(buf[0]);
   if (n < 1 || !(buf[1] > 0)) return;
   size_t end = n + 1;  // one past the last sample value
-  if (n >= 5 && buf[n] == kSceneMark) {
+  const bool with_contact = n >= 7 && buf[n] == kSceneAndContactMark;
+  if (with_contact || (n >= 5 && buf[n] == kSceneMark)) {
     // A state continued at another angle or gravity (-var restart with another -var theta) is a
     // pile that relaxes: the old scene's window said "stationary" of it until it slid past.
-    const double theta = buf[n - 3], g = buf[n - 2];
-    end = n - 3;
+    const size_t scene = with_contact ? n - 5 : n - 3;  // theta, g, dt [, law's halves]
+    const double theta = buf[scene], g = buf[scene + 1];
+    end = scene;
     if (differ(theta, theta_deg_) || differ(g, g_)) {
       if (comm->me == 0)
         error->warning(FLERR,
@@ -181,7 +227,11 @@ void FixChuteBase::restart(char *raw) {
                        theta, g, theta_deg_, g_);
       return;
     }
-    restored_dt_ = buf[n - 1];  // the timestep is set after this fix: checked at setup
+    // the timestep and the pair style are set after this fix: checked at setup
+    restored_dt_ = buf[scene + 2];
+    if (with_contact)
+      restored_contact_law_ = (static_cast<std::uint64_t>(buf[scene + 3]) << 32) |
+                              static_cast<std::uint64_t>(buf[scene + 4]);
   }
   const double w = stationary_.window > 0 ? stationary_.window : buf[1];
   stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
@@ -189,8 +239,9 @@ void FixChuteBase::restart(char *raw) {
 }
 
 // The window's samples are so many steps apart; at another timestep a drift per step means
-// another drift per time.
-void FixChuteBase::check_restored_timestep() {
+// another drift per time. Under another contact law (kn, damping, friction: a restart continued
+// with another pair_style) the pile relaxes to another state, as at another angle.
+void FixChuteBase::check_restored_scene() {
   if (restored_dt_ > 0 && stationarity_ && differ(update->dt, restored_dt_)) {
     stationarity_->clear();
     if (comm->me == 0)
@@ -199,5 +250,15 @@ void FixChuteBase::check_restored_timestep() {
                      "{}: its stationarity verdict starts afresh",
                      restored_dt_, update->dt);
   }
+  if (restored_contact_law_ != 0 && stationarity_ && restored_contact_law_ != contact_law()) {
+    stationarity_->clear();
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix chute/base: the restart file's pile ran under another contact law "
+                     "(pair style {} or its coefficients changed): its stationarity verdict "
+                     "starts afresh",
+                     force->pair_style ? force->pair_style : "none");
+  }
   restored_dt_ = -1;
+  restored_contact_law_ = 0;
 }

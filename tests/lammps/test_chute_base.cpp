@@ -324,22 +324,26 @@ TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
   EXPECT_NE(next.result("verdict"), 0);
 }
 
-// A state continued from a restart file at another angle (or timestep) is a pile that relaxes:
-// the restored window, of the old scene, said "stationary" (or "relaxing") of it until it slid
-// past. The window now starts afresh, with a warning; the same scene keeps it (test above).
-TEST(ChuteBase, ARestartAtAnotherAngleOrTimestepStartsTheVerdictAfresh) {
+// A state continued from a restart file at another angle (or timestep, or contact law) is a pile
+// that relaxes: the restored window, of the old scene, said "stationary" (or "relaxing") of it
+// until it slid past. The window now starts afresh, with a warning; the same scene keeps it (test
+// above).
+TEST(ChuteBase, ARestartInAnotherSceneStartsTheVerdictAfresh) {
   LmpRun r = run_lmp(small_scene(25, "steady 100 8 0.02 stationary 2500 0.01") +
                      "thermo 500\nrun 3000\nprint \"RESULT verdict $(f_scene[13])\"\n"
                      "write_restart s.restart\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_NE(r.result("verdict"), 0);
-  auto continued = [&](const char *theta, const char *dt) {
+  auto continued = [&](const char *theta, const char *dt,
+                       const char *contact = "4.0e5 NULL 100.0 0.0 0.5 0") {
     return run_lmp("plugin load PLUGIN\nread_restart " + r.dir +
                    "/s.restart\ngroup flow type 1\n"
                    "fix scene flow chute/base " +
                    theta +
                    " btype 2 steady 100 8 0.02 stationary 2500 0.01\n"
-                   "pair_style gran/hertz/history 4.0e5 NULL 100.0 0.0 0.5 0\npair_coeff * *\n"
+                   "pair_style gran/hertz/history " +
+                   contact +
+                   "\npair_coeff * *\n"
                    "neigh_modify exclude type 2 2\ntimestep " +
                    dt + "\nfix integrate flow nve/sphere\nrun 100\n" +
                    print_results({{"verdict", "f_scene[13]"}}));
@@ -355,6 +359,15 @@ TEST(ChuteBase, ARestartAtAnotherAngleOrTimestepStartsTheVerdictAfresh) {
   EXPECT_NE(faster.output.find("ran at timestep 0.0001, this run's is 0.0002"), std::string::npos)
       << faster.output;
   EXPECT_EQ(faster.result("verdict"), 0);
+  // a softer contact (the stiffness study's kn / 10) or another friction: another state
+  for (const char *contact : {"4.0e4 NULL 100.0 0.0 0.5 0", "4.0e5 NULL 100.0 0.0 0.3 0"}) {
+    LmpRun softer = continued("25", "1.0e-4", contact);
+    ASSERT_EQ(softer.exit_code, 0) << softer.output;
+    EXPECT_NE(softer.output.find("ran under another contact law (pair style gran/hertz/history"),
+              std::string::npos)
+        << softer.output;
+    EXPECT_EQ(softer.result("verdict"), 0) << contact;
+  }
   LmpRun same = continued("25", "1.0e-4");
   ASSERT_EQ(same.exit_code, 0) << same.output;
   EXPECT_EQ(same.output.find("verdict starts afresh"), std::string::npos) << same.output;
