@@ -391,17 +391,20 @@ TEST(RunFileFromLammps, TwoDimensionalMapOnOneAndTwoRanksAndItsHeatMaps) {
 
 namespace {
 // The free-streaming run measured into run.h5 (a block every `per_block` samples, a sample every
-// 10 steps), SIGKILLed once `blocks` blocks are written: at fix print's line of the step just
-// after them (the fix defined after step 0, at which it would print too), not after a time (a
-// fixed 8 s found no block written on a machine 3x slower, under load).
-LmpRun killed_after_blocks(int per_block, int blocks) {
+// 10 steps), SIGKILLed (or sent `signal`, `delay` s later) once `blocks` blocks are written: at
+// fix print's line of the step just after them (the fix defined after step 0, at which it would
+// print too), not after a time (a fixed 8 s found no block written on a machine 3x slower, under
+// load).
+LmpRun killed_after_blocks(int per_block, int blocks, const std::string &signal = "KILL",
+                           double delay = 0) {
   const std::string at = std::to_string(10 * per_block * blocks + 10);
   const std::string in = free_streaming() + kMeasure + "fix H all chute/h5 10 " +
                          std::to_string(per_block) + " run.h5 corr C\nrun 10\n" +
                          "fix mark all print " + at +
                          " \"blocks written\" file marker.txt screen no\nrun 100000000\n";
   return run_lmp(in, 1, "",
-                 std::string("bash ") + CHUTECORR_SOURCE_DIR +
+                 "KILL_SIGNAL=" + signal + " KILL_DELAY=" + std::to_string(delay) + " bash " +
+                     CHUTECORR_SOURCE_DIR +
                      "/tests/lammps/kill_after_line.sh marker.txt 'blocks written' 300");
 }
 }  // namespace
@@ -1040,15 +1043,15 @@ TEST(RunFileFromLammps, AKilledRunsFileOpensInH5dump) {
 // the writer is almost always inside a write: before, about every second SIGTERM left a file
 // whose data h5dump and h5py could not read (5 of 10 by hand); now every one of 8 must be whole.
 TEST(RunFileFromLammps, ASigtermInsideABlocksWriteWaitsForTheFileToClose) {
-  const std::string in =
-      free_streaming() + kMeasure + "fix H all chute/h5 10 1 run.h5 corr C\nrun 100000000\n";
   for (int k = 0; k < 8; ++k) {
-    const std::string after = std::to_string(1.0 + 0.13 * k);
-    LmpRun r = run_lmp(in, 1, "", "timeout --preserve-status -s TERM " + after);
+    // once two blocks are written (not after a fixed time: a slow machine had none by then), at
+    // points 0.13 s apart
+    const double after = 0.13 * k;
+    LmpRun r = killed_after_blocks(1, 2, "TERM", after);
     ASSERT_EQ(r.exit_code, 128 + 15) << r.output;
     chutecorr::RunFile f;
     ASSERT_NO_THROW(f = chutecorr::read_run_file(r.dir + "/run.h5")) << "killed after " << after;
-    EXPECT_GE(f.blocks.size(), 1u);
+    EXPECT_GE(f.blocks.size(), 2u);
     // every dataset read whole, as h5py and h5dump read (fitcorr's SWMR-capable reader reads
     // past the end the superblock records, so it passed over files that both refused)
     const std::string cmd = "h5dump '" + r.dir + "/run.h5' > /dev/null 2>&1";
