@@ -14,6 +14,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <mutex>
+#include <set>
 
 #include "keyword_args.h"
 #include "run_description.h"
@@ -347,12 +349,41 @@ const std::string &RunMetadata::string(const std::string &key) const {
   return it->second;
 }
 
+namespace {
+// The lock files this process holds. LAMMPS ends a run that stops with an ERROR by exit(), without
+// deleting its fixes, so no writer's destructor removes its lock file; exit() still calls
+// remove_held_locks (registered after the set is made, so it runs before the set is destroyed).
+std::mutex held_locks_mutex;
+std::set<std::string> &held_locks() {
+  static std::set<std::string> held;
+  return held;
+}
+extern "C" void remove_held_locks() {
+  std::lock_guard<std::mutex> guard(held_locks_mutex);
+  for (const std::string &path : held_locks()) ::unlink(path.c_str());
+  held_locks().clear();
+}
+void hold_lock(const std::string &path) {
+  static const bool registered = (held_locks(), std::atexit(remove_held_locks) == 0);
+  (void)registered;
+  std::lock_guard<std::mutex> guard(held_locks_mutex);
+  held_locks().insert(path);
+}
+void release_lock(const std::string &path) {
+  std::lock_guard<std::mutex> guard(held_locks_mutex);
+  held_locks().erase(path);
+}
+}  // namespace
+
 // A writer puts its blocks at its own row count: a second one (another LAMMPS run on the same
 // file, mode append) wrote over the first's rows, both runs ending without a word.
 RunFileLock::RunFileLock(const std::string &run_file) : path_(run_file + ".writer-lock") {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) return;  // no lock file where the run file itself will fail to be written
-  if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  if (flock(fd_, LOCK_EX | LOCK_NB) == 0) {
+    hold_lock(path_);
+    return;
+  }
   const int err = errno;
   ::close(fd_);
   fd_ = -1;
@@ -363,6 +394,7 @@ RunFileLock::RunFileLock(const std::string &run_file) : path_(run_file + ".write
 
 RunFileLock::~RunFileLock() {
   if (fd_ < 0) return;
+  release_lock(path_);
   ::unlink(path_.c_str());  // before the unlock: a writer that takes it next makes its own
   ::close(fd_);
 }

@@ -422,6 +422,20 @@ TEST(RunFileFromLammps, AKilledRunLeavesEveryFinishedBlock) {
   EXPECT_EQ(rf.meta.string("components"), "xx,xy,xz,yx,yy,yz");
 }
 
+// A run that stops with an ERROR (here a fix style that does not exist, after a measured run)
+// ends by exit() without deleting its fixes: the finished blocks are in the file, and the lock
+// file beside it is removed all the same (it was left behind, empty).
+TEST(RunFileFromLammps, AnErrorExitKeepsTheBlocksAndLeavesNoLockFile) {
+  LmpRun r =
+      run_lmp(free_streaming() + kMeasure +
+                  "fix H all chute/h5 10 5 run.h5 corr C\nrun 100\nfix bad all no/such/fix\n",
+              1);
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("ERROR"), std::string::npos) << r.output;
+  EXPECT_EQ(chutecorr::read_run_file(r.dir + "/run.h5").blocks.size(), 2u);
+  EXPECT_FALSE(std::ifstream(r.dir + "/run.h5.writer-lock").good()) << "the lock file is left";
+}
+
 // reset_timestep between runs: a snapshot of the old time line must not serve the new one (a
 // lag-20 velocity at the new step 20 was taken from the old step 0, 30 steps back: 1.5x the true
 // velocity). The history starts afresh, says so, and each lag is ready one lag after the jump.
