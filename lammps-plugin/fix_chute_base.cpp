@@ -66,6 +66,13 @@ int FixChuteBase::setmask() {
 }
 
 void FixChuteBase::post_constructor() {
+  // A second scene on top of the first would make a second base and add gravity twice.
+  for (int i = 0; i < modify->nfix; ++i)
+    if (modify->fix[i] != this && utils::strmatch(modify->fix[i]->style, "^chute/base$"))
+      error->all(FLERR,
+                 "Fix chute/base: fix {} is a chute/base already; a scene has one (unfix it "
+                 "first, or give this one its ID to replace it)",
+                 modify->fix[i]->id);
   // The granular pair styles give base contacts infinite mass only for the group of a fix whose
   // style begins with "freeze"; this one marks the base group.
   modify->add_fix(fmt::format("{} {} freeze/chute", freeze_id_, base_group_));

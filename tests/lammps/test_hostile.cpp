@@ -189,7 +189,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "the box changed in x or y since the fix was defined"},
         BadInput{"BoxDeformedDuringTheRun",
                  scene_run("", "fix D all deform 1 x final 0 10 remap x\nrun 10\n"),
-                 "the box changed in x or y since the fix was defined"}),
+                 "the box changed in x or y since the fix was defined"},
+        // a second scene: a second base and gravity twice (caught only by the freeze check,
+        // whose message spoke of a fix freeze the user never defined)
+        BadInput{"TwoScenes", scene_run("", "fix s2 all chute/base 25 btype 2\nrun 10\n"),
+                 "fix s is a chute/base already; a scene has one"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(
