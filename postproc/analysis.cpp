@@ -1,5 +1,6 @@
 #include "analysis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -71,10 +72,15 @@ ProfileResult profiles(const Context &ctx, const Block &b) {
   return p;
 }
 
-// gdot at z0 from the local quadratic fit of the v_x profile.
+// gdot at z0 from the local quadratic fit of the v_x profile. Only the bins near z0 are handed to
+// the fit (the profile's z ascend): a file may have up to 10^6 bins, and the profile's I(z) asks
+// for gdot at every one of them.
 double shear_rate(const Context &ctx, const ProfileResult &p, double z0) {
+  const double reach = ctx.opt.gdot_window + ctx.bin;  // local_fit keeps |z - z0| <= window
+  const auto first = std::lower_bound(p.z.begin(), p.z.end(), z0 - reach) - p.z.begin();
+  const auto last = std::upper_bound(p.z.begin(), p.z.end(), z0 + reach) - p.z.begin();
   std::vector<double> z, v;
-  for (size_t i = 0; i < p.z.size(); ++i)
+  for (auto i = first; i < last; ++i)
     if (std::isfinite(p.vx[i])) {
       z.push_back(p.z[i]);
       v.push_back(p.vx[i]);
@@ -83,16 +89,31 @@ double shear_rate(const Context &ctx, const ProfileResult &p, double z0) {
   return s.ok ? s.slope : NAN;
 }
 
-// Weight of the grains above z0 per unit area over rho_g g cos(theta): integral of phi above z0.
-double overburden(const ProfileResult &p, double bin, double zlo, double z0) {
-  double total = 0;
-  for (size_t i = 0; i < p.z.size(); ++i) {
-    double a = zlo + i * bin, b = a + bin;
-    if (b <= z0 || !std::isfinite(p.phi[i])) continue;
-    total += p.phi[i] * (b - std::max(a, z0));
+// Weight of the grains above a height per unit area over rho_g g cos(theta): the integral of phi
+// above it. Summed once from the top down, so that it is known above every bin in one pass (the
+// profile's I(z) asks for it at each of up to 10^6 bins; a sum per bin took hours).
+class Overburden {
+ public:
+  Overburden(const ProfileResult &p, double bin, double zlo)
+      : phi_(p.phi), bin_(bin), zlo_(zlo), above_(p.phi.size() + 1, 0.0) {
+    for (size_t i = p.phi.size(); i-- > 0;)
+      above_[i] = above_[i + 1] + (std::isfinite(p.phi[i]) ? p.phi[i] * bin : 0.0);
   }
-  return total;
-}
+  double at(double z0) const {
+    const size_t n = phi_.size();
+    if (n == 0 || !(z0 > zlo_)) return above_[0];
+    const double from_bottom = (z0 - zlo_) / bin_;
+    if (from_bottom >= static_cast<double>(n)) return 0.0;
+    const size_t i = static_cast<size_t>(from_bottom);
+    const double top = zlo_ + (i + 1) * bin_;  // the part of z0's own bin above it, then the rest
+    return (std::isfinite(phi_[i]) ? phi_[i] * (top - z0) : 0.0) + above_[i + 1];
+  }
+
+ private:
+  const std::vector<double> &phi_;
+  double bin_, zlo_;
+  std::vector<double> above_;  // above_[i]: the integral over bins i, i + 1, ...
+};
 
 Point evaluate(const Context &ctx, const Block &b) {
   Point pt;
@@ -108,8 +129,8 @@ Point evaluate(const Context &ctx, const Block &b) {
       }
     pt.phi_bulk = n ? sum / n : NAN;
     pt.gammadot = shear_rate(ctx, prof, ctx.z_layer);
-    double pressure =
-        ctx.g * std::cos(ctx.theta * M_PI / 180) * overburden(prof, ctx.bin, ctx.zlo, ctx.z_layer);
+    double pressure = ctx.g * std::cos(ctx.theta * M_PI / 180) *
+                      Overburden(prof, ctx.bin, ctx.zlo).at(ctx.z_layer);
     pt.inertial = pressure > 0 ? pt.gammadot * ctx.opt.diameter / std::sqrt(pressure) : NAN;
     pt.inertial_bulk = pt.inertial * std::sqrt(pt.phi_bulk);
   }
@@ -389,13 +410,13 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
 
   if (run.shape.nz > 0) {
     out.profile = profiles(ctx, total);
+    const Overburden weight(out.profile, ctx.bin, ctx.zlo);
     for (size_t i = 0; i < out.profile.z.size(); ++i) {
       double gd = shear_rate(ctx, out.profile, out.profile.z[i]);
-      double p = ctx.g * std::cos(ctx.theta * M_PI / 180) *
-                 overburden(out.profile, ctx.bin, ctx.zlo, out.profile.z[i]);
+      double p = ctx.g * std::cos(ctx.theta * M_PI / 180) * weight.at(out.profile.z[i]);
       out.profile.inertial.push_back(p > 0 ? gd * opt.diameter / std::sqrt(p) : NAN);
     }
-    double column = overburden(out.profile, ctx.bin, ctx.zlo, -1e300);
+    double column = weight.at(-1e300);
     out.h_effective = std::isfinite(out.phi_bulk) && out.phi_bulk > 0 ? column / out.phi_bulk : NAN;
   }
 

@@ -25,9 +25,10 @@ struct Result {
   std::string out, err;
 };
 
-Result run(const std::string &args) {
+// fitcorr with `args`; `wrapper` goes before it (a timeout: a hang is a failure, exit 137)
+Result run(const std::string &args, const std::string &wrapper = "") {
   std::string errfile = ::testing::TempDir() + "fitcorr-err-" + std::to_string(getpid());
-  std::string cmd = std::string(FITCORR) + " " + args + " 2>" + errfile;
+  std::string cmd = wrapper + std::string(FITCORR) + " " + args + " 2>" + errfile;
   FILE *p = popen(cmd.c_str(), "r");
   Result r;
   std::array<char, 4096> buf;
@@ -268,6 +269,35 @@ TEST_F(FitcorrCli, PathsThatAreNotRegularFilesAreNeverReplacedNorHang) {
   EXPECT_EQ(through.code, 0) << through.err;
   EXPECT_TRUE(fs::is_symlink(dir + "/link.md"));
   EXPECT_TRUE(fs::is_regular_file(dir + "/table-target.md"));
+}
+
+// fix chute/h5 writes profiles of up to 10^6 bins (a tall box); fitcorr computed the profile's
+// I(z) with a sum over every bin at every bin, and a file of 10^5 bins took minutes (10^6: hours).
+// Here 3 10^5 bins, analysed within 60 s (the hang was minutes), against the slab's own numbers:
+// phi = 0.58 in the bins whose centres lie below h = 20 (up to 22 bins of 0.9: 19.8), so
+// P(z) = g cos(theta) phi (19.8 - z), and v_x Bagnold's (its shear rate from the local fit).
+TEST_F(FitcorrCli, ProfilesOfManyBinsAreAnalysedInOnePass) {
+  SyntheticRun tall;
+  tall.nz = 300000;
+  tall.blocks = 2;
+  tall.write(dir + "/tall.h5");
+  Result r = run("fit " + dir + "/tall.h5 --format json --bootstrap 0", "timeout -s KILL 60 ");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["h_effective"].get<double>(), 19.8, 1e-9);
+  const auto &z = j["profile"]["z"], &inertial = j["profile"]["I"];
+  ASSERT_EQ(z.size(), 300000u);
+  const double g_cos = std::cos(tall.theta * M_PI / 180);
+  int checked = 0;
+  for (size_t i = 0; i < z.size(); ++i) {
+    const double zi = z[i].get<double>();
+    if (zi < 3 || zi > 15) continue;
+    const double expected = tall.gammadot(zi) / std::sqrt(g_cos * tall.phi * (19.8 - zi));
+    EXPECT_NEAR(inertial[i].get<double>(), expected, 0.01 * expected) << "z = " << zi;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 14);
+  EXPECT_TRUE(inertial[299999].is_null());  // no pressure above the pile
 }
 
 // fitcorr measures lengths in grain diameters (the paper's units lj): a run of grains of another
