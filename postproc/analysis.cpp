@@ -197,10 +197,11 @@ double top_layer_height(const std::vector<double> &grains_per_bin, double zlo, d
 
 int fit_stride(const AnalysisOptions &opt, double dr) {
   if (!(opt.fit_spacing > 0)) return 1;
-  int stride = static_cast<int>(std::lround(opt.fit_spacing / dr));
+  const double ratio = opt.fit_spacing / dr;  // bounded before it is rounded to an int
+  const int stride = ratio < 1e9 ? static_cast<int>(std::lround(ratio)) : 0;
   if (stride < 1 || std::fabs(stride * dr - opt.fit_spacing) > 1e-9 * opt.fit_spacing)
-    throw RunFileError("fit spacing " + std::to_string(opt.fit_spacing) +
-                       " is not a multiple of the run file's dr " + std::to_string(dr));
+    throw RunFileError("fit spacing " + KeywordArgs::show(opt.fit_spacing) +
+                       " is not a multiple of the run file's dr " + KeywordArgs::show(dr));
   return stride;
 }
 

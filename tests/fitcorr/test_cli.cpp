@@ -321,6 +321,17 @@ TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   EXPECT_NE(missing.code, 0);
   EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
 
+  // a fit spacing that is no multiple of the file's dr, said in the numbers as given (1e300 was
+  // printed as 301 digits)
+  for (const char *spacing : {"0.3", "1e+300"}) {
+    Result r = run("fit " + file + " --spacing " + spacing);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find(std::string("fit spacing ") + spacing +
+                         " is not a multiple of the run file's dr 0.25"),
+              std::string::npos)
+        << r.err;
+  }
+
   std::ofstream(dir + "/text.h5") << "hello";
   Result text = run("fit " + dir + "/text.h5");
   EXPECT_NE(text.code, 0);
