@@ -243,6 +243,7 @@ TEST(RunFile, SurvivesSigkillWithEveryFinishedBlock) {
     EXPECT_EQ(rf.blocks[i].corr_numerator[0], i);
   }
   std::remove(path.c_str());
+  std::remove((path + ".writer-lock").c_str());  // a killed writer's, its flock gone with it
 }
 
 TEST(RunFile, AWriteThatRunsOutOfRoomSaysWhyAndKeepsEveryFinishedBlock) {
