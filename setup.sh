@@ -8,8 +8,9 @@
 #
 # Environment:
 #   LAMMPS              which LAMMPS to build from Debian's source packages: 2021 (default:
-#                       29 Sep 2021 Update 2, Debian bookworm's) or 2025 (4 Feb 2025, Debian
-#                       trixie's source package, fetched through a temporary deb-src entry)
+#                       29 Sep 2021 Update 2, Debian bookworm's), 2025 (4 Feb 2025, Debian
+#                       trixie's source package) or 2026 (4 Jul 2026, Debian forky's and sid's),
+#                       the newer two fetched through a temporary deb-src entry
 #   LAMMPS_SOURCE_DIR   use this LAMMPS source tree (the folder holding cmake/ and src/)
 #                       instead of Debian's source package
 #   CHUTECORR_CMAKE_ARGS  more arguments for the project's cmake configure (words)
@@ -89,49 +90,57 @@ lammps_options_for() {  # SOURCE_TREE; prints one option a line
 
 lammps_version_of() { sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$1/src/version.h" | tr -d ' '; }
 
-# keep_unpacked_tree WORK DEST: the LAMMPS tree unpacked in WORK becomes the cached DEST (marked
-# complete), if it is one; prints DEST
+# keep_unpacked_tree WORK DEST: the LAMMPS tree unpacked in WORK (its one lammps* folder, or WORK
+# itself: the 2026 tarball has no top folder) becomes the cached DEST (marked complete), if it is
+# one; prints DEST
 keep_unpacked_tree() {
   local work=$1 dest=$2 tree
   tree=$(find "$work" -maxdepth 1 -mindepth 1 -type d -name 'lammps*' | head -1)
-  [ -n "$tree" ] && [ -d "$tree/cmake" ] && [ -d "$tree/src/PLUGIN" ] ||
+  [ -n "$tree" ] || tree=$work
+  [ -d "$tree/cmake" ] && [ -d "$tree/src/PLUGIN" ] ||
     die "the unpacked source in $work has no cmake/ or src/PLUGIN"
   rm -rf "$dest"; mv "$tree" "$dest"; rm -rf "$work"
   touch "$dest/.complete"
   echo "$dest"
 }
 
-# LAMMPS 4 Feb 2025 from Debian trixie's source package, on bookworm: a temporary deb-src entry
-# for the suite trixie, derived from apt's own Debian entry (no host name of ours), removed after.
+# LAMMPS from a newer Debian suite's source package, on bookworm: a temporary deb-src entry for
+# those suites, derived from apt's own Debian entry (no host name of ours), removed after.
+#   LAMMPS=2025: 4 Feb 2025, trixie's (Debian 13)
+#   LAMMPS=2026: 4 Jul 2026, forky's and sid's (Debian testing and unstable: a later upload there
+#                replaces it, and then LAMMPS_SOURCE_DIR is the way)
 trixie_lammps_version=20250204+dfsg.1-2
-trixie_lammps_source() {
-  local dest=$cache/src/lammps-$trixie_lammps_version
+forky_lammps_version=20260704+dfsg-2
+newer_lammps_source() {  # LABEL SUITES VERSION; prints the unpacked tree
+  local label=$1 suites=$2 version=$3
+  local dest=$cache/src/lammps-$version
   if [ -f "$dest/.complete" ]; then echo "$dest"; return; fi
-  say "fetching Debian trixie's source package lammps $trixie_lammps_version" >&2
+  say "fetching Debian's source package lammps $version ($suites)" >&2
   local base=/etc/apt/sources.list.d/debian.sources
-  [ -f "$base" ] || die "no $base to derive a trixie deb-src entry from"
-  local list=/etc/apt/sources.list.d/chutecorr-trixie-src.sources
-  # the first stanza (the main archive), as deb-src for trixie only
+  [ -f "$base" ] || die "no $base to derive a deb-src entry for $suites from"
+  local list=/etc/apt/sources.list.d/chutecorr-$label-src.sources
+  # the first stanza (the main archive), as deb-src for those suites only
   awk 'BEGIN { RS = ""; ORS = "\n" } NR == 1' "$base" |
-    sed -e 's/^Types: .*/Types: deb-src/' -e 's/^Suites: .*/Suites: trixie/' > "$list"
-  local work=$cache/src/download-trixie
-  rm -rf "$work"; mkdir -p "$work"
+    sed -e 's/^Types: .*/Types: deb-src/' -e "s/^Suites: .*/Suites: $suites/" > "$list"
+  local work=$cache/src/download-$label
+  rm -rf "$work"; mkdir -p "$work/unpacked"
   local ok=1
-  apt-get update >"$logs/apt-update-trixie.log" 2>&1 || ok=0
+  apt-get update >"$logs/apt-update-$label.log" 2>&1 || ok=0
   # the .dsc is not always served; the orig tarball is what we need
-  (cd "$work" && apt-get source --download-only "lammps=$trixie_lammps_version") \
-    >"$logs/apt-source-trixie.log" 2>&1 || true
+  (cd "$work" && apt-get source --download-only "lammps=$version") \
+    >"$logs/apt-source-$label.log" 2>&1 || true
   rm -f "$list"
-  apt-get update >>"$logs/apt-update-trixie.log" 2>&1 || true
+  apt-get update >>"$logs/apt-update-$label.log" 2>&1 || true
   local tarball
   tarball=$(find "$work" -maxdepth 1 -name 'lammps_*.orig.tar.*' | head -1)
   if [ "$ok" = 0 ] || [ -z "$tarball" ]; then
-    printf '[setup] ERROR: step "fetch LAMMPS 2025 source" failed\n' >&2
-    tail -n 25 "$logs/apt-update-trixie.log" "$logs/apt-source-trixie.log" >&2
+    printf '[setup] ERROR: step "fetch LAMMPS %s source" failed\n' "$label" >&2
+    tail -n 25 "$logs/apt-update-$label.log" "$logs/apt-source-$label.log" >&2
     exit 1
   fi
-  run "unpack LAMMPS 2025 source" "$logs/unpack-trixie.log" tar -xf "$tarball" -C "$work"
-  keep_unpacked_tree "$work" "$dest"
+  run "unpack LAMMPS $label source" "$logs/unpack-$label.log" tar -xf "$tarball" -C "$work/unpacked"
+  keep_unpacked_tree "$work/unpacked" "$dest"
+  rm -rf "$work"
 }
 
 debian_lammps_source() {
@@ -218,8 +227,9 @@ if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then
 else
   case $lammps_choice in
     2021) lammps_src=$(debian_lammps_source) ;;
-    2025) lammps_src=$(trixie_lammps_source) ;;
-    *) die "LAMMPS=$lammps_choice: choose 2021 or 2025 (or set LAMMPS_SOURCE_DIR)" ;;
+    2025) lammps_src=$(newer_lammps_source 2025 trixie "$trixie_lammps_version") ;;
+    2026) lammps_src=$(newer_lammps_source 2026 "forky sid" "$forky_lammps_version") ;;
+    *) die "LAMMPS=$lammps_choice: choose 2021, 2025 or 2026 (or set LAMMPS_SOURCE_DIR)" ;;
   esac
 fi
 prefix=$(build_lammps "$lammps_src")
