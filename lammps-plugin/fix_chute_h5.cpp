@@ -156,6 +156,7 @@ FixChuteH5::~FixChuteH5() {
     // a partial block is kept too: its sample count says how many it holds, and the attributes
     // say the pile's state at the last run's end (a leak, or a grain thrown up, in it included)
     if (last_run_attributes_) note_block_attributes(*last_run_attributes_);
+    if (first_empty_layer()) say(empty_layer_message(block_.step_last));
     bool written = block_.samples > 0 ? writer_->append(block_) : writer_->flush();
     // blocks kept while another program held the file: wait for it a little (10 s)
     for (int tries = 0; !written && tries < 20; ++tries) {
@@ -171,6 +172,23 @@ FixChuteH5::~FixChuteH5() {
     say(fmt::format("the last, partial block ({:.0f} of {} samples) could not be written to {}: {}",
                     block_.samples, per_block_, path_, e.what()));
   }
+}
+
+// A layer whose z range lies outside the pile holds no grain in any sample of a block (its
+// instantaneous statistics count the samples with a grain in it, and need no lag: a block shorter
+// than every lag is not empty). Said once, for the first such block, the last, partial one too.
+bool FixChuteH5::first_empty_layer() {
+  const bool empty = block_.samples > 0 && block_.layer_u2_inst[3] == 0;
+  const bool first = empty && !empty_layer_reported_;
+  empty_layer_reported_ = empty_layer_reported_ || empty;
+  return first;
+}
+
+std::string FixChuteH5::empty_layer_message(bigint step) {
+  return fmt::format(
+      "the layer held no grain in the block ending at step {}: its z range (compute "
+      "chute/layer bulk or surface) lies outside the pile",
+      step);
 }
 
 chutecorr::BlockShape FixChuteH5::request_shape() const {
@@ -516,14 +534,8 @@ void FixChuteH5::write_block() {
         utils::logmesg(lmp, "Fix chute/h5: {} is free again: the {} blocks kept were written\n",
                        path_, kept_before + 1);
       }
-      double grains = 0;
-      for (double c : block_.layer_count) grains += c;
-      if (grains == 0 && block_.samples > 0 && !empty_layer_reported_)
-        error->warning(FLERR,
-                       "Fix chute/h5: the layer held no grain in the block ending at step {}: its "
-                       "z range (compute chute/layer bulk or surface) lies outside the pile",
-                       update->ntimestep);
-      empty_layer_reported_ = empty_layer_reported_ || (grains == 0 && block_.samples > 0);
+      if (first_empty_layer())
+        error->warning(FLERR, "Fix chute/h5: {}", empty_layer_message(update->ntimestep));
     } catch (const chutecorr::RunFileError &e) {
       ok = 0;
       message = e.what();

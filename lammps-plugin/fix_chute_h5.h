@@ -55,7 +55,9 @@ class FixChuteH5 : public Fix {
   void note_grains_above_profiles(long long count);
   chutecorr::RunDescription block_attributes() const;  // the per-block attributes, as of now
   void note_block_attributes(const chutecorr::RunDescription &now);  // for the next block
-  std::optional<chutecorr::RunDescription> last_run_attributes_;     // rank 0
+  bool first_empty_layer();  // the block's layer held no grain, and no block's before it
+  static std::string empty_layer_message(bigint step);
+  std::optional<chutecorr::RunDescription> last_run_attributes_;  // rank 0
   double above_profiles_max_ = 0;
   bool above_profiles_reported_ = false;
   double dt_at_open_ = 0;

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -125,15 +126,35 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
     a.warnings.push_back("--first-blocks " + std::to_string(opt.first_blocks) +
                          ": the file holds " + std::to_string(held) + " blocks, all of them used");
   // an empty layer (a bulk range above the pile, say) leaves C = 0: say so, not "no decay".
-  // A file imported from fix ave/time text records no layer statistics (no samples): it is
-  // not said to be empty
-  bool empty = !a.lags.empty();
-  for (const auto &l : a.lags) empty = empty && l.samples > 0 && !(l.n_layer > 0);
-  if (empty)
+  // The lags that the run was too short for have no samples and say nothing (they made a layer
+  // above the pile read as "no decay" in a short run). A file imported from fix ave/time text
+  // records no layer statistics (no lag has samples): it is not said to be empty
+  bool sampled = false, empty = true;
+  for (const auto &l : a.lags)
+    if (l.samples > 0) {
+      sampled = true;
+      empty = empty && !(l.n_layer > 0);
+    }
+  if (sampled && empty)
     throw Failure{kNoFit, path +
                               ": the layer held no grain in any sample (N_layer = 0 at every "
                               "lag): its z range (compute chute/layer bulk or surface) lies "
                               "outside the pile"};
+  // a run shorter than every lag, whose layer held grains (its instantaneous statistics count
+  // the samples with a grain): no lag was ever ready, not "C(0) <= 0"
+  double with_grains = 0;
+  for (const auto &b : run.blocks)
+    if (b.layer_u2_inst.size() == 4) with_grains += b.layer_u2_inst[3];
+  if (!sampled && with_grains > 0 && !a.lags.empty() && !run.blocks.empty()) {
+    double smallest = a.lags.front().lag_steps;
+    for (const auto &l : a.lags) smallest = std::min(smallest, l.lag_steps);
+    throw Failure{kNoFit, path + ": no lag was reached: the run sampled steps " +
+                              std::to_string(run.blocks.front().step_first) + " to " +
+                              std::to_string(run.blocks.back().step_last) +
+                              ", and its smallest lag is " +
+                              chutecorr::KeywordArgs::show(smallest) +
+                              " steps (a longer run, or shorter lags)"};
+  }
   bool any = false;
   for (const auto &l : a.lags)
     for (const auto &c : l.comps) {

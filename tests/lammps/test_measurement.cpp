@@ -521,6 +521,48 @@ TEST(RunFileFromLammps, APartialBlockThatCannotBeWrittenAndAnEmptyLayerAreSaid) 
       << e.output;
 }
 
+// An empty layer and a run too short for its lags leave the same zero layer counts, and were
+// told apart by neither: a layer above the pile measured only into the last, partial block was
+// not warned of, and fitcorr, with one lag longer than the run, blamed "C(0) <= 0"; a run shorter
+// than every lag had its (full) layer warned of as empty. The layer's instantaneous statistics,
+// which need no lag, now decide.
+TEST(RunFileFromLammps, ALayerAboveThePileAndARunShorterThanItsLagsAreToldApart) {
+  auto fit = [](const LmpRun &r) {
+    const std::string cmd = std::string(CHUTECORR_FITCORR) + " fit " + r.dir + "/run.h5 2> " +
+                            r.dir + "/fit.txt > /dev/null";
+    const int status = std::system(cmd.c_str());
+    std::ifstream f(r.dir + "/fit.txt");
+    return std::make_pair(WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(f)),
+                                                           std::istreambuf_iterator<char>()));
+  };
+  // above the pile, one block of 100 samples left partial at the end, the lag of 1000 never ready
+  LmpRun above = run_lmp(free_streaming() +
+                         "compute L all chute/layer every 10 lags 10 200 1000 bulk 500 1.1\n"
+                         "compute C all chute/corr L\nfix H all chute/h5 10 100 run.h5 corr C\n"
+                         "run 300\n");
+  ASSERT_EQ(above.exit_code, 0) << above.output;
+  EXPECT_NE(above.output.find("the layer held no grain in the block ending at step 300"),
+            std::string::npos)
+      << above.output;
+  const auto [above_code, above_said] = fit(above);
+  EXPECT_EQ(above_code, 3);
+  EXPECT_NE(above_said.find("the layer held no grain in any sample"), std::string::npos)
+      << above_said;
+  // a layer full of grains, a run of 150 steps with lags of 200 and 400
+  LmpRun short_run = run_lmp(free_streaming() +
+                             "compute L all chute/layer every 10 lags 200 400 bulk 5 1.1\n"
+                             "compute C all chute/corr L\nfix H all chute/h5 10 5 run.h5 corr C\n"
+                             "run 150\n");
+  ASSERT_EQ(short_run.exit_code, 0) << short_run.output;
+  EXPECT_EQ(short_run.output.find("held no grain"), std::string::npos) << short_run.output;
+  const auto [short_code, short_said] = fit(short_run);
+  EXPECT_EQ(short_code, 3);
+  EXPECT_NE(short_said.find("no lag was reached: the run sampled steps 10 to 150, and its "
+                            "smallest lag is 200 steps"),
+            std::string::npos)
+      << short_said;
+}
+
 TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations) {
   // the same sums through fix ave/time (averages, text) and through fix chute/h5 (sums, HDF5);
   // the shear flow gives non-trivial C(r)
