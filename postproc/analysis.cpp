@@ -316,6 +316,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   out.blocks = static_cast<long>(run.blocks.size());
   out.r = ctx.r;
   out.samples = total.samples;
+  if (total.layer_u2_inst.size() == 4) out.samples_with_grains = total.layer_u2_inst[3];
   if (run.shape.nz == 0) out.warnings.push_back("no depth profiles in the file: no phi, gdot, I");
   if (d.grains_below_base_max > 0)
     out.warnings.push_back(

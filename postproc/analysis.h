@@ -85,6 +85,9 @@ struct RunAnalysis {
   int bootstrap_block = 0;               // file blocks per resampled block
   bool bootstrap_block_resolved = true;  // false: the blocking analysis found no plateau
   double samples = 0;
+  // samples whose layer held a grain (its instantaneous statistics need no lag; 0 if the file
+  // does not hold them): a layer that held grains but reached no lag ran shorter than every lag
+  double samples_with_grains = 0;
   std::vector<double> r;
   std::vector<LagResult> lags;
   ProfileResult profile;

@@ -142,10 +142,7 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
                               "outside the pile"};
   // a run shorter than every lag, whose layer held grains (its instantaneous statistics count
   // the samples with a grain): no lag was ever ready, not "C(0) <= 0"
-  double with_grains = 0;
-  for (const auto &b : run.blocks)
-    if (b.layer_u2_inst.size() == 4) with_grains += b.layer_u2_inst[3];
-  if (!sampled && with_grains > 0 && !a.lags.empty() && !run.blocks.empty()) {
+  if (!sampled && a.samples_with_grains > 0 && !a.lags.empty() && !run.blocks.empty()) {
     double smallest = a.lags.front().lag_steps;
     for (const auto &l : a.lags) smallest = std::min(smallest, l.lag_steps);
     throw Failure{kNoFit, path + ": no lag was reached: the run sampled steps " +
