@@ -148,7 +148,10 @@ namespace {
 constexpr double kSceneMark = 7.0e300;
 constexpr double kSceneAndContactMark = 7.5e300;
 
-// A style and its accelerated variants (-sf omp, ...) are one contact law.
+// A style and its accelerated variants (-sf omp, ...) are one contact law. Not LAMMPS's
+// utils::strip_style_suffix: it is missing in 29 Sep 2021, and it strips only the suffix of this
+// run's -sf, so a state written under an explicit gran/hertz/history/omp and continued without
+// the suffix would read as another law.
 std::string without_accelerator_suffix(std::string style) {
   for (const char *suffix : {"/kk/host", "/kk/device", "/kk", "/omp", "/opt", "/intel", "/gpu"}) {
     const std::string s(suffix);
