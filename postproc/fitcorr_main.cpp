@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -169,14 +170,41 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
   return a;
 }
 
+// Whether two files hold the same bytes (one file twice, a link or a copy): told before any
+// analysis, which takes a minute for a large file and may itself fail on what is only a copy.
+bool same_bytes(const std::string &a, const std::string &b) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(a, b, ec)) return true;
+  const auto size = std::filesystem::file_size(a, ec);
+  if (ec || size != std::filesystem::file_size(b, ec) || ec) return false;
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  std::vector<char> ba(1 << 20), bb(1 << 20);
+  while (fa && fb) {
+    fa.read(ba.data(), static_cast<std::streamsize>(ba.size()));
+    fb.read(bb.data(), static_cast<std::streamsize>(bb.size()));
+    if (fa.gcount() != fb.gcount() || !std::equal(ba.begin(), ba.begin() + fa.gcount(), bb.begin()))
+      return false;
+  }
+  return fa.eof() && fb.eof();
+}
+
+void refuse_copies(const std::vector<std::string> &files) {
+  for (size_t i = 0; i < files.size(); ++i)
+    for (size_t j = i + 1; j < files.size(); ++j)
+      if (same_bytes(files[i], files[j]))
+        throw Failure{kUsage, "--replicas: " + files[i] + " and " + files[j] +
+                                  " hold the same data (one file twice, or a copy): not "
+                                  "independent replicas"};
+}
+
 // Replicas of one state measure the same thing (their block sizes may differ) at the same h:
 // files of another measurement averaged as replicas would be a silently wrong mean.
 void check_replicas(const std::vector<std::string> &files,
                     const std::vector<chutecorr::RunMetadata> &metas,
                     const std::vector<chutecorr::RunAnalysis> &runs) {
-  // one file twice (or a copy) is no independent replica: its scatter of zero would shrink the bar
-  // (a value no fit gave is NaN in both: the same too, or two copies of a run too short for a
-  // fit passed as independent)
+  // a copy rewritten (h5repack, say) is no independent replica either: its scatter of zero would
+  // shrink the bar (a value no fit gave is NaN in both: the same too, or two copies of a run too
+  // short for a fit passed as independent)
   const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
   for (size_t i = 0; i < files.size(); ++i)
     for (size_t j = i + 1; j < files.size(); ++j) {
@@ -413,6 +441,7 @@ int main(int argc, char **argv) {
       if (!output.empty()) refuse_to_replace_a_run_file(output, files);
       std::vector<chutecorr::RunAnalysis> runs;
       std::vector<chutecorr::RunMetadata> metas(files.size());
+      if (replicas) refuse_copies(files);
       for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));
       if (replicas) check_replicas(files, metas, runs);
       std::string text;

@@ -761,6 +761,16 @@ TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
   Result nan_copies = run("table " + files[1] + " " + dir + "/copy.h5 --replicas --epsilon 1000");
   EXPECT_EQ(nan_copies.code, 1);
   EXPECT_NE(nan_copies.err.find("hold the same data"), std::string::npos) << nan_copies.err;
+  // copies are refused before the analysis: a copy of a file no fit can be made of was reported
+  // as that file's failure (exit 3) after every file was analysed
+  SyntheticRun unfittable;
+  unfittable.c0 = 0;
+  unfittable.write(dir + "/flat.h5");
+  ASSERT_EQ(std::system(("cp " + dir + "/flat.h5 " + dir + "/flat_copy.h5").c_str()), 0);
+  Result flat_copies = run("table " + dir + "/flat.h5 " + dir + "/flat_copy.h5 --replicas");
+  EXPECT_EQ(flat_copies.code, 1) << flat_copies.err;
+  EXPECT_NE(flat_copies.err.find("hold the same data"), std::string::npos) << flat_copies.err;
+  EXPECT_EQ(run("table " + dir + "/flat.h5 --replicas " + files[0]).code, 3);
   SyntheticRun bigger;  // another block size alone: still a replica
   bigger.samples_per_block = 80;
   bigger.write(dir + "/bigger.h5");
