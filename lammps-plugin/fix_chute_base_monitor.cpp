@@ -10,6 +10,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "core/breathing.h"
+#include "core/fnv1a.h"
 #include "core/stationarity.h"
 #include "core/steady_state.h"
 #include "error.h"
@@ -165,7 +166,7 @@ bool differ(double a, double b) {
 }
 }  // namespace
 
-// The contact law as a number: a hash (FNV-1a, 64 bits) of the pair style's name and of the
+// The contact law as a number: a hash (fnv1a.h) of the pair style's name and of the
 // record it writes into restart files itself (its settings and per-type coefficients, e.g. kn,
 // kt, gamma_n, gamma_t, mu of gran/hertz/history), so a change of any of them is seen without this
 // fix knowing any style's members. 0: no pair style.
@@ -184,9 +185,7 @@ std::uint64_t FixChuteBase::contact_law() const {
     }
     free(data);
   }
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (unsigned char c : record) hash = (hash ^ c) * 1099511628211ULL;
-  return hash;
+  return chutecorr::fnv1a(record);
 }
 
 // The stationarity window goes into restart files, so a chunked run keeps its verdict; the

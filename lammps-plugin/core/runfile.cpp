@@ -11,12 +11,14 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <mutex>
 #include <set>
 
+#include "fnv1a.h"
 #include "keyword_args.h"
 #include "run_description.h"
 
@@ -377,7 +379,28 @@ void release_lock(const std::string &path) {
 
 // A writer puts its blocks at its own row count: a second one (another LAMMPS run on the same
 // file, mode append) wrote over the first's rows, both runs ending without a word.
-RunFileLock::RunFileLock(const std::string &run_file) : path_(run_file + ".writer-lock") {
+namespace {
+// PATH.writer-lock, or where that name is too long for the directory (a run file's own name within
+// 12 characters of NAME_MAX): the name cut and a hash of the whole name in its place, so that every
+// writer of the file finds the same lock (open() failed with ENAMETOOLONG and no lock was taken:
+// two writers could write over each other's rows again)
+std::string lock_path(const std::string &run_file) {
+  const std::string suffix = ".writer-lock";
+  const std::size_t slash = run_file.rfind('/');
+  const std::string dir = slash == std::string::npos ? "." : run_file.substr(0, slash + 1);
+  const std::string name = slash == std::string::npos ? run_file : run_file.substr(slash + 1);
+  const long limit = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+  const std::size_t name_max = limit > 0 ? static_cast<std::size_t>(limit) : 255;
+  if (name.size() + suffix.size() <= name_max) return run_file + suffix;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(name)));
+  const std::size_t keep = name_max > suffix.size() + 17 ? name_max - suffix.size() - 17 : 0;
+  return run_file.substr(0, run_file.size() - name.size()) + name.substr(0, keep) + "-" + hash +
+         suffix;
+}
+}  // namespace
+
+RunFileLock::RunFileLock(const std::string &run_file) : path_(lock_path(run_file)) {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) return;  // no lock file where the run file itself will fail to be written
   if (flock(fd_, LOCK_EX | LOCK_NB) == 0) {

@@ -40,7 +40,8 @@ struct LayerFrameRecord {
   std::vector<double> ids, x, y, ux, uy, uz;
 };
 
-// The one-writer lock of a run file: an flock on PATH.writer-lock, held while the object lives
+// The one-writer lock of a run file: an flock on PATH.writer-lock (a name too long for the directory
+// cut, with a hash of the whole name), held while the object lives
 // (the kernel drops it with the process: a killed run leaves no stale lock; a file system
 // without flock: no lock). Throws RunFileError naming the lock if another writer holds it.
 class RunFileLock {

@@ -179,6 +179,30 @@ TEST(RunFile, ARaisedNumberKeepsAnEarlierRunsAlarmWhenAppendedTo) {
 // One writer per file: a second writer (another LAMMPS run on the same file, mode append) put
 // its blocks at its own row count, over the first's, both ending without a word (400 blocks of
 // 800 in the file). It is refused while the first lives, and free again once it is gone.
+// A run file whose name is within 12 characters of NAME_MAX has no room for ".writer-lock": the
+// lock's open() failed (ENAMETOOLONG) and no lock was taken, so a second writer was let in. Its
+// lock is now a shorter name (the name cut, a hash of it), the same for every writer of the file.
+TEST(RunFile, ASecondWriterIsRefusedAlsoForANameWithNoRoomForTheLockSuffix) {
+  SyntheticRun s;
+  s.blocks = 1;
+  const std::string prefix = temp_path("");
+  const std::size_t taken = prefix.size() - prefix.rfind('/') - 1;
+  const std::string stem = std::string(250 - taken - 3, 'n');  // names of 250 of NAME_MAX 255
+  const std::string path = temp_path(stem + ".h5"), other = temp_path(stem + ".h6");
+  s.write(path);
+  const BlockShape shape = s.shape();
+  {
+    RunFileWriter first(path, RunFileWriter::Mode::append, shape, {});
+    EXPECT_THROW(RunFileWriter(path, RunFileWriter::Mode::append, shape, {}), RunFileError);
+    // another long name that differs only past the cut has a lock of its own
+    s.write(other);
+    RunFileWriter beside(other, RunFileWriter::Mode::append, shape, {});
+  }
+  { RunFileWriter again(path, RunFileWriter::Mode::append, shape, {}); }  // released
+  std::remove(path.c_str());
+  std::remove(other.c_str());
+}
+
 TEST(RunFile, ASecondWriterOfOneFileIsRefusedWhileTheFirstLives) {
   SyntheticRun s;
   s.blocks = 2;
