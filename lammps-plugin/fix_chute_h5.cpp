@@ -41,6 +41,7 @@ FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) 
   nevery = utils::inumeric(FLERR, arg[3], false, lmp);
   per_block_ = utils::inumeric(FLERR, arg[4], false, lmp);
   path_ = arg[5];
+  if (path_.empty()) error->all(FLERR, "Fix chute/h5: the file name is empty");
   if (nevery <= 0) error->all(FLERR, "Fix chute/h5: N must be positive");
   if (per_block_ <= 0) error->all(FLERR, "Fix chute/h5: M (samples per block) must be positive");
   try {

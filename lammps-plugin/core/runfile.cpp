@@ -517,8 +517,11 @@ RunFileWriter::RunFileWriter(const std::string &given, Mode mode, const BlockSha
     std::remove(tmp.c_str());  // a half-made file under the temporary name helps nobody
     throw;
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw RunFileError("cannot rename " + tmp + " to " + path);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw RunFileError("cannot rename " + tmp + " to " + path + " (" + std::strerror(err) + ")");
+  }
 }
 
 RunFileWriter::~RunFileWriter() = default;
@@ -787,6 +790,8 @@ std::string follow_links(const std::string &path) {
 }
 
 std::string run_file_destination(const std::string &path) {
+  // an empty name made the file ".part", renamed onto "" (which fails, the .part left behind)
+  if (path.empty()) throw RunFileError("a run file needs a name: the file name given is empty");
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     throw RunFileError("cannot write a run file to " + path + ": it is " + kind_of(st) +

@@ -416,6 +416,11 @@ INSTANTIATE_TEST_SUITE_P(
                                     "corr C\nrun 100\nreset_timestep 0\n"),
                  "the run starts at step 0, before step 100 already measured into x.h5"},
         // given twice, the first value was dropped without a word; an empty name failed in HDF5
+        // an empty name wrote ".part" and failed at its rename, the .part left in the folder
+        BadInput{
+            "FileNameEmpty",
+            streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 '' corr C\n"),
+            "Fix chute/h5: the file name is empty"},
         BadInput{"AttrGivenTwice", h5("attr kn 1e5 attr kn 2e5"), "attr kn is given twice"},
         BadInput{"AttrNameNotAWord", h5("attr ' ' 5"), "attr name must be a word"},
         BadInput{"AttrThetaOfTheScene",
