@@ -21,6 +21,7 @@
 #include "error.h"
 #include "fix_chute_base.h"
 #include "force.h"
+#include "group.h"
 #include "keyword_args.h"
 #include "lammps.h"
 #include "lammps_compat.h"
@@ -185,7 +186,13 @@ bool FixChuteH5::first_empty_layer() {
   return first;
 }
 
-std::string FixChuteH5::empty_layer_message(bigint step) {
+std::string FixChuteH5::empty_layer_message(bigint step) const {
+  // a layer compute of an empty group (group none empty) was said to lie outside the pile
+  if (layer_group_empty_)
+    return fmt::format(
+        "the layer held no grain in the block ending at step {}: the group of compute {} "
+        "({}) holds no atom",
+        step, layer_->id, group->names[layer_->igroup]);
   return fmt::format(
       "the layer held no grain in the block ending at step {}: its z range (compute "
       "chute/layer bulk or surface) lies outside the pile",
@@ -345,6 +352,7 @@ void FixChuteH5::init() {
   if (!corr_) error->all(FLERR, "Fix chute/h5: compute {} is no longer a chute/corr", corr_id_);
   corr_->find_layer();  // the computes' own init comes after the fixes'
   layer_ = corr_->layer();
+  layer_group_empty_ = group->count(layer_->igroup) == 0;  // collective: here, not at a block
   // the file says what dt its lags are in (lags_tau): a changed timestep would make them wrong
   if (std::fabs(update->dt - dt_at_open_) > 1e-12 * dt_at_open_)
     error->all(FLERR,

@@ -56,7 +56,7 @@ class FixChuteH5 : public Fix {
   chutecorr::RunDescription block_attributes() const;  // the per-block attributes, as of now
   void note_block_attributes(const chutecorr::RunDescription &now);  // for the next block
   bool first_empty_layer();  // the block's layer held no grain, and no block's before it
-  static std::string empty_layer_message(bigint step);
+  std::string empty_layer_message(bigint step) const;
   std::optional<chutecorr::RunDescription> last_run_attributes_;  // rank 0
   double above_profiles_max_ = 0;
   bool above_profiles_reported_ = false;
@@ -73,6 +73,7 @@ class FixChuteH5 : public Fix {
   double profile_bin_ = 0.9;
   bool frames_ = false;
   bool empty_layer_reported_ = false;
+  bool layer_group_empty_ = false;  // the layer compute's group held no atom at init
   chutecorr::ProfileGrid grid_;
   chutecorr::BlockShape shape_;
   chutecorr::Block block_;

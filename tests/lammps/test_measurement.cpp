@@ -561,6 +561,15 @@ TEST(RunFileFromLammps, ALayerAboveThePileAndARunShorterThanItsLagsAreToldApart)
                             "smallest lag is 200 steps"),
             std::string::npos)
       << short_said;
+  // a layer compute of an empty group is said to be one, not a layer outside the pile
+  LmpRun no_group = run_lmp(free_streaming() +
+                            "group none empty\n"
+                            "compute L none chute/layer every 10 lags 10 bulk 5 1.1\n"
+                            "compute C all chute/corr L\nfix H all chute/h5 10 5 run.h5 corr C\n"
+                            "run 50\n");
+  ASSERT_EQ(no_group.exit_code, 0) << no_group.output;
+  EXPECT_NE(no_group.output.find("the group of compute L (none) holds no atom"), std::string::npos)
+      << no_group.output;
 }
 
 TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations) {
