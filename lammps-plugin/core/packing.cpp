@@ -28,7 +28,7 @@ class ProbeVoxels {
   ProbeVoxels(const std::vector<Sphere> &base, const PeriodicPlane &plane, double probe,
               double spacing)
       : plane_(plane) {
-    double zmin = 1e300, zmax = -1e300, dmax = 0;
+    double zmin = base.empty() ? 0 : 1e300, zmax = base.empty() ? 0 : -1e300, dmax = 0;
     for (const Sphere &s : base) {
       zmin = std::min(zmin, s.z);
       zmax = std::max(zmax, s.z);
@@ -156,6 +156,12 @@ std::vector<Sphere> make_rough_base(const BaseSpec &spec) {
 
   // 1. Random sequential addition up to the target coverage.
   const long target = std::lround(spec.coverage * p.area());
+  // no grain to start from: the probe grid spanned z from 1e300 down (std::length_error, abort)
+  if (target < 1)
+    throw PackingError("base coverage " + KeywordArgs::show(spec.coverage) +
+                       " per unit area gives no base grain on this base of area " +
+                       KeywordArgs::show(p.area()) + ": raise bcover to at least " +
+                       KeywordArgs::show(0.5 / p.area()));
   const long max_attempts = 5000 * std::max(1L, target);
   long attempts = 0;
   while (static_cast<long>(grid.spheres().size()) < target && attempts < max_attempts) {

@@ -77,6 +77,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "instead of 'inf' || diameter must be positive and"},
         BadInput{"DensityZero", base_line(kBase + "density 0"), "density must be positive"},
         BadInput{"BaseDiameterTiny", base_line(kBase + "bdiameter 1e-9"), "bdiameter 1e-09 is"},
+        // no base grain to start the seal from: std::length_error, abort (exit 134)
+        BadInput{"BaseCoverTiny", base_line(kBase + "bcover 1e-6"), "gives no base grain"},
         BadInput{"BaseThicknessHuge", base_line(kBase + "bthick 1000"), "bthick 1000 exceeds"},
         BadInput{"BaseThicknessNegative", base_line(kBase + "bthick -1"), "bthick must not be"},
         BadInput{"BaseThicknessNaN", base_line(kBase + "bthick nan"),
