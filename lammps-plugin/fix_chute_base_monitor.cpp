@@ -77,6 +77,14 @@ void FixChuteBase::end_of_step() {
                  "timestep) sampled every {} steps would keep {:.3g} samples, more than {:.0e}: "
                  "give keyword stationary a shorter window, or steady a larger N",
                  d.height, w, nevery, w / nevery, chutecorr::kMaxStationaritySamples);
+    if (w < (chutecorr::kMinStationaritySamples - 1.0) * nevery && !short_window_reported_) {
+      short_window_reported_ = true;
+      error->warning(FLERR,
+                     "Fix chute/base: the stationarity window for h = {:.4g} ({:.4g} steps) "
+                     "sampled every {} steps never holds the {} samples the verdict needs: it "
+                     "stays unknown (give keyword stationary a window, or steady a smaller N)",
+                     d.height, w, nevery, chutecorr::kMinStationaritySamples);
+    }
     if (!stationarity_)
       stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
     else if (std::fabs(w - stationarity_->window_steps()) > 0.1 * stationarity_->window_steps())

@@ -137,6 +137,13 @@ void FixChuteBase::check_combinations() {
         "{:.3g} samples, more than {:.0e}: a shorter window or a larger steady N",
         stationary_.window, nevery, stationary_.window / nevery,
         chutecorr::kMaxStationaritySamples));
+  const double fewest_steps = (chutecorr::kMinStationaritySamples - 1.0) * nevery;
+  if (stationary_.window > 0 && stationary_.window < fewest_steps)
+    KeywordArgs::fail(fmt::format(
+        "stationary: a window of {:.4g} steps sampled every {} steps (keyword steady) never "
+        "holds the {} samples the verdict needs: a window of at least {:.0f} steps, or a "
+        "smaller steady N",
+        stationary_.window, nevery, chutecorr::kMinStationaritySamples, fewest_steps));
   fill_.resolve(domain->xprd * domain->yprd,
                 MathConst::MY_PI / 6.0 * diameter_ * diameter_ * diameter_);
 }

@@ -70,7 +70,7 @@ void StationarityMonitor::clear() {
 }
 
 bool StationarityMonitor::full() const {
-  return steps_.size() >= 20 && steps_.back() - steps_.front() >= window_;
+  return steps_.size() >= kMinStationaritySamples && steps_.back() - steps_.front() >= window_;
 }
 
 Drift StationarityMonitor::drift(int q) const {

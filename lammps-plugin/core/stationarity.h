@@ -59,6 +59,9 @@ double stationarity_window_steps(double height, double dt);
 // The samples a window keeps (window / sampling interval) are bounded: 4 doubles each, 320 MB at
 // the bound (a window of 1e12 steps sampled every 1000 would be 32 GB).
 constexpr double kMaxStationaritySamples = 1e7;
+// ... and the verdict needs at least this many in its window (10 block means of 2): a window
+// shorter than 19 sampling intervals is never full, its verdict "unknown" forever
+constexpr int kMinStationaritySamples = 20;
 
 // fix chute/base's "stationary W limit": the verdict's window in steps (0: from h) and the
 // relative drift per window below which it says stationary.

@@ -324,6 +324,26 @@ TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
   EXPECT_NE(next.result("verdict"), 0);
 }
 
+// A window from the pile's height shorter than 19 of steady's intervals never holds the verdict's
+// 20 samples: it said "unknown" for ever without a word. Now a warning, once; an explicit window
+// that short is an error (HostileInput StationaryWindowTooFewSamples).
+TEST(ChuteBase, AWindowFromHTooShortForAVerdictIsSaidOnce) {
+  LmpRun r = run_lmp(small_scene(25, "steady 20000 2 0.02") +
+                     "thermo_style custom step f_scene[1] f_scene[13]\nthermo 20000\n"
+                     "run 80000\nprint \"RESULT verdict $(f_scene[13])\"\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string said = "never holds the 20 samples the verdict needs";
+  const size_t first = r.output.find(said);
+  ASSERT_NE(first, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find(said, first + 1), std::string::npos) << r.output;
+  EXPECT_EQ(r.result("verdict"), 0);
+  // the default sampling (every 1000 steps at h of a few d: 20 samples span 1.9e4 steps) says
+  // nothing (the test of the verdict above: steady 100)
+  LmpRun quiet = run_lmp(small_scene(25, "steady 1000 8 0.02") + "run 20000\n");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find(said), std::string::npos) << quiet.output;
+}
+
 // A state continued from a restart file at another angle (or timestep, or contact law) is a pile
 // that relaxes: the restored window, of the old scene, said "stationary" (or "relaxing") of it
 // until it slid past. The window now starts afresh, with a warning; the same scene keeps it (test

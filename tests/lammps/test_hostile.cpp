@@ -142,6 +142,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"StationaryLimitOne", base_line(kBase + "stationary 2000000 1"),
                  "stationary needs a window"},
         // samples kept grow with the window: 1e12 steps every 1000 would be 32 GB
+        // 1 step sampled every 1000 holds one sample: the verdict was "unknown" forever
+        BadInput{"StationaryWindowTooFewSamples", base_line(kBase + "stationary 1 0.01"),
+                 "never holds the 20 samples the verdict needs"},
         BadInput{"StationaryWindowTooManySamples", base_line(kBase + "stationary 1e12 0.01"),
                  "keeps 1e+09 samples, more than 1e+07"},
         BadInput{"StationaryAutoWindowTooManySamples",
