@@ -76,6 +76,10 @@ void FixChuteBase::parse_keywords(int narg, char **arg) {
       seed_ = static_cast<int>(s);
     } else if (a.is("bgroup", 1)) {
       base_group_ = a.text(1);
+      // LAMMPS makes the group, and the internal fix freeze of it, by this name: 'a b' ended in
+      // "Could not find fix group ID"
+      if (!utils::is_id(base_group_))
+        a.fail("bgroup must be a group ID (letters, digits and _), got '" + base_group_ + "'");
       // the base group gets every grain of btype; a group that holds others would freeze them
       if (base_group_ == "all" || base_group_ == group->names[igroup])
         a.fail("bgroup " + base_group_ +

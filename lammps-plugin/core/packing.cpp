@@ -317,6 +317,13 @@ void FillOptions::resolve(double area, double grain_volume) {
     KeywordArgs::fail(buf);
   }
   count = std::llround(n);
+  // a pile of no grain (packing 1e-9) was made without a word
+  if (count < 1) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "height %g at packing %g means %.3g grains: no flowing grain",
+                  height, packing, n);
+    KeywordArgs::fail(buf);
+  }
 }
 
 }  // namespace chutecorr

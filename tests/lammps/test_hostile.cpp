@@ -79,6 +79,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BaseDiameterTiny", base_line(kBase + "bdiameter 1e-9"), "bdiameter 1e-09 is"},
         // no base grain to start the seal from: std::length_error, abort (exit 134)
         BadInput{"BaseCoverTiny", base_line(kBase + "bcover 1e-6"), "gives no base grain"},
+        BadInput{"BaseGroupNotAnId", base_line(kBase + "bgroup 'a b'"),
+                 "bgroup must be a group ID"},
+        BadInput{"HeightOfNoGrain", base_line("25 btype 2 seed 1 height 10 packing 1e-9"),
+                 "means 1.22e-06 grains: no flowing grain"},
         BadInput{"BaseThicknessHuge", base_line(kBase + "bthick 1000"), "bthick 1000 exceeds"},
         BadInput{"BaseThicknessNegative", base_line(kBase + "bthick -1"), "bthick must not be"},
         BadInput{"BaseThicknessNaN", base_line(kBase + "bthick nan"),
