@@ -21,7 +21,6 @@ namespace {
 constexpr double kMaxBoxInDiameters = 1e4;  // box edge / grain diameter
 constexpr double kMaxBaseThickness = 10.0;  // bthick, in diameters: the base is a thin substrate
 constexpr double kMaxCoverage = 4.0;        // bcover x d^2 (a dense monolayer is ~1.15)
-constexpr double kMaxProbeVoxels = 2.0e8;   // the sealing check's voxel grid
 }  // namespace
 
 void FixChuteBase::parse(int narg, char **arg) {
@@ -128,12 +127,12 @@ void FixChuteBase::check_combinations() {
     const double probe = generated_.probe, h = probe / 20.0;
     const double depth = generated_.thickness + 2 * generated_.diameter + probe;
     const double voxels = (domain->xprd / h) * (domain->yprd / h) * (depth / h);
-    if (probe > 2 * generated_.diameter || voxels > kMaxProbeVoxels)
+    if (probe > 2 * generated_.diameter || voxels > chutecorr::kMaxProbeVoxels)
       KeywordArgs::fail(fmt::format(
           "probe {} needs {:.3g} voxels to check the base's seal (limit {:.0g}); probe must lie "
           "in ({:.3g}, {}] for this box",
-          probe, voxels, kMaxProbeVoxels, probe * std::cbrt(voxels / kMaxProbeVoxels),
-          2 * generated_.diameter));
+          probe, voxels, chutecorr::kMaxProbeVoxels,
+          probe * std::cbrt(voxels / chutecorr::kMaxProbeVoxels), 2 * generated_.diameter));
   }
   if (stationary_.window / nevery > chutecorr::kMaxStationaritySamples)
     KeywordArgs::fail(fmt::format(

@@ -133,6 +133,13 @@ std::vector<chutecorr::Sphere> FixChuteBase::read_base_file(
   spec.tile_ly = base_file_.tile_ly;
   spec.max_grains = kMaxBaseGrains;
   std::vector<chutecorr::Sphere> base = chutecorr::tile_base(file, spec);
+  // in the box's z range (a grain above it was lost by LAMMPS, and far above it made the seal
+  // check's grid that deep); below zlo is said by create_scene
+  for (const chutecorr::Sphere &s : base)
+    if (s.z + 0.5 * s.diameter > domain->boxhi[2])
+      throw chutecorr::PackingError(
+          fmt::format("a grain of the base of {} reaches up to z = {:.4g}, above the box (zhi {})",
+                      base_file_.path, s.z + 0.5 * s.diameter, domain->boxhi[2]));
   if (chutecorr::base_has_hole(base, plane, generated_.probe))
     throw chutecorr::PackingError("the base of " + base_file_.path + " lets a probe of diameter " +
                                   std::to_string(generated_.probe) +

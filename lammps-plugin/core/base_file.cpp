@@ -1,11 +1,15 @@
 #include "base_file.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
 
+#include "file_kind.h"
 #include "keyword_args.h"
 
 namespace chutecorr {
@@ -103,11 +107,23 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
     }
     if (!in_atoms) continue;
     std::istringstream cols(body);
-    double id, t, diameter, density, x, y, z;
-    if (!(cols >> id >> t >> diameter >> density >> x >> y >> z))
+    std::string word[7];
+    if (!(cols >> word[0] >> word[1] >> word[2] >> word[3] >> word[4] >> word[5] >> word[6]))
       throw PackingError("data file: line " + std::to_string(lineno) +
                          " of the Atoms section has fewer than the 7 columns of atom style "
                          "sphere (id type diameter density x y z)");
+    // strtod, not >>: 'nan' or 'inf' is read as what it is (and refused below), not taken for a
+    // missing column
+    double v[7];
+    for (int k = 0; k < 7; ++k) {
+      char *end = nullptr;
+      v[k] = std::strtod(word[k].c_str(), &end);
+      if (end == word[k].c_str() || *end != '\0')
+        throw PackingError("data file: line " + std::to_string(lineno) + ", column " +
+                           std::to_string(k + 1) + " of the Atoms section: '" + word[k] +
+                           "' is not a number");
+    }
+    const double t = v[1], diameter = v[2], x = v[4], y = v[5], z = v[6];
     ++out.atoms_in_file;
     if (static_cast<int>(t) != type) continue;
     if (!(diameter > 0) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
@@ -130,6 +146,11 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
 }
 
 DataFileGrains read_data_file_grains(const std::string &path, int type, long max_grains) {
+  // before the open: a FIFO's open blocks until something writes it (a hang); a folder opened
+  // and read as an empty file
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw PackingError("data file '" + path + "' is " + kind_of(st) + ", not a data file");
   std::ifstream in(path);
   if (!in) throw PackingError("cannot open data file '" + path + "'");
   return read_data_file_grains(in, type, max_grains);

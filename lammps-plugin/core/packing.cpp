@@ -41,7 +41,18 @@ class ProbeVoxels {
     hx_ = plane.lx / nx_;
     hy_ = plane.ly / ny_;
     z0_ = zmin - reach - 2 * h_;  // one free layer below and above everything
-    nz_ = static_cast<int>(std::ceil((zmax + reach + 2 * h_ - z0_) / h_)) + 1;
+    // a base of grains far apart in z (a data file's grain at z = 1e6) needs a grid of its depth:
+    // bounded as a double before any int or allocation (it aborted in std::length_error)
+    const double layers = std::ceil((zmax + reach + 2 * h_ - z0_) / h_) + 1;
+    if (!(static_cast<double>(nx_) * ny_ * layers <= kMaxProbeVoxels)) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "the base's grains span z from %g to %g: too deep to check its seal against "
+                    "a probe of %g (%.3g voxels, limit %.0e)",
+                    zmin, zmax, probe, static_cast<double>(nx_) * ny_ * layers, kMaxProbeVoxels);
+      throw PackingError(buf);
+    }
+    nz_ = static_cast<int>(layers);
     blocked_.assign(static_cast<size_t>(nx_) * ny_ * nz_, 0);
     // Shrink each excluded ball by half a voxel diagonal: a passage narrower than the voxels
     // resolve is kept open, so a "sealed" verdict is never the grid's artefact.

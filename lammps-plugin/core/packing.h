@@ -28,6 +28,10 @@ struct BaseSpec {
 // probe sphere could still pass, until none can. Throws PackingError if it cannot be sealed.
 std::vector<Sphere> make_rough_base(const BaseSpec &spec);
 
+// The seal check's voxel grid (spacing probe/20 over the plane and the base's depth) is bounded:
+// 2e8 voxels of a byte each.
+constexpr double kMaxProbeVoxels = 2.0e8;
+
 // True if a rigid sphere of diameter `probe` can move from above the base to below it without
 // overlapping a base grain (flood fill of the free space of its centre on a voxel grid).
 // The test errs on the side of finding holes: voxels count as free up to half a voxel diagonal

@@ -18,6 +18,7 @@
 #include <mutex>
 #include <set>
 
+#include "file_kind.h"
 #include "fnv1a.h"
 #include "keyword_args.h"
 #include "run_description.h"
@@ -291,16 +292,6 @@ bool locked_by_another(const std::string &path, int how = LOCK_EX) {
   if (!held) flock(fd, LOCK_UN);
   ::close(fd);
   return held;
-}
-
-// What a path names, for the messages below.
-std::string kind_of(const struct stat &st) {
-  if (S_ISDIR(st.st_mode)) return "a folder";
-  if (S_ISCHR(st.st_mode)) return "a character device";
-  if (S_ISBLK(st.st_mode)) return "a block device";
-  if (S_ISFIFO(st.st_mode)) return "a FIFO";
-  if (S_ISSOCK(st.st_mode)) return "a socket";
-  return "not a regular file";
 }
 
 // A reader's open: a run writing a block holds the file's exclusive lock for those few

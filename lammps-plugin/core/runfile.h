@@ -40,10 +40,10 @@ struct LayerFrameRecord {
   std::vector<double> ids, x, y, ux, uy, uz;
 };
 
-// The one-writer lock of a run file: an flock on PATH.writer-lock (a name too long for the directory
-// cut, with a hash of the whole name), held while the object lives
-// (the kernel drops it with the process: a killed run leaves no stale lock; a file system
-// without flock: no lock). Throws RunFileError naming the lock if another writer holds it.
+// The one-writer lock of a run file: an flock on PATH.writer-lock (a name too long for the
+// directory cut, with a hash of the whole name), held while the object lives (the kernel drops it
+// with the process: a killed run leaves no stale lock; a file system without flock: no lock).
+// Throws RunFileError naming the lock if another writer holds it.
 class RunFileLock {
  public:
   explicit RunFileLock(const std::string &run_file);

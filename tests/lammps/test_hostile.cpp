@@ -179,6 +179,18 @@ INSTANTIATE_TEST_SUITE_P(
                  "does not divide the data file's box"},
         BadInput{"BaseFileNotData", base_line(kBase + "bfile " CHUTECORR_SOURCE_DIR "/README.md 2"),
                  "data file:"},
+        BadInput{"BaseFileIsAFolder", base_line(kBase + "bfile " CHUTECORR_SOURCE_DIR " 2"),
+                 "is a folder, not a data file"},
+        BadInput{"BaseFileIsAFifo",
+                 "shell mkfifo base.fifo\n" + base_line(kBase + "bfile base.fifo 2"),
+                 "is a FIFO, not a data file"},
+        // a grain far above the box made the seal check's grid that deep (std::length_error)
+        BadInput{"BaseFileGrainAboveTheBox",
+                 "units lj\natom_style sphere\nboundary p p f\nregion b block 0 8 0 8 -3 2e6\n"
+                 "create_box 2 b\ncreate_atoms 2 single 1 1 0\ncreate_atoms 2 single 1 1 1e6\n"
+                 "write_data above.data\nclear\n" +
+                     base_line(kBase + "bfile above.data 2"),
+                 "reaches up to z = 1e+06, above the box (zhi 16)"},
         BadInput{"BaseFileTypeZero", base_line(kBase + "bfile x.data 0"), "bfile type must be"},
         BadInput{"TileWithoutFile", base_line(kBase + "btile 20 10"), "btile needs bfile"},
         BadInput{"TileHalfGiven", base_line(kBase + "bfile x.data 2 btile 20 0"),

@@ -1,5 +1,7 @@
 // A base read from a LAMMPS data file and tiled over the plane, against brute-force checks.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <sstream>
@@ -120,6 +122,37 @@ TEST(BaseFile, BadInputsAreRefusedWithTheirReason) {
   }
   std::istringstream none;
   EXPECT_THROW(read_data_file_grains("/nonexistent/base.data", 2, 10), PackingError);
+  // a word where a number belongs is said as such ('nan' was taken for a missing column); a 'nan'
+  // read as a number is a non-finite position
+  const std::string head = "t\n0 9 xlo xhi\n0 9 ylo yhi\n0 9 zlo zhi\nAtoms # sphere\n\n";
+  for (const auto &[line, said] :
+       {std::pair<std::string, std::string>{"1 2 1 1.9 1 1 nan\n", "non-finite position"},
+        {"1 2 1 1.9 1 1 z0\n", "column 7 of the Atoms section: 'z0' is not a number"},
+        {"1 2 1 1.9 1 1\n", "fewer than the 7 columns"}}) {
+    try {
+      read(head + line);
+      ADD_FAILURE() << line;
+    } catch (const PackingError &e) {
+      EXPECT_NE(std::string(e.what()).find(said), std::string::npos) << e.what();
+    }
+  }
+  // a FIFO (its open blocks until something writes it: a hang) and a folder, refused before
+  // any open, naming what they are
+  const std::string dir = ::testing::TempDir() + "base_file_kinds_" + std::to_string(getpid());
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  ASSERT_EQ(::mkfifo((dir + "/fifo.data").c_str(), 0644), 0);
+  for (const auto &[path, kind] :
+       {std::pair<std::string, std::string>{dir + "/fifo.data", "a FIFO"}, {dir, "a folder"}}) {
+    try {
+      read_data_file_grains(path, 2, 10);
+      ADD_FAILURE() << path;
+    } catch (const PackingError &e) {
+      EXPECT_NE(std::string(e.what()).find("is " + kind + ", not a data file"), std::string::npos)
+          << e.what();
+    }
+  }
+  ::unlink((dir + "/fifo.data").c_str());
+  ::rmdir(dir.c_str());
 
   DataFileGrains f = read(good);
   BaseTileSpec spec;

@@ -86,6 +86,25 @@ TEST(RoughBase, SealedAgainstTheProbeByAnIndependentColumnTest) {
   EXPECT_FALSE(base_has_hole(base, spec.plane, spec.probe));
 }
 
+// A base whose grains lie far apart in z (a data file's grain at z = 1e6) needs a seal-check grid
+// of that depth: std::length_error, an abort in LAMMPS. It is refused, bounded before allocation.
+TEST(HoleTest, ABaseTooDeepForTheSealCheckIsRefused) {
+  PeriodicPlane p{0, 0, 8, 8};
+  std::vector<Sphere> square;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) square.push_back({i + 0.5, j + 0.5, 0, 1});
+  square.push_back({1, 1, 1e6, 1});
+  try {
+    base_has_hole(square, p, 0.9);
+    ADD_FAILURE() << "a base 1e6 deep was checked";
+  } catch (const PackingError &e) {
+    EXPECT_NE(std::string(e.what()).find("too deep to check its seal"), std::string::npos)
+        << e.what();
+  }
+  square.back().z = 0.5;  // a rough base of normal depth is checked as before
+  EXPECT_NO_THROW(base_has_hole(square, p, 0.9));
+}
+
 TEST(HoleTest, FindsTheHoleOfASquareLatticeAndNotOfAHexagonalOne) {
   // Square lattice of touching unit spheres: the hole at the centre of each square has a radius
   // to the four centres of sqrt(2)/2 = 0.707, so a probe passes iff (probe + 1)/2 < 0.707, i.e.
