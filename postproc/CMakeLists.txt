@@ -1,6 +1,7 @@
 # What only fitcorr uses: the analysis of a run file (fits, error bars, the blocking analysis).
 # The plugin builds without it.
-add_library(fitcorr_analysis STATIC analysis.cpp fit.cpp blocking.cpp pdf_shape.cpp hstop.cpp)
+add_library(fitcorr_analysis STATIC analysis.cpp fit.cpp blocking.cpp pdf_shape.cpp hstop.cpp
+            text_file.cpp)
 target_include_directories(fitcorr_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fitcorr_analysis PUBLIC chutecorr_core Eigen3::Eigen)
 target_compile_options(fitcorr_analysis PRIVATE -Wall -Wextra)
@@ -10,8 +11,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(fit.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 
-add_library(fitcorr_report STATIC report.cpp replicas.cpp svg.cpp heatmap.cpp import_text.cpp
-            text_file.cpp)
+add_library(fitcorr_report STATIC report.cpp replicas.cpp svg.cpp heatmap.cpp import_text.cpp)
 target_include_directories(fitcorr_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fitcorr_report PUBLIC fitcorr_analysis chutecorr_core nlohmann_json::nlohmann_json)
 

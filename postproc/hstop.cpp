@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "keyword_args.h"
+#include "text_file.h"
 
 namespace fitcorr {
 
@@ -15,8 +16,7 @@ using chutecorr::KeywordArgs;
 std::vector<PileOutcome> read_pile_outcomes(const std::vector<std::string> &paths) {
   std::vector<PileOutcome> piles;
   for (const std::string &path : paths) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot read it");
+    std::ifstream in = open_text_input(path);
     std::string line;
     int number = 0;
     bool header = false;
@@ -80,6 +80,11 @@ double hstop_theta(const std::vector<std::string> &paths, double given) {
   for (const std::string &p : paths) {
     const double t = driver_file_theta(p);
     if (std::isnan(t)) continue;
+    // the driver names its files by the angle it ran (t25.tsv): t95.tsv is no run of it, and its
+    // "h_stop at 95 degrees" was printed as if it were
+    if (!(t < 90))
+      throw std::invalid_argument(p + ": the angle in its name, " + KeywordArgs::show(t) +
+                                  " degrees, is not an incline angle in [0, 90)");
     if (!std::isnan(named) && t != named)
       throw std::invalid_argument(p + " holds piles at " + KeywordArgs::show(t) + " degrees, " +
                                   first + " at " + KeywordArgs::show(named) +

@@ -6,10 +6,20 @@
 
 #include "correlation.h"
 #include "run_description.h"
+#include "text_file.h"
 
 namespace fitcorr {
 
 namespace {
+
+// fix ave/time's and fix ave/chunk's text, opened as fitcorr opens any text input
+std::ifstream text_input(const std::string &path) {
+  try {
+    return open_text_input(path);
+  } catch (const std::runtime_error &e) {
+    throw chutecorr::RunFileError(e.what());
+  }
+}
 
 std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::string &file,
                                            long &line_no) {
@@ -44,8 +54,7 @@ chutecorr::RunFile import_text(const TextImport &in) {
   const chutecorr::CorrelationColumns columns(comps);
   const int nc = static_cast<int>(comps.size()), nl = static_cast<int>(in.lags_steps.size());
   if (nl == 0) throw chutecorr::RunFileError("give the lags of the compute chute/layer (--lags)");
-  std::ifstream f(in.corr_file);
-  if (!f) throw chutecorr::RunFileError("cannot open " + in.corr_file + ": no such file");
+  std::ifstream f = text_input(in.corr_file);
 
   chutecorr::RunFile rf;
   rf.schema = chutecorr::kRunFileSchema;
@@ -109,8 +118,7 @@ chutecorr::RunFile import_text(const TextImport &in) {
 
   if (!in.profile_file.empty()) {
     if (!(in.area > 0)) throw chutecorr::RunFileError("profiles need the base area (--area)");
-    std::ifstream p(in.profile_file);
-    if (!p) throw chutecorr::RunFileError("cannot open " + in.profile_file + ": no such file");
+    std::ifstream p = text_input(in.profile_file);
     std::vector<double> count, vx;
     int outputs = 0;
     line_no = 0;

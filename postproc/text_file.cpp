@@ -55,4 +55,17 @@ void write_text_file(const std::string &file, const std::string &text) {
   }
 }
 
+std::ifstream open_text_input(const std::string &path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw std::runtime_error("cannot read " + path + ": it is a folder");
+  errno = 0;
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot open " + path +
+                             (errno ? std::string(": ") + std::strerror(errno) : ""));
+  return in;
+}
+
 }  // namespace fitcorr

@@ -887,4 +887,18 @@ TEST_F(FitcorrCli, HstopGivesTheBracketPerBase) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("nope.tsv"), std::string::npos) << bad.err;
   EXPECT_EQ(run("hstop " + tsv + " --theta 95").code, 1);
+  // an angle in the file's name beyond 90 degrees (it was printed as the piles' angle), and a
+  // folder (it was called a file without a header)
+  std::ofstream(dir + "/t95.tsv") << "base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\t"
+                                     "outcome\ngenerated\t3\t682\t580000\t156\t0.0096\t4\t0\t"
+                                     "stopped\n";
+  Result steep = run("hstop " + dir + "/t95.tsv");
+  EXPECT_NE(steep.code, 0);
+  EXPECT_NE(steep.err.find("is not an incline angle in [0, 90)"), std::string::npos) << steep.err;
+  Result folder = run("hstop " + dir);
+  EXPECT_EQ(folder.code, 2);
+  EXPECT_NE(folder.err.find("it is a folder"), std::string::npos) << folder.err;
+  Result imported = run("import " + dir + " --lags 10 -o " + dir + "/imported.h5");
+  EXPECT_EQ(imported.code, 2);
+  EXPECT_NE(imported.err.find("it is a folder"), std::string::npos) << imported.err;
 }
