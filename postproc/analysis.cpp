@@ -195,6 +195,13 @@ double top_layer_height(const std::vector<double> &grains_per_bin, double zlo, d
   return taken >= n * (1 - 1e-12) && n > 0 ? moment / taken : NAN;
 }
 
+double bootstrap_bytes(const BlockShape &shape, double resamples) {
+  // a Point, and per lag two vectors (header and heap block, ~16 bytes of allocator overhead) of
+  // ncomp doubles
+  const double per_lag = 2.0 * (sizeof(std::vector<double>) + 16 + 8.0 * shape.ncomp);
+  return resamples * (sizeof(Point) + shape.nlags * per_lag);
+}
+
 int fit_stride(const AnalysisOptions &opt, double dr) {
   if (!(opt.fit_spacing > 0)) return 1;
   const double ratio = opt.fit_spacing / dr;  // bounded before it is rounded to an int

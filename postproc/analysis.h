@@ -105,6 +105,12 @@ double top_layer_height(const std::vector<double> &grains_per_bin, double zlo, d
 // the spacing is not a multiple of dr.
 int fit_stride(const AnalysisOptions &opt, double dr);
 
+// The memory the bootstrap keeps for `resamples` resamples of a file of this shape (each keeps its
+// lambda and decay length per lag and component): --bootstrap is bounded by it before anything is
+// allocated (1e6 resamples of a file of 64 lags and 6 components would keep 11 GB).
+double bootstrap_bytes(const BlockShape &shape, double resamples);
+constexpr double kMaxBootstrapBytes = 2.0 * 1024 * 1024 * 1024;
+
 // Throws RunFileError if the file lacks what the analysis needs (no blocks, no profiles, ...).
 RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt);
 

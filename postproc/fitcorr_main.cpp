@@ -104,6 +104,16 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
     throw Failure{kUsage, "--rmin " + chutecorr::KeywordArgs::show(opt.fit_rmin) +
                               " must be below --rmax " +
                               chutecorr::KeywordArgs::show(opt.fit_rmax)};
+  const double bytes = chutecorr::bootstrap_bytes(run.shape, opt.bootstrap);
+  if (bytes > chutecorr::kMaxBootstrapBytes)
+    throw Failure{kUsage,
+                  "--bootstrap " + std::to_string(opt.bootstrap) + ": the resamples of " + path +
+                      " (" + std::to_string(run.shape.nlags) + " lags, " +
+                      std::to_string(run.shape.ncomp) + " components) would keep " +
+                      chutecorr::KeywordArgs::show(std::round(bytes / 1e8) / 10) + " GB; at most " +
+                      std::to_string(static_cast<long>(chutecorr::kMaxBootstrapBytes /
+                                                       chutecorr::bootstrap_bytes(run.shape, 1))) +
+                      " for this file"};
   const long held = static_cast<long>(run.blocks.size());
   if (opt.first_blocks > 0 && held > opt.first_blocks) run.blocks.resize(opt.first_blocks);
   int stride = 1;

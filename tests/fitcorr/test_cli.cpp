@@ -316,6 +316,22 @@ TEST_F(FitcorrCli, AFileOfUnitDiameterReadsAsOneWithoutTheAttribute) {
   EXPECT_EQ(nlohmann::json::parse(one.out)["I"], nlohmann::json::parse(none.out)["I"]);
 }
 
+// --bootstrap keeps every resample's lambda per lag and component: 1e6 resamples of a file of 64
+// lags were 11 GB (and hours) before a word. Bounded by the file's shape before any is made.
+TEST_F(FitcorrCli, ABootstrapTooLargeForMemoryIsAUsageErrorBeforeAnyResample) {
+  SyntheticRun s;
+  s.lags_tau.clear();
+  for (int l = 0; l < 64; ++l) s.lags_tau.push_back(0.1 * (l + 1));
+  s.blocks = 4;
+  s.write(dir + "/many_lags.h5");
+  Result big = run("fit " + dir + "/many_lags.h5 --bootstrap 1000000");
+  EXPECT_EQ(big.code, 1) << big.err;
+  EXPECT_NE(big.err.find("--bootstrap 1000000: the resamples of"), std::string::npos) << big.err;
+  EXPECT_NE(big.err.find("64 lags, 6 components) would keep 11"), std::string::npos) << big.err;
+  // a few resamples of the same file are accepted
+  EXPECT_EQ(run("fit " + dir + "/many_lags.h5 --bootstrap 20").code, 0);
+}
+
 TEST_F(FitcorrCli, BadFilesEndInAMessageAndANonZeroExit) {
   Result missing = run("fit " + dir + "/nope.h5");
   EXPECT_NE(missing.code, 0);
