@@ -429,6 +429,7 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
     out.h_effective = std::isfinite(out.phi_bulk) && out.phi_bulk > 0 ? column / out.phi_bulk : NAN;
   }
 
+  bool hist_misses_beyond_3 = false, hist_misses_kurtosis = false;
   for (int l = 0; l < run.shape.nlags; ++l) {
     LagResult lr;
     lr.lag_steps = ctx.lags_steps[l];
@@ -467,6 +468,8 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
         for (int i = 0; i < run.shape.nhist; ++i)
           lr.hist[a].push_back(n > 0 ? counts[i] / (n * width) : 0);
         lr.pdf[a] = pdf_shape(lr.hist_centres, counts, width);
+        if (lr.pdf[a].count > 0 && !lr.pdf[a].resolves_beyond_3) hist_misses_beyond_3 = true;
+        if (lr.pdf[a].count > 0 && !lr.pdf[a].resolves_kurtosis) hist_misses_kurtosis = true;
       }
     }
     if (run.shape.map_nx > 0) {
@@ -487,6 +490,18 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
       }
     }
     out.lags.push_back(lr);
+  }
+  if (hist_misses_beyond_3 || hist_misses_kurtosis) {
+    const std::string hist = "the velocity histogram (" + std::to_string(run.shape.nhist) +
+                             " bins over +-" + KeywordArgs::show(d.hist_range) + " sigma)";
+    if (hist_misses_beyond_3)
+      out.warnings.push_back(hist +
+                             " has no bin edge at +-3 sigma inside it: no fraction beyond "
+                             "3 sigma (null)");
+    if (hist_misses_kurtosis)
+      out.warnings.push_back(hist +
+                             " has bins wider than sigma or ends before 4 sigma: no "
+                             "kurtosis (null)");
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "pdf_shape.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace chutecorr {
@@ -37,6 +38,14 @@ PdfShape pdf_shape(const std::vector<double> &centres, const std::vector<double>
   p.variance = var;
   p.kurtosis = fourth / (var * var);
   p.beyond_3 = far / n;
+  double range = 0;
+  for (double c : centres) range = std::max(range, std::fabs(c) + 0.5 * width);
+  // the bin edge nearest s = 3 (s in units of sigma: within 1e-6 of it, absolutely)
+  const double edge = -range + std::round((3 + range) / width) * width;
+  p.resolves_beyond_3 = range > 3 && std::fabs(edge - 3) < 1e-6;
+  p.resolves_kurtosis = width <= 1 && range >= 4;
+  if (!p.resolves_beyond_3) p.beyond_3 = NAN;
+  if (!p.resolves_kurtosis) p.kurtosis = NAN;
   return p;
 }
 

@@ -13,9 +13,14 @@ struct PdfShape {
   double kurtosis = NAN;  // <s^4> / <s^2>^2: 3 for a Gaussian, 6 for an exponential (Laplace)
   double beyond_3 = NAN;  // fraction of the counts in bins whose centre lies beyond |s| = 3
   double count = 0;
+  // what the bins cannot tell is NaN above, and said here: beyond_3 needs bins to reach past
+  // |s| = 3 with an edge there (hist 10 1e300 made every count "beyond 3": 1.0); the kurtosis
+  // needs bins no wider than sigma reaching |s| = 4 (Sheppard's corrections, the tails)
+  bool resolves_beyond_3 = true, resolves_kurtosis = true;
 };
 
-// `counts` in equal bins of width `width` centred at `centres`; NaN fields if there are none.
+// `counts` in equal bins of width `width` centred at `centres` (over [-range, range): range =
+// the outermost centre + width/2); NaN fields if there are none, or if the bins cannot tell.
 PdfShape pdf_shape(const std::vector<double> &centres, const std::vector<double> &counts,
                    double width);
 

@@ -46,6 +46,27 @@ TEST(PdfShape, AnExponentialPdfIsTold) {
   EXPECT_NEAR(l.beyond_3, std::exp(-3 * std::sqrt(2.0)), 1e-4);
 }
 
+// Bins that cannot tell a quantity give NaN for it, not a number: 10 bins over [-1e300, 1e300)
+// put every count "beyond 3" (1.0 for a Gaussian's 0.0027), 30 bins over [-2, 2) none (0), and
+// bins wider than sigma no kurtosis worth the name.
+TEST(PdfShape, BinsThatCannotTellAQuantityGiveNaNForIt) {
+  PdfShape huge = binned(gaussian_cdf, 10, 1e300, 1e6);
+  EXPECT_TRUE(std::isnan(huge.beyond_3));
+  EXPECT_TRUE(std::isnan(huge.kurtosis));
+  EXPECT_FALSE(huge.resolves_beyond_3);
+  PdfShape narrow = binned(gaussian_cdf, 30, 2, 1e6);
+  EXPECT_TRUE(std::isnan(narrow.beyond_3));
+  EXPECT_TRUE(std::isnan(narrow.kurtosis));
+  PdfShape off_edge = binned(gaussian_cdf, 61, 6, 1e6);  // no edge at +-3
+  EXPECT_TRUE(std::isnan(off_edge.beyond_3));
+  EXPECT_NEAR(off_edge.kurtosis, 3.0, 2e-3);
+  PdfShape wide = binned(gaussian_cdf, 4, 6, 1e6);  // bins of 3 sigma
+  EXPECT_TRUE(std::isnan(wide.kurtosis));
+  EXPECT_NEAR(wide.beyond_3, kGaussianBeyond3, 1e-6);               // an edge at 3 still
+  EXPECT_TRUE(binned(gaussian_cdf, 60, 6, 1e6).resolves_beyond_3);  // the default tells both
+  EXPECT_TRUE(binned(gaussian_cdf, 60, 6, 1e6).resolves_kurtosis);
+}
+
 TEST(PdfShape, NoCountsGiveNaN) {
   PdfShape e = pdf_shape({-0.5, 0.5}, {0, 0}, 1);
   EXPECT_TRUE(std::isnan(e.kurtosis));
