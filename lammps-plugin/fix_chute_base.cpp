@@ -144,9 +144,24 @@ void FixChuteBase::setup(int vflag) {
                "frozen as base. Name a group of its own for the base",
                base_group_, all_strangers, base_type_);
   double lowest = INFINITY;
+  bigint base_here = 0, base_now = 0;
   for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->type[i] == base_type_) lowest = std::min(lowest, atom->x[i][2]);
+    if (atom->type[i] == base_type_) {
+      lowest = std::min(lowest, atom->x[i][2]);
+      ++base_here;
+    }
   MPI_Allreduce(&lowest, &base_lowest_, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&base_here, &base_now, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  // base grains deleted between runs (delete_atoms) open the seal that was checked: the leak
+  // warning that follows blamed soft contacts. Counted from the first run's base (or the data
+  // file's, or the restart file's)
+  if (base_grains_ > 0 && base_now < base_grains_)
+    error->warning(FLERR,
+                   "Fix chute/base: the base holds {} grains, {} fewer than at the first run "
+                   "(delete_atoms?): the seal checked then no longer holds, and flowing grains "
+                   "may fall through",
+                   base_now, base_grains_ - base_now);
+  base_grains_ = std::max(base_grains_, base_now);
   // Whatever the data file said, base grains belong to the base group and stand still.
   for (int i = 0; i < atom->nlocal; ++i)
     if (atom->type[i] == base_type_) {

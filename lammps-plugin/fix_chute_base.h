@@ -120,6 +120,7 @@ class FixChuteBase : public Fix {
   double base_lowest_ = -INFINITY;  // lowest base-grain centre (set up at each run)
   double below_base_max_ = 0;
   bool leak_reported_ = false;
+  bigint base_grains_ = 0;  // base grains at the first run's setup: fewer later means deleted
   bool short_window_reported_ = false;  // a window from h too short for a verdict, said once
 
   // flow-state monitor

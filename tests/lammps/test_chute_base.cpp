@@ -324,6 +324,27 @@ TEST(ChuteBase, StationarityVerdictAfterAFullWindowAndAcrossARestart) {
   EXPECT_NE(next.result("verdict"), 0);
 }
 
+// Base grains deleted between runs open the seal checked when the scene was made; the leak that
+// follows was blamed on soft contacts. The fix now says the base lost grains, at the next run.
+TEST(ChuteBase, BaseGrainsDeletedBetweenRunsAreSaid) {
+  LmpRun r = run_lmp(small_scene(25) +
+                     "run 100\nrun 100\nregion half block 0 4 INF INF INF INF\n"
+                     "group gone region half\ngroup gonebase intersect gone chute_base\n"
+                     "print \"RESULT deleted $(count(gonebase))\"\n"
+                     "delete_atoms group gonebase\nrun 100\n");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double deleted = r.result("deleted");
+  ASSERT_GT(deleted, 0);
+  const std::string said =
+      std::to_string(static_cast<long>(deleted)) + " fewer than at the first run";
+  const size_t at = r.output.find(said);
+  ASSERT_NE(at, std::string::npos) << r.output;
+  // said once, at the run after the deletion (the second run, same base, said nothing)
+  const size_t first = r.output.find("fewer than at the first run");
+  EXPECT_EQ(r.output.find("fewer than at the first run", first + 1), std::string::npos);
+  EXPECT_GT(at, r.output.find("RESULT deleted"));
+}
+
 // A window from the pile's height shorter than 19 of steady's intervals never holds the verdict's
 // 20 samples: it said "unknown" for ever without a word. Now a warning, once; an explicit window
 // that short is an error (HostileInput StationaryWindowTooFewSamples).
