@@ -94,6 +94,8 @@ class FixChuteBase : public Fix {
   void check_combinations();
   void create_scene();
   std::vector<chutecorr::Sphere> read_base_file(const chutecorr::PeriodicPlane &plane) const;
+  void check_base_in_box(const std::vector<chutecorr::Sphere> &base, double lowest,
+                         const std::string &of = "") const;
   bigint count_type(int t) const;
   std::vector<chutecorr::Sphere> gather_type(int t) const;
   void insert_local(const std::vector<chutecorr::Sphere> &grains, int t, int extra_groupbit,

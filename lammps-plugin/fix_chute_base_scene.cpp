@@ -55,13 +55,12 @@ void FixChuteBase::create_scene() {
       spec.coverage = generated_.coverage;
       spec.probe = generated_.probe;
       spec.seed = static_cast<std::uint64_t>(seed_);
-      base = !base_file_.given() ? chutecorr::make_rough_base(spec) : read_base_file(plane);
-      double lowest = zbase_;
-      for (const auto &s : base) lowest = std::min(lowest, s.z - 0.5 * s.diameter);
-      if (lowest < domain->boxlo[2])
-        error->all(FLERR,
-                   "Fix chute/base: the base reaches down to z = {:.4g}; box zlo {} is too high",
-                   lowest, domain->boxlo[2]);
+      if (base_file_.given()) {
+        base = read_base_file(plane);
+      } else {
+        base = chutecorr::make_rough_base(spec);
+        check_base_in_box(base, zbase_);
+      }
       insert_local(base, base_type_, base_groupbit_, density_, false, 0, 0);
       if (comm->me == 0)
         utils::logmesg(lmp,
@@ -120,6 +119,25 @@ void FixChuteBase::create_scene() {
   }
 }
 
+// The base in the box's z range: a grain outside it is lost by LAMMPS (and one far outside made
+// the seal check's grid that deep). `lowest` starts at the zero of heights, which the fill needs
+// room below too.
+void FixChuteBase::check_base_in_box(const std::vector<chutecorr::Sphere> &base, double lowest,
+                                     const std::string &of) const {
+  double highest = -INFINITY;
+  for (const chutecorr::Sphere &s : base) {
+    lowest = std::min(lowest, s.z - 0.5 * s.diameter);
+    highest = std::max(highest, s.z + 0.5 * s.diameter);
+  }
+  if (lowest < domain->boxlo[2])
+    error->all(FLERR,
+               "Fix chute/base: the base{} reaches down to z = {:.4g}; box zlo {} is too high", of,
+               lowest, domain->boxlo[2]);
+  if (highest > domain->boxhi[2])
+    error->all(FLERR, "Fix chute/base: the base{} reaches up to z = {:.4g}, above the box (zhi {})",
+               of, highest, domain->boxhi[2]);
+}
+
 // The base of a data file (bfile), tiled over the box in the file's z frame, refused unless a
 // probe grain cannot pass it: the same sealing criterion as a generated base.
 std::vector<chutecorr::Sphere> FixChuteBase::read_base_file(
@@ -133,13 +151,8 @@ std::vector<chutecorr::Sphere> FixChuteBase::read_base_file(
   spec.tile_ly = base_file_.tile_ly;
   spec.max_grains = kMaxBaseGrains;
   std::vector<chutecorr::Sphere> base = chutecorr::tile_base(file, spec);
-  // in the box's z range (a grain above it was lost by LAMMPS, and far above it made the seal
-  // check's grid that deep); below zlo is said by create_scene
-  for (const chutecorr::Sphere &s : base)
-    if (s.z + 0.5 * s.diameter > domain->boxhi[2])
-      throw chutecorr::PackingError(
-          fmt::format("a grain of the base of {} reaches up to z = {:.4g}, above the box (zhi {})",
-                      base_file_.path, s.z + 0.5 * s.diameter, domain->boxhi[2]));
+  // before the seal check: a grain far outside the box made its grid that deep
+  check_base_in_box(base, zbase_, " of " + base_file_.path);
   if (chutecorr::base_has_hole(base, plane, generated_.probe))
     throw chutecorr::PackingError("the base of " + base_file_.path + " lets a probe of diameter " +
                                   std::to_string(generated_.probe) +

@@ -190,7 +190,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "create_box 2 b\ncreate_atoms 2 single 1 1 0\ncreate_atoms 2 single 1 1 1e6\n"
                  "write_data above.data\nclear\n" +
                      base_line(kBase + "bfile above.data 2"),
-                 "reaches up to z = 1e+06, above the box (zhi 16)"},
+                 "the base of above.data reaches up to z = 1e+06, above the box (zhi 16)"},
         BadInput{"BaseFileTypeZero", base_line(kBase + "bfile x.data 0"), "bfile type must be"},
         BadInput{"TileWithoutFile", base_line(kBase + "btile 20 10"), "btile needs bfile"},
         BadInput{"TileHalfGiven", base_line(kBase + "bfile x.data 2 btile 20 0"),
