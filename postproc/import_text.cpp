@@ -1,6 +1,7 @@
 #include "import_text.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -30,8 +31,18 @@ std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::s
     if (line.empty() || line[0] == '#') continue;
     std::istringstream s(line);
     std::vector<double> v;
-    double x;
-    while (s >> x) v.push_back(x);
+    // word by word with strtod: >> stopped at a 'nan' or '1e400' (LAMMPS prints nan and inf as
+    // such), and the row was then said to have too few columns
+    std::string word;
+    while (s >> word) {
+      char *end = nullptr;
+      const double x = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end != '\0' || !std::isfinite(x))
+        throw chutecorr::RunFileError(file + ":" + std::to_string(line_no) + ": column " +
+                                      std::to_string(v.size() + 1) + " is '" + word +
+                                      "', not a finite number");
+      v.push_back(x);
+    }
     if (v.empty())
       throw chutecorr::RunFileError(file + ":" + std::to_string(line_no) +
                                     ": not a row of numbers");

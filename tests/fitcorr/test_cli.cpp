@@ -917,4 +917,14 @@ TEST_F(FitcorrCli, HstopGivesTheBracketPerBase) {
   Result imported = run("import " + dir + " --lags 10 -o " + dir + "/imported.h5");
   EXPECT_EQ(imported.code, 2);
   EXPECT_NE(imported.err.find("it is a folder"), std::string::npos) << imported.err;
+  // a 'nan' or an out-of-range number in fix ave/time's rows (LAMMPS prints non-finite values so)
+  // is said as one; the row was said to have too few columns
+  for (const std::string value : {"nan", "1e400", "x"}) {
+    std::ofstream(dir + "/odd.txt") << "# fix ave/time\n10 1\n1 0 " << value << " 1 1 1 1 1 1 1\n";
+    Result odd = run("import " + dir + "/odd.txt --lags 10 --overwrite -o " + dir + "/odd.h5");
+    EXPECT_EQ(odd.code, 2) << value;
+    EXPECT_NE(odd.err.find("odd.txt:3: column 3 is '" + value + "', not a finite number"),
+              std::string::npos)
+        << odd.err;
+  }
 }
