@@ -903,6 +903,13 @@ TEST_F(FitcorrCli, HstopGivesTheBracketPerBase) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("nope.tsv"), std::string::npos) << bad.err;
   EXPECT_EQ(run("hstop " + tsv + " --theta 95").code, 1);
+}
+
+// Text inputs that are no text, or numbers that are none: each said as what it is. A folder was "a
+// file without a header" (hstop) or one "with no output of fix ave/time" (import); an angle in a
+// driver file's name beyond 90 degrees was printed as the piles' angle; a 'nan' in a row was a row
+// "of too few columns".
+TEST_F(FitcorrCli, TextInputsThatAreNoTextAreSaidAsSuch) {
   // an angle in the file's name beyond 90 degrees (it was printed as the piles' angle), and a
   // folder (it was called a file without a header)
   std::ofstream(dir + "/t95.tsv") << "base\th\tgrains\tsteps\ttau\tvx_end\tflow_state\tverdict\t"
