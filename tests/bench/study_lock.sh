@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The bench studies' run folders are safe to use while a job runs in them (bench/lib.sh):
-# 1. a study started while it still runs (its lock held) stops at once, before it copies anything;
+# 1. a study started while it still runs (its lock held) stops, before it copies anything; a lock
+#    let go within a moment is waited for;
 # 2. private copies replace a file by a rename: a reader of the old one (LAMMPS reads its input
 #    line by line) goes on reading it whole, and the new one is the tree's;
 # 3. bench/hstop_driver.sh, whose angles share one folder, keeps its private copies per angle
@@ -22,6 +23,15 @@ if bash "$repo/bench/time_mean.sh" run 10 > "$tmp/out" 2>&1; then fail "a second
 grep -q "time_mean.sh is already running in $folder" "$tmp/out" || fail "message: $(cat "$tmp/out")"
 [ ! -e "$folder/chute.in" ] || fail "the second start copied chute.in"
 exec 8>&-
+# ... but a lock let go within a moment (a finished run's singleton orted still holding it) is
+# waited for, not refused
+folder=$tmp/bench/lock_wait
+mkdir -p "$folder"
+(flock 8; sleep 1) 8> "$folder/study.lock" &
+sleep 0.2
+(source "$repo/bench/lib.sh"; run_folder bench/lock_wait) > "$tmp/out" 2>&1 ||
+  fail "a lock let go after 1 s was refused: $(cat "$tmp/out")"
+wait
 
 # 2. a reader of the old file keeps it
 (
