@@ -1,11 +1,12 @@
 #include "import_text.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "correlation.h"
+#include "number_word.h"
 #include "run_description.h"
 #include "text_file.h"
 
@@ -31,17 +32,16 @@ std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::s
     if (line.empty() || line[0] == '#') continue;
     std::istringstream s(line);
     std::vector<double> v;
-    // word by word with strtod: >> stopped at a 'nan' or '1e400' (LAMMPS prints nan and inf as
-    // such), and the row was then said to have too few columns
+    // word by word (number_word.h): >> stopped at a 'nan' or '1e400' (LAMMPS prints nan and inf
+    // as such), and the row was then said to have too few columns
     std::string word;
     while (s >> word) {
-      char *end = nullptr;
-      const double x = std::strtod(word.c_str(), &end);
-      if (end == word.c_str() || *end != '\0' || !std::isfinite(x))
+      const std::optional<double> x = chutecorr::number_word(word.c_str());
+      if (!x || !std::isfinite(*x))
         throw chutecorr::RunFileError(file + ":" + std::to_string(line_no) + ": column " +
                                       std::to_string(v.size() + 1) + " is '" + word +
                                       "', not a finite number");
-      v.push_back(x);
+      v.push_back(*x);
     }
     if (v.empty())
       throw chutecorr::RunFileError(file + ":" + std::to_string(line_no) +

@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
 #include "file_kind.h"
 #include "keyword_args.h"
+#include "number_word.h"
 
 namespace chutecorr {
 
@@ -112,16 +113,16 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
       throw PackingError("data file: line " + std::to_string(lineno) +
                          " of the Atoms section has fewer than the 7 columns of atom style "
                          "sphere (id type diameter density x y z)");
-    // strtod, not >>: 'nan' or 'inf' is read as what it is (and refused below), not taken for a
-    // missing column
+    // word by word (number_word.h): 'nan' or 'inf' is read as what it is (and refused below for a
+    // grain of the base's type), not taken for a missing column
     double v[7];
     for (int k = 0; k < 7; ++k) {
-      char *end = nullptr;
-      v[k] = std::strtod(word[k].c_str(), &end);
-      if (end == word[k].c_str() || *end != '\0')
+      const std::optional<double> value = chutecorr::number_word(word[k].c_str());
+      if (!value)
         throw PackingError("data file: line " + std::to_string(lineno) + ", column " +
                            std::to_string(k + 1) + " of the Atoms section: '" + word[k] +
                            "' is not a number");
+      v[k] = *value;
     }
     const double t = v[1], diameter = v[2], x = v[4], y = v[5], z = v[6];
     ++out.atoms_in_file;

@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "number_word.h"
+
 namespace chutecorr {
 
 bool KeywordArgs::next() {
@@ -48,11 +50,10 @@ double KeywordArgs::number(int i) const {
 }
 
 double KeywordArgs::number_of(const char *s, const std::string &name) {
-  char *end = nullptr;
-  const double v = std::strtod(s, &end);
-  if (end == s || *end != '\0' || !std::isfinite(v))
+  const std::optional<double> v = number_word(s);
+  if (!v || !std::isfinite(*v))
     fail(name + ": Expected floating point parameter instead of '" + s + "'");
-  return v;
+  return *v;
 }
 
 long long KeywordArgs::integer(int i) const {
