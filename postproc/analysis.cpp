@@ -252,8 +252,22 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   const RunMetadata &m = run.meta;
   check_description(m, run.shape);  // as read_run_file does: a run built in memory too
   const RunDescription d = RunDescription::from_metadata(m);
+  // what the analysis reads, said by name where a file lacks it (a file without lags_steps
+  // was a segmentation fault; one without profile_zlo had every I, gdot and lambda_yy null)
+  auto lacks = [](const char *name, const char *what) {
+    throw RunFileError(std::string("the run file lacks attribute ") + name + " (" + what + ")");
+  };
   if (!std::isfinite(d.dr) || d.lags_tau.empty() || d.components.empty())
     throw RunFileError("the run file lacks dr, lags_tau or components");
+  auto has = [&m](const char *name) { return m.numbers.count(name) > 0; };
+  if (d.lags_steps.empty()) lacks("lags_steps", "the lags in steps");
+  if (run.shape.nz > 0) {
+    if (!has("profile_bin")) lacks("profile_bin", "the depth profiles' bin");
+    if (!has("profile_zlo")) lacks("profile_zlo", "the depth profiles' bottom");
+    if (!has("area")) lacks("area", "the base area, for phi");
+    if (d.layer_is_surface == 0 && !has("layer_zcenter"))
+      lacks("layer_zcenter", "the layer's height, for its phi, gdot and strain");
+  }
   for (int k = 0; k < run.shape.nr; ++k) ctx.r.push_back(k * d.dr);
   ctx.lags_tau = d.lags_tau;
   ctx.lags_steps = d.lags_steps;

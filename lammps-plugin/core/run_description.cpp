@@ -113,6 +113,38 @@ void check_description(const RunMetadata &m, const BlockShape &shape) {
     if (it != m.numbers.end() && !(it->second >= 0 && std::isfinite(it->second)))
       fail(name, "zero or positive", it->second);
   }
+  // (after the checks above, whose messages are more particular) No writer stores a non-finite
+  // number (to_metadata leaves a NaN out, keywords refuse one), and a NaN that the analysis reads
+  // left its results null without a word (profile_zlo nan: every I, gdot and lambda_yy null, exit
+  // 0): such a number is damage, user attributes' too.
+  for (const auto &[name, v] : m.numbers)
+    if (!std::isfinite(v)) fail(name, "a finite number", v);
+  for (const auto &[name, values] : m.arrays)
+    for (double v : values)
+      if (!std::isfinite(v)) fail(name, "finite numbers", v);
+  // counts of steps, samples and grains (every 0.5 was read as a sample every half step)
+  for (const char *name :
+       {"every", "samples_per_block", "snapshots", "frames", "layer_surface_count",
+        "grains_below_base_max", "grains_above_profiles_max"}) {
+    auto it = m.numbers.find(name);
+    if (it != m.numbers.end() && it->second != std::floor(it->second))
+      fail(name, "a whole number", it->second);
+  }
+  auto surface = m.numbers.find("layer_is_surface");
+  if (surface != m.numbers.end() && surface->second != 0 && surface->second != 1)
+    fail("layer_is_surface", "0 or 1", surface->second);
+  // phi divides by the area, and fix chute/h5 writes the box's x y extent as it: another area
+  // (area 0.5 in a 20 x 20 box) scaled phi_bulk and I silently
+  auto box = m.arrays.find("box");
+  if (box != m.arrays.end()) {
+    const std::vector<double> &b = box->second;
+    if (b.size() != 6 || !(b[1] > b[0] && b[3] > b[2] && b[5] > b[4]))
+      throw RunFileError("attribute box must be xlo xhi ylo yhi zlo zhi, each lo below its hi");
+    auto area = m.numbers.find("area");
+    const double xy = (b[1] - b[0]) * (b[3] - b[2]);
+    if (area != m.numbers.end() && !(std::fabs(area->second - xy) <= 1e-9 * xy))
+      fail("area", "the box's x y extent " + KeywordArgs::show(xy), area->second);
+  }
   auto theta = m.numbers.find("theta");
   if (theta != m.numbers.end() && !(std::fabs(theta->second) < 90))
     fail("theta", "an angle in (-90, 90) degrees", theta->second);
@@ -145,6 +177,19 @@ void check_description(const RunMetadata &m, const BlockShape &shape) {
       if (!(it->second[l] > it->second[l - 1]))
         fail(name, "increasing (each lag once)", it->second[l]);
   }
+  // the strain of a lag is gdot x lags_tau, and the steps name it: one without the other (dt
+  // 0.5 with lags_tau of dt 1e-4) gave strains of another run, exit 0
+  auto steps = m.arrays.find("lags_steps"), tau = m.arrays.find("lags_tau");
+  auto dt = m.numbers.find("dt");
+  if (steps != m.arrays.end() && tau != m.arrays.end() && dt != m.numbers.end())
+    for (size_t l = 0; l < tau->second.size(); ++l) {
+      const double t = steps->second[l] * dt->second;
+      if (!(std::fabs(tau->second[l] - t) <= 1e-9 * t))
+        throw RunFileError("attribute lags_tau must be lags_steps x dt: lag " +
+                           std::to_string(l + 1) + " is " + KeywordArgs::show(steps->second[l]) +
+                           " steps x " + KeywordArgs::show(dt->second) + " = " +
+                           KeywordArgs::show(t) + ", got " + KeywordArgs::show(tau->second[l]));
+    }
 }
 
 const std::vector<std::string> &RunDescription::per_block_names() {

@@ -59,10 +59,12 @@ struct RunDescription {
 };
 
 // Throws RunFileError naming the first root attribute that cannot describe blocks of `shape`:
-// a reserved name of the wrong kind (a string theta), lags_steps or lags_tau not one entry per
-// lag, an nr other than the shape's, a size, time or length that is not positive (dt, every,
-// dr, width, area, g, ...), a theta outside (-90, 90). Absent attributes are not checked (the
-// analysis says what it lacks). read_run_file calls it: no reader sees such a file.
+// a reserved name of the wrong kind (a string theta), a number that is not finite (any name),
+// lags_steps or lags_tau not one entry per lag or not lags_steps x dt, an nr other than the
+// shape's, a size, time or length that is not positive (dt, every, dr, width, area, g, ...), a
+// count that is not whole (every, samples_per_block, ...), an area other than the box's x y
+// extent, a theta outside (-90, 90). Absent attributes are not checked (the analysis says what
+// it lacks). read_run_file calls it: no reader sees such a file.
 void check_description(const RunMetadata &m, const BlockShape &shape);
 
 // The first measurement attribute (RunDescription::measurement_names(), less `except`) on which

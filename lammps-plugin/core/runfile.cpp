@@ -821,13 +821,21 @@ RunFile read_run_file(const std::string &path) {
   Rows samples = read_rows(file, path, "blocks/samples", 1);
   const long nb = std::min({last.count, first.count, samples.count});
   for (long b = 0; b < nb; ++b) {
+    const std::string row = " (row " + std::to_string(b) + "): the file is damaged";
     if (samples.values[b] < 0)
-      throw RunFileError(path + ": dataset blocks/samples is negative (row " + std::to_string(b) +
-                         "): the file is damaged");
-    for (const Rows *steps : {&first, &last})  // steps are cast to 64-bit integers
+      throw RunFileError(path + ": dataset blocks/samples is negative" + row);
+    if (samples.values[b] != std::floor(samples.values[b]))
+      throw RunFileError(path + ": dataset blocks/samples holds a fractional count" + row);
+    for (const Rows *steps : {&first, &last}) {  // steps are cast to 64-bit integers
       if (!(std::fabs(steps->values[b]) < 4.6e18))
-        throw RunFileError(path + ": a block's step is beyond 64-bit range (row " +
-                           std::to_string(b) + "): the file is damaged");
+        throw RunFileError(path + ": a block's step is beyond 64-bit range" + row);
+      if (steps->values[b] < 0 || steps->values[b] != std::floor(steps->values[b]))
+        throw RunFileError(path + ": a block's step is negative or fractional" + row);
+    }
+    if (samples.values[b] > 0 && first.values[b] > last.values[b])
+      throw RunFileError(path + ": a block ends before it begins (steps " +
+                         KeywordArgs::show(first.values[b]) + " to " +
+                         KeywordArgs::show(last.values[b]) + ")" + row);
   }
   // every array read (and checked) before the blocks are allocated
   std::vector<Rows> arrays;
@@ -860,9 +868,10 @@ RunFile read_run_file(const std::string &path) {
     for (long b = 0; b < nb; ++b)
       for (size_t i = 0; i < per; ++i) {
         const double v = arrays[k].values[b * per + i], n = samples.values[b];
-        if ((per_sample && v > n) || (n == 0 && v != 0))
+        if ((per_sample && (v > n || v != std::floor(v))) || (n == 0 && v != 0))
           throw RunFileError(path + ": dataset " + name + " holds " +
-                             (per_sample ? "more frames than the block's samples"
+                             (per_sample ? (v > n ? "more frames than the block's samples"
+                                                  : "a fractional count of frames")
                                          : "sums in a block of no samples") +
                              " (row " + std::to_string(b) + "): the file is damaged");
       }
