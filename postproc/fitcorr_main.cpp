@@ -56,6 +56,10 @@ CLI::Validator finite_number(double lo, double hi, bool lo_open, const std::stri
 const CLI::Validator kFinite = finite_number(-1e300, 1e300, false, "a finite number");
 const CLI::Validator kPositive = finite_number(0, 1e300, true, "a finite number > 0");
 const CLI::Validator kNonNegative = finite_number(0, 1e300, false, "a finite number >= 0");
+// -o '' was taken for no -o (table: the standard output, exit 0) or for a folder named ""
+const CLI::Validator kNamed(
+    [](std::string &s) { return s.empty() ? std::string("needs a name, got an empty one") : ""; },
+    "NAME");
 
 void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
   cmd->add_option("--points", opt.fit_points, "points of the log-linear fit (paper: 4)")
@@ -314,7 +318,8 @@ int main(int argc, char **argv) {
   std::string table_format = "md";
   tab->add_option("--format", table_format, "md, csv, tex or json")
       ->check(CLI::IsMember({"md", "csv", "tex", "json"}));
-  tab->add_option("-o,--output", output, "write to this file instead of standard output");
+  tab->add_option("-o,--output", output, "write to this file instead of standard output")
+      ->check(kNamed);
   bool replicas = false;
   tab->add_flag("--replicas", replicas,
                 "the files are independent replicas of one state: one column of their mean, the "
@@ -324,7 +329,7 @@ int main(int argc, char **argv) {
   auto *plt = app.add_subcommand(
       "plot", "SVG figures like the paper's; with several run files, lambda_yy of all on one plot");
   plt->add_option("files", files, "run file(s)")->required();
-  plt->add_option("-o,--output", output, "folder for the figures")->required();
+  plt->add_option("-o,--output", output, "folder for the figures")->required()->check(kNamed);
   plt->add_option("--format", format, "text or json (the list of figures)")
       ->check(CLI::IsMember({"text", "json"}));
   add_analysis_options(plt, opt);
@@ -348,7 +353,7 @@ int main(int argc, char **argv) {
   imp->add_option("--vx-column", text.profile_vx_column, "1-based column of v_x in the chunk rows")
       ->check(CLI::Range(3, 1000));
   imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(kPositive);
-  imp->add_option("-o,--output", output, "the run file to write")->required();
+  imp->add_option("-o,--output", output, "the run file to write")->required()->check(kNamed);
   bool overwrite = false;
   imp->add_flag("--overwrite", overwrite, "replace the output file if it exists (else an error)");
   imp->add_option("--format", format, "text or json (what was written)")

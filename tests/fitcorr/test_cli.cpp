@@ -891,6 +891,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"ImportLagsOutOfOrder", "import FILE --lags 200,20 -o x.h5", "--lags"},
         BadOption{"ImportLagRepeated", "import FILE --lags 200,200 -o x.h5", "--lags"},
         BadOption{"ImportThetaNinety", "import FILE --lags 200 --theta 95 -o x.h5", "--theta"},
+        // -o '' was the standard output (table, exit 0) or a folder named "" (plot)
+        BadOption{"TableOutputEmpty", "table FILE -o ''", "--output: needs a name"},
+        BadOption{"PlotOutputEmpty", "plot FILE -o ''", "--output: needs a name"},
+        BadOption{"ImportOutputEmpty", "import FILE --lags 200 -o ''", "--output: needs a name"},
         BadOption{"ImportZLayerInf", "import FILE --lags 200 --z-layer inf -o x.h5", "--z-layer"},
         BadOption{"ImportBinNaN", "import FILE --lags 200 --bin nan -o x.h5", "--bin"}),
     [](const ::testing::TestParamInfo<BadOption> &info) { return std::string(info.param.name); });
