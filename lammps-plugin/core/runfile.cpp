@@ -733,6 +733,13 @@ BlockShape shape_of(const std::vector<double> &sh, const std::string &path) {
   if (sh.size() == 8) {
     shape.map_nx = int(sh[6]);
     shape.map_ny = int(sh[7]);
+    // the map's points are centred on dx = dy = 0, (n - 1) / 2 either side (MapGrid): an even
+    // count put every point half a spacing off, silently
+    if ((shape.map_nx > 0 || shape.map_ny > 0) && (shape.map_nx % 2 == 0 || shape.map_ny % 2 == 0))
+      throw RunFileError(path +
+                         ": attribute shape: the map's points must be odd counts (centred "
+                         "on zero), got " +
+                         std::to_string(shape.map_nx) + " x " + std::to_string(shape.map_ny));
   }
   double values = 0;
   for (const BlockArray &f : Block::arrays(shape)) {

@@ -668,6 +668,15 @@ INSTANTIATE_TEST_SUITE_P(
                      H5Adelete(f, "nr");
                    },
                    "values per block"},
+        DamageCase{"MapOfAnEvenCount",
+                   [](hid_t f) {
+                     auto v = array(f, "shape");
+                     v.resize(8, 0);
+                     v[6] = 4;
+                     v[7] = 5;
+                     set_array(f, "shape", v);
+                   },
+                   "the map's points must be odd counts (centred on zero), got 4 x 5"},
         DamageCase{"SchemaNaN", [](hid_t f) { set_number(f, "schema_version", NAN); },
                    "run-file schema version nan"},
         DamageCase{"InfiniteDenominator",
