@@ -11,7 +11,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(fit.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 
-add_library(fitcorr_report STATIC report.cpp replicas.cpp svg.cpp heatmap.cpp import_text.cpp)
+add_library(fitcorr_report STATIC report.cpp replicas.cpp svg.cpp heatmap.cpp axis_ticks.cpp
+            import_text.cpp)
 target_include_directories(fitcorr_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fitcorr_report PUBLIC fitcorr_analysis chutecorr_core nlohmann_json::nlohmann_json)
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "axis_ticks.h"
 #include "text_file.h"
 
 namespace fitcorr {
@@ -51,19 +52,12 @@ void HeatMap::save(const std::string &path) const {
         << diverging_colour(z[i * ny + j], scale) << "\"/>\n";
   o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"black\"/>\n";
-  // ticks at whole numbers of the axis units (every 1, or every 2 beyond 12 of them)
-  auto axis_ticks = [](double lo, double hi) {
-    std::vector<double> t;
-    const double step = hi - lo > 12 ? 2 : 1;
-    for (double v = std::ceil(lo / step) * step; v <= hi; v += step) t.push_back(v);
-    return t;
-  };
-  for (double t : axis_ticks(xlo, xhi))
+  for (double t : whole_ticks(xlo, xhi))
     o << "<line x1=\"" << X(t) << "\" y1=\"" << top + ph << "\" x2=\"" << X(t) << "\" y2=\""
       << top + ph + 5 << "\" stroke=\"black\"/><text x=\"" << X(t) << "\" y=\"" << top + ph + 18
       << "\" text-anchor=\"middle\">" << std::setprecision(0) << t << std::setprecision(2)
       << "</text>\n";
-  for (double t : axis_ticks(ylo, yhi))
+  for (double t : whole_ticks(ylo, yhi))
     o << "<line x1=\"" << left - 5 << "\" y1=\"" << Y(t) << "\" x2=\"" << left << "\" y2=\"" << Y(t)
       << "\" stroke=\"black\"/><text x=\"" << left - 8 << "\" y=\"" << Y(t) + 4
       << "\" text-anchor=\"end\">" << std::setprecision(0) << t << std::setprecision(2)

@@ -342,9 +342,13 @@ std::vector<std::string> plot(const chutecorr::RunAnalysis &a, const std::string
       p.series.push_back(s);
       if (std::isfinite(c.lambda)) {
         Series f{"fit", {}, {}, true, false, true, static_cast<int>(ci), false};
-        for (double r = 0; r <= std::min(a.r.back(), 4 * c.lambda); r += a.r.back() / 100) {
+        // 101 points to the fit's reach (a counted loop: r += r_max / 100 never ended at r_max 0)
+        const double reach = std::min(a.r.back(), 4 * c.lambda);
+        for (int k = 0; k <= 100 && k * a.r.back() / 100 <= reach; ++k) {
+          const double r = k * a.r.back() / 100;
           f.x.push_back(r);
           f.y.push_back(c.c0_fit * std::exp(-r / c.lambda));
+          if (!(a.r.back() > 0)) break;
         }
         p.series.push_back(f);
       }

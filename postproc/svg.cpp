@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "axis_ticks.h"
 #include "text_file.h"
 
 namespace fitcorr {
@@ -14,39 +15,6 @@ namespace {
 
 const char *kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
                           "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
-
-// "Nice" tick positions covering [lo, hi].
-std::vector<double> ticks(double lo, double hi) {
-  double span = hi - lo;
-  if (!(span > 0)) return {lo};
-  double step = std::pow(10.0, std::floor(std::log10(span / 5)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (span / (step * m) <= 6) {
-      step *= m;
-      break;
-    }
-  std::vector<double> t;
-  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step)
-    t.push_back(std::fabs(v) < 1e-12 * span ? 0 : v);
-  return t;
-}
-
-// Ticks of a log axis, as log10 positions in [lo, hi] (log10 units): 1-2-5 in each decade when the
-// axis spans up to three decades, 1-3 up to six, decades beyond; labelled with the plain values.
-std::vector<double> log_ticks(double lo, double hi) {
-  const double span = hi - lo;
-  std::vector<double> mantissas = span <= 3   ? std::vector<double>{1, 2, 5}
-                                  : span <= 6 ? std::vector<double>{1, 3}
-                                              : std::vector<double>{1};
-  std::vector<double> t;
-  for (double d = std::floor(lo); d <= std::ceil(hi); d += 1)
-    for (double m : mantissas) {
-      const double v = d + std::log10(m);
-      if (v >= lo - 1e-9 && v <= hi + 1e-9) t.push_back(v);
-    }
-  if (t.size() < 2) return ticks(lo, hi);  // less than a decade: linear-looking ticks
-  return t;
-}
 
 std::string escape(const std::string &s) {
   std::string o;
@@ -107,14 +75,14 @@ void Plot::save(const std::string &path) const {
     << escape(title) << "</text>\n";
   o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph
     << "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (double t : log_x ? log_ticks(xlo, xhi) : ticks(xlo, xhi)) {
+  for (double t : log_x ? log_ticks(xlo, xhi) : nice_ticks(xlo, xhi)) {
     double x = left + (t - xlo) / (xhi - xlo) * pw;
     o << "<line x1=\"" << x << "\" y1=\"" << top + ph << "\" x2=\"" << x << "\" y2=\""
       << top + ph + 5 << "\" stroke=\"black\"/>"
       << "<text x=\"" << x << "\" y=\"" << top + ph + 18 << "\" text-anchor=\"middle\">"
       << (log_x ? num(std::pow(10.0, t)) : num(t)) << "</text>\n";
   }
-  for (double t : log_y ? log_ticks(ylo, yhi) : ticks(ylo, yhi)) {
+  for (double t : log_y ? log_ticks(ylo, yhi) : nice_ticks(ylo, yhi)) {
     double y = top + (1 - (t - ylo) / (yhi - ylo)) * ph;
     o << "<line x1=\"" << left - 5 << "\" y1=\"" << y << "\" x2=\"" << left << "\" y2=\"" << y
       << "\" stroke=\"black\"/>"

@@ -17,8 +17,10 @@ add_executable(core_tests
   unit/test_pdf_shape.cpp
   unit/test_profile.cpp
   unit/test_hstop.cpp
+  unit/test_axis_ticks.cpp
 )
-target_link_libraries(core_tests PRIVATE chutecorr_core fitcorr_analysis GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE chutecorr_core fitcorr_analysis fitcorr_report
+                      GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 
 if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
