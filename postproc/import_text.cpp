@@ -1,11 +1,13 @@
 #include "import_text.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
 #include "correlation.h"
+#include "keyword_args.h"
 #include "number_word.h"
 #include "run_description.h"
 #include "text_file.h"
@@ -78,10 +80,10 @@ chutecorr::RunFile import_text(const TextImport &in) {
     std::istringstream head(line);
     long step;
     int nrows;
-    if (!(head >> step >> nrows) || nrows < 1)
+    if (!(head >> step >> nrows) || nrows < 1 || step < 0)
       throw chutecorr::RunFileError(
           in.corr_file + ":" + std::to_string(line_no) +
-          ": expected 'TimeStep Number-of-rows' (fix ave/time mode vector)");
+          ": expected 'TimeStep Number-of-rows' (fix ave/time mode vector), a step of 0 or more");
     auto rows = read_rows(f, nrows, in.corr_file, line_no);
     if (rf.blocks.empty()) {
       rf.shape = {nl, nc, nrows, 0, 0};
@@ -89,6 +91,16 @@ chutecorr::RunFile import_text(const TextImport &in) {
     }
     if (nrows != rf.shape.nr)
       throw chutecorr::RunFileError(in.corr_file + ": outputs differ in their number of rows");
+    // the second column is compute chute/corr's r = k dr: dr is taken from it, and another grid
+    // (a damaged row, another compute's output) gave correlations at other distances, exit 0
+    const double dr = nrows > 1 ? r[1] - r[0] : 1.0;
+    for (int k = 0; k < nrows; ++k)
+      if (rows[k].size() < 2 || !(dr > 0) ||
+          !(std::fabs(rows[k][1] - k * dr) <= 2e-5 * dr * std::max(1, k)))
+        throw chutecorr::RunFileError(
+            in.corr_file + ": the output of step " + std::to_string(step) + ", row " +
+            std::to_string(k + 1) + ": its r is not " + std::to_string(k) +
+            " x dr, the grid 0, dr, 2 dr, ... of compute chute/corr's first column");
     chutecorr::Block b;
     b.resize(rf.shape);
     b.step_first = b.step_last = step;
@@ -150,6 +162,9 @@ chutecorr::RunFile import_text(const TextImport &in) {
       for (int i = 0; i < nchunks; ++i) {
         if (static_cast<int>(rows[i].size()) < std::max(3, in.profile_vx_column))
           throw chutecorr::RunFileError(in.profile_file + ": a chunk row lacks the v_x column");
+        if (rows[i][2] < 0)
+          throw chutecorr::RunFileError(in.profile_file + ": a chunk row counts " +
+                                        chutecorr::KeywordArgs::show(rows[i][2]) + " grains");
         count[i] += rows[i][2];
         vx[i] += rows[i][2] * rows[i][in.profile_vx_column - 1];
       }

@@ -952,6 +952,39 @@ TEST_F(FitcorrCli, HstopGivesTheBracketPerBase) {
   EXPECT_EQ(run("hstop " + tsv + " --theta 95").code, 1);
 }
 
+// fix ave/time and fix ave/chunk text that fitcorr import wrote into a run file which the reader
+// then refused, or read at other distances (found by mutating each line and word of LAMMPS's own
+// output, session 18): a negative step, an r column that is not compute chute/corr's grid
+// 0, dr, 2 dr, ..., a negative grain count. The unchanged text is the control.
+TEST_F(FitcorrCli, ImportRefusesTextTheRunFileCouldNotHold) {
+  // one lag, all six components: 1 + 6 numerators + 2 denominators after the row index
+  auto corr = [](const std::string &head, const std::string &r1) {
+    return "# fix ave/time\n" + head + "\n1 0 1 1 1 1 1 1 1 1\n2 " + r1 +
+           " 0.5 0.5 0.5 0.5 0.5 0.5 0.5 0.5\n3 0.5 0.2 0.2 0.2 0.2 0.2 0.2 0.2 0.2\n";
+  };
+  const std::string profile = "# chunk\n10 2 5\n1 0.5 3 1.0\n2 1.5 2 2.0\n";
+  auto import = [&](const std::string &c, const std::string &p) {
+    std::ofstream(dir + "/c.txt") << c;
+    std::ofstream(dir + "/p.txt") << p;
+    return run("import " + dir + "/c.txt --lags 10 --profile " + dir +
+               "/p.txt --vx-column 4 --area 16 --overwrite -o " + dir + "/i.h5");
+  };
+  Result control = import(corr("10 3", "0.25"), profile);
+  ASSERT_EQ(control.code, 0) << control.err;
+  EXPECT_NE(run("fit " + dir + "/i.h5").code, 2) << "the control's run file is readable";
+  Result negative_step = import(corr("-1 3", "0.25"), profile);
+  EXPECT_EQ(negative_step.code, 2);
+  EXPECT_NE(negative_step.err.find("a step of 0 or more"), std::string::npos) << negative_step.err;
+  Result off_grid = import(corr("10 3", "-1"), profile);  // dr was taken as 1.25
+  EXPECT_EQ(off_grid.code, 2);
+  EXPECT_NE(off_grid.err.find("row 1: its r is not 0 x dr"), std::string::npos) << off_grid.err;
+  Result negative_count =
+      import(corr("10 3", "0.25"), "# chunk\n10 2 5\n1 0.5 -3 1.0\n2 1.5 2 2.0\n");
+  EXPECT_EQ(negative_count.code, 2);
+  EXPECT_NE(negative_count.err.find("a chunk row counts -3 grains"), std::string::npos)
+      << negative_count.err;
+}
+
 // Text inputs that are no text, or numbers that are none: each said as what it is. A folder was "a
 // file without a header" (hstop) or one "with no output of fix ave/time" (import); an angle in a
 // driver file's name beyond 90 degrees was printed as the piles' angle; a 'nan' in a row was a row
