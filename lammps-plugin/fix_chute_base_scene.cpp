@@ -6,6 +6,7 @@
 #include "atom_vec.h"
 #include "comm.h"
 #include "core/base_file.h"
+#include "core/keyword_args.h"
 #include "core/packing.h"
 #include "domain.h"
 #include "error.h"
@@ -155,7 +156,7 @@ std::vector<chutecorr::Sphere> FixChuteBase::read_base_file(
   check_base_in_box(base, zbase_, " of " + base_file_.path);
   if (chutecorr::base_has_hole(base, plane, generated_.probe))
     throw chutecorr::PackingError("the base of " + base_file_.path + " lets a probe of diameter " +
-                                  std::to_string(generated_.probe) +
+                                  chutecorr::KeywordArgs::show(generated_.probe) +
                                   " (keyword probe) pass through it");
   return base;
 }

@@ -68,6 +68,9 @@ long whole_multiple(double length, double tile) {
 DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains) {
   DataFileGrains out;
   bool have_x = false, have_y = false, have_z = false, in_atoms = false, saw_atoms = false;
+  // the header's counts, as LAMMPS's read_data checks them (-1: not declared): a file cut short
+  // or a row's type damaged made a base of fewer grains, without a word when it still sealed
+  double declared_atoms = -1, declared_types = -1;
   std::string line;
   long lineno = 0;
   while (std::getline(in, line)) {
@@ -103,6 +106,12 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
         out.zlo = a, out.zhi = b, have_z = true;
       } else if (body.find("xy xz yz") != std::string::npos) {
         throw PackingError("data file: a triclinic box cannot be tiled over the chute's plane");
+      } else if ((h >> w1 >> w2) && (body == w1 + " atoms" || body == w1 + " atom types")) {
+        const std::optional<double> n = chutecorr::number_word(w1.c_str());
+        if (!n || !(*n >= 0 && *n < 9e15) || *n != std::floor(*n))
+          throw PackingError("data file: line " + std::to_string(lineno) + ": '" + body +
+                             "' does not give a count");
+        (w2 == "atoms" ? declared_atoms : declared_types) = *n;
       }
       continue;
     }
@@ -125,6 +134,12 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
       v[k] = *value;
     }
     const double t = v[1], diameter = v[2], x = v[4], y = v[5], z = v[6];
+    if (!(t >= 1 && t == std::floor(t) && (declared_types < 0 ? t < 1e9 : t <= declared_types)))
+      throw PackingError("data file: line " + std::to_string(lineno) + ": atom type '" + word[1] +
+                         "' is not one of the file's " +
+                         (declared_types < 0
+                              ? std::string("types")
+                              : std::to_string(static_cast<long long>(declared_types)) + " types"));
     ++out.atoms_in_file;
     if (static_cast<int>(t) != type) continue;
     if (!(diameter > 0) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
@@ -140,6 +155,11 @@ DataFileGrains read_data_file_grains(std::istream &in, int type, long max_grains
   if (!(out.xhi > out.xlo) || !(out.yhi > out.ylo))
     throw PackingError("data file: the box has no extent in x or y");
   if (!saw_atoms) throw PackingError("data file: no Atoms section");
+  if (declared_atoms >= 0 && out.atoms_in_file != static_cast<long>(declared_atoms))
+    throw PackingError("data file: the header declares " +
+                       std::to_string(static_cast<long long>(declared_atoms)) +
+                       " atoms, its Atoms section holds " + std::to_string(out.atoms_in_file) +
+                       " (a file cut short?)");
   if (out.grains.empty())
     throw PackingError("data file: no grains of type " + std::to_string(type) + " among its " +
                        std::to_string(out.atoms_in_file) + " atoms");
@@ -163,14 +183,14 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
   const double tly = spec.tile_ly > 0 ? spec.tile_ly : fly;
   const long fx = whole_multiple(flx, tlx), fy = whole_multiple(fly, tly);
   if (fx < 0 || fy < 0)
-    throw PackingError("the tile " + std::to_string(tlx) + " x " + std::to_string(tly) +
-                       " does not divide the data file's box " + std::to_string(flx) + " x " +
-                       std::to_string(fly));
+    throw PackingError("the tile " + KeywordArgs::show(tlx) + " x " + KeywordArgs::show(tly) +
+                       " does not divide the data file's box " + KeywordArgs::show(flx) + " x " +
+                       KeywordArgs::show(fly));
   const long nx = whole_multiple(spec.plane.lx, tlx), ny = whole_multiple(spec.plane.ly, tly);
   if (nx < 0 || ny < 0)
-    throw PackingError("the box " + std::to_string(spec.plane.lx) + " x " +
-                       std::to_string(spec.plane.ly) + " is not a whole number of base tiles " +
-                       std::to_string(tlx) + " x " + std::to_string(tly));
+    throw PackingError("the box " + KeywordArgs::show(spec.plane.lx) + " x " +
+                       KeywordArgs::show(spec.plane.ly) + " is not a whole number of base tiles " +
+                       KeywordArgs::show(tlx) + " x " + KeywordArgs::show(tly));
   double dmax = 0;
   for (const Sphere &s : file.grains) dmax = std::max(dmax, s.diameter);
   if (tlx < 2 * dmax || tly < 2 * dmax)
@@ -237,7 +257,8 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
         throw PackingError(
             "the data file's base does not repeat with the tile's period: a grain "
             "at (" +
-            std::to_string(s.x) + ", " + std::to_string(s.y) + ") of the tile frame has no copy");
+            KeywordArgs::show(s.x) + ", " + KeywordArgs::show(s.y) +
+            ") of the tile frame has no copy");
     }
   }
 
@@ -250,8 +271,8 @@ std::vector<Sphere> tile_base(const DataFileGrains &file, const BaseTileSpec &sp
       double depth =
           0.5 * (tile[i].diameter + tile[j].diameter) - std::sqrt(dx * dx + dy * dy + dz * dz);
       if (depth > spec.max_overlap)
-        throw PackingError("two base grains of the tile overlap by " + std::to_string(depth) +
-                           " (more than " + std::to_string(spec.max_overlap) +
+        throw PackingError("two base grains of the tile overlap by " + KeywordArgs::show(depth) +
+                           " (more than " + KeywordArgs::show(spec.max_overlap) +
                            "): the tile's period does not match its grains");
     });
 

@@ -133,12 +133,12 @@ void CorrelationSpec::validate() const {
     throw std::invalid_argument("the plane must have positive size");
   double half = 0.5 * std::min(plane.lx, plane.ly);
   if (rmax() > half * (1 + 1e-12))
-    throw std::invalid_argument("rmax = " + std::to_string(rmax()) + " exceeds half the box (" +
-                                std::to_string(half) + ")");
+    throw std::invalid_argument("rmax = " + KeywordArgs::show(rmax()) + " exceeds half the box (" +
+                                KeywordArgs::show(half) + ")");
   // a kernel wider than the box correlates every grain with its own periodic images
   if (width > half)
-    throw std::invalid_argument("width " + std::to_string(width) + " exceeds half the box (" +
-                                std::to_string(half) + ")");
+    throw std::invalid_argument("width " + KeywordArgs::show(width) + " exceeds half the box (" +
+                                KeywordArgs::show(half) + ")");
   if (components.empty()) throw std::invalid_argument("no components requested");
   if (!(tolerance > 0 && tolerance < 1) || !(fft_tolerance > 0 && fft_tolerance < 1))
     throw std::invalid_argument("tolerances must be in (0, 1)");

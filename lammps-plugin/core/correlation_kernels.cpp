@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "correlation.h"
+#include "keyword_args.h"
 
 namespace chutecorr {
 
@@ -558,11 +559,11 @@ double fft_grid_cells(const CorrelationSpec &spec) {
 void check_fft_grid(const CorrelationSpec &spec) {
   const double cells = fft_grid_cells(spec);
   if (!(cells <= kMaxFftCells))
-    throw std::invalid_argument("width " + std::to_string(spec.width) + " needs an fft grid of " +
-                                std::to_string(static_cast<long long>(std::min(cells, 1e18))) +
-                                " cells, more than " +
-                                std::to_string(static_cast<long>(kMaxFftCells)) +
-                                " (raise width or fftol, or use method direct)");
+    throw std::invalid_argument(
+        "width " + KeywordArgs::show(spec.width) + " needs an fft grid of " +
+        std::to_string(static_cast<long long>(std::min(cells, 1e18))) + " cells, more than " +
+        std::to_string(static_cast<long>(kMaxFftCells)) +
+        " (raise width or fftol, or use method direct)");
 }
 
 std::unique_ptr<Correlator> make_correlator(const CorrelationSpec &spec, Kernel kernel) {

@@ -181,9 +181,9 @@ std::vector<Sphere> make_rough_base(const BaseSpec &spec) {
               rng.uniform(zlo, spec.ztop));
   }
   if (static_cast<long>(grid.spheres().size()) < target)
-    throw PackingError("base coverage " + std::to_string(spec.coverage) +
+    throw PackingError("base coverage " + KeywordArgs::show(spec.coverage) +
                        " per unit area does not fit in a slab of thickness " +
-                       std::to_string(spec.thickness) + " (placed " +
+                       KeywordArgs::show(spec.thickness) + " (placed " +
                        std::to_string(grid.spheres().size()) + " of " + std::to_string(target) +
                        "): lower bcover or raise bthick");
 
@@ -210,7 +210,7 @@ std::vector<Sphere> make_rough_base(const BaseSpec &spec) {
     if (added == 0) break;
   }
   throw PackingError("could not seal the base against a probe of diameter " +
-                     std::to_string(spec.probe) + ": raise bcover or lower bthick");
+                     KeywordArgs::show(spec.probe) + ": raise bcover or lower bthick");
 }
 
 std::vector<Sphere> fill_grains(const FillSpec &spec, const std::vector<Sphere> &obstacles) {
@@ -244,8 +244,8 @@ std::vector<Sphere> fill_grains(const FillSpec &spec, const std::vector<Sphere> 
     }
     if (!ok)
       throw PackingError("only " + std::to_string(n) + " of " + std::to_string(spec.count) +
-                         " grains fit without overlap between z = " + std::to_string(spec.zlo) +
-                         " and " + std::to_string(spec.zhi) +
+                         " grains fit without overlap between z = " + KeywordArgs::show(spec.zlo) +
+                         " and " + KeywordArgs::show(spec.zhi) +
                          ": make the box taller or ask for fewer grains");
   }
   return placed;

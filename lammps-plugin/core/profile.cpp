@@ -33,7 +33,7 @@ double scale_of(int k) {
 }
 
 [[noreturn]] __attribute__((noinline)) void beyond_range(double x) {
-  throw std::overflow_error("profile term " + std::to_string(x) +
+  throw std::overflow_error("profile term " + KeywordArgs::show(x) +
                             " is beyond the profile's fixed-point range");
 }
 
