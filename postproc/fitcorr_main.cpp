@@ -7,8 +7,10 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,6 +18,7 @@
 
 #include "analysis.h"
 #include "chutecorr_version.h"
+#include "file_kind.h"
 #include "hstop.h"
 #include "import_text.h"
 #include "keyword_args.h"
@@ -483,10 +486,16 @@ int main(int argc, char **argv) {
     } else if (plt->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
       for (const auto &f : files) runs.push_back(load(f, opt));
-      mkdir(output.c_str(), 0755);
+      const int made = mkdir(output.c_str(), 0755), why = errno;
       struct stat st;
+      if (stat(output.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))
+        throw Failure{kBadFile, "-o " + output + " is " +
+                                    (S_ISREG(st.st_mode) ? "a file" : chutecorr::kind_of(st)) +
+                                    ", not a folder for the figures"};
       if (stat(output.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-        throw Failure{kBadFile, "cannot make the folder " + output};
+        throw Failure{kBadFile,
+                      "cannot make the folder " + output +
+                          (made != 0 ? " (" + std::string(std::strerror(why)) + ")" : "")};
       auto written = runs.size() == 1 ? fitcorr::plot(runs[0], output)
                                       : fitcorr::plot_compare(files, runs, output);
       if (format == "json")

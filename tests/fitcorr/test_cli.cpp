@@ -450,6 +450,12 @@ TEST_F(FitcorrCli, OutputThatCannotBeWrittenIsAnErrorNeverAHalfFile) {
   EXPECT_EQ(to_stdout.code, 2);
   EXPECT_NE(to_stdout.err.find("could not write the standard output"), std::string::npos)
       << to_stdout.err;
+  // plot's -o on a file: said as a file (it was "cannot make the folder"), the file kept
+  Result onto_file = run("plot " + file + " -o " + table + " --bootstrap 0");
+  EXPECT_EQ(onto_file.code, 2);
+  EXPECT_NE(onto_file.err.find("-o " + table + " is a file, not a folder for the figures"),
+            std::string::npos)
+      << onto_file.err;
 }
 
 // A run file damaged or crafted after it was written (by h5py, a crashed copy, a foreign
