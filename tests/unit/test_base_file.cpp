@@ -122,20 +122,21 @@ TEST(BaseFile, BadInputsAreRefusedWithTheirReason) {
   }
   std::istringstream none;
   EXPECT_THROW(read_data_file_grains("/nonexistent/base.data", 2, 10), PackingError);
-  // a word where a number belongs is said as such ('nan' was taken for a missing column); a 'nan'
-  // read as a number is a non-finite position
-  const std::string head = "t\n0 9 xlo xhi\n0 9 ylo yhi\n0 9 zlo zhi\nAtoms # sphere\n\n";
-  for (const auto &[line, said] :
-       {std::pair<std::string, std::string>{"1 2 1 1.9 1 1 nan\n", "non-finite position"},
-        {"1 2 1 1.9 1 1 z0\n", "column 7 of the Atoms section: 'z0' is not a number"},
-        {"1 2 1 1.9 1 1\n", "fewer than the 7 columns"}}) {
+  // each text refused, with `said` in its reason
+  auto refused = [](const std::string &text, const std::string &said) {
     try {
-      read(head + line);
-      ADD_FAILURE() << line;
+      read(text);
+      ADD_FAILURE() << text;
     } catch (const PackingError &e) {
       EXPECT_NE(std::string(e.what()).find(said), std::string::npos) << e.what();
     }
-  }
+  };
+  // a word where a number belongs is said as such ('nan' was taken for a missing column); a 'nan'
+  // read as a number is a non-finite position
+  const std::string head = "t\n0 9 xlo xhi\n0 9 ylo yhi\n0 9 zlo zhi\nAtoms # sphere\n\n";
+  refused(head + "1 2 1 1.9 1 1 nan\n", "non-finite position");
+  refused(head + "1 2 1 1.9 1 1 z0\n", "column 7 of the Atoms section: 'z0' is not a number");
+  refused(head + "1 2 1 1.9 1 1\n", "fewer than the 7 columns");
   // the header's counts, as read_data checks them: a file cut short, or a row whose type is no
   // type of the file (a 'nan' type was read as some int and the grain left out), made a base of
   // fewer grains, silently where it still sealed (found by mutating each line of a data file)
@@ -143,28 +144,13 @@ TEST(BaseFile, BadInputsAreRefusedWithTheirReason) {
       "t\n2 atoms\n2 atom types\n0 9 xlo xhi\n0 9 ylo yhi\n0 9 zlo zhi\n"
       "Atoms # sphere\n\n1 2 1 1.9 1 1 1\n";
   EXPECT_EQ(read(counted + "2 2 1 1.9 3 3 1\n").grains.size(), 2u);  // the control
-  for (const auto &[rows, said] :
-       {std::pair<std::string, std::string>{"",
-                                            "the header declares 2 atoms, its Atoms section "
-                                            "holds 1 (a file cut short?)"},
-        {"2 nan 1 1.9 3 3 1\n", "line 10: atom type 'nan' is not one of the file's 2 types"},
-        {"2 3 1 1.9 3 3 1\n", "atom type '3' is not one of the file's 2 types"},
-        {"2 1.5 1 1.9 3 3 1\n", "atom type '1.5' is not one of the file's 2 types"}}) {
-    try {
-      read(counted + rows);
-      ADD_FAILURE() << rows;
-    } catch (const PackingError &e) {
-      EXPECT_NE(std::string(e.what()).find(said), std::string::npos) << e.what();
-    }
-  }
-  try {
-    read("t\n1e300 atoms\n0 9 xlo xhi\n0 9 ylo yhi\n0 9 zlo zhi\nAtoms\n\n1 2 1 1.9 1 1 1\n");
-    ADD_FAILURE() << "1e300 atoms";
-  } catch (const PackingError &e) {
-    EXPECT_NE(std::string(e.what()).find("line 2: '1e300 atoms' does not give a count"),
-              std::string::npos)
-        << e.what();
-  }
+  refused(counted, "the header declares 2 atoms, its Atoms section holds 1 (a file cut short?)");
+  refused(counted + "2 nan 1 1.9 3 3 1\n",
+          "line 10: atom type 'nan' is not one of the file's 2 types");
+  refused(counted + "2 3 1 1.9 3 3 1\n", "atom type '3' is not one of the file's 2 types");
+  refused(counted + "2 1.5 1 1.9 3 3 1\n", "atom type '1.5' is not one of the file's 2 types");
+  refused("t\n1e300 atoms\n0 9 xlo xhi\n0 9 ylo yhi\n0 9 zlo zhi\nAtoms\n\n1 2 1 1.9 1 1 1\n",
+          "line 2: '1e300 atoms' does not give a count");
   // a FIFO (its open blocks until something writes it: a hang) and a folder, refused before
   // any open, naming what they are
   const std::string dir = ::testing::TempDir() + "base_file_kinds_" + std::to_string(getpid());
