@@ -296,7 +296,10 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   ctx.z_layer = d.layer_zcenter;
 
   Block total = run.total();
-  // A surface layer has no fixed centre: read its shear rate and strain at its mean height.
+  // A surface layer has no fixed centre: read its shear rate and strain at its mean height, which
+  // only the profiles tell (without them its height is unknown; the file's layer_zcenter, 0 for a
+  // surface layer, was printed as "z_layer 0.00").
+  if (d.layer_is_surface != 0) ctx.z_layer = NAN;
   if (d.layer_is_surface != 0 && run.shape.nz > 0 && total.samples > 0) {
     std::vector<double> per_sample(run.shape.nz);
     for (int i = 0; i < run.shape.nz; ++i) per_sample[i] = total.profile_count[i] / total.samples;

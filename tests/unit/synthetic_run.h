@@ -34,6 +34,7 @@ struct SyntheticRun {
   // profiles: phi constant, v_x Bagnold v = A (h^1.5 - (h - z)^1.5)
   double phi = 0.58, bagnold_a = 0.3, h = 20, bin = 0.9, theta = 25, z_layer = 11.5;
   int nz = 25;
+  bool surface = false;  // a surface layer of 400 grains (fix chute/h5 writes its zcenter as 0)
   double area = 400;
   double diameter = NAN;  // the run file's diameter attribute (NaN: none, as imported files)
   bool frames = false;    // raw frames: one of two grains at each block's last step
@@ -64,7 +65,9 @@ struct SyntheticRun {
     d.diameter = diameter;
     d.frames = frames ? 1 : 0;
     d.user["h"] = h;
-    d.layer_zcenter = z_layer;
+    d.layer_zcenter = surface ? 0 : z_layer;
+    d.layer_is_surface = surface ? 1 : 0;
+    d.layer_surface_count = surface ? 400 : 0;
     d.lags_tau = lags_tau;
     for (double t : lags_tau) d.lags_steps.push_back(t / dt);
     RunFileWriter w(path, RunFileWriter::Mode::overwrite, shape, d.to_metadata());

@@ -67,6 +67,18 @@ TEST(Analysis, ShearRateStrainAndInertialNumberOnABagnoldProfile) {
   EXPECT_NEAR(a.u2[1], 0.11, 1e-12);
 }
 
+// A surface layer's height comes from the profiles; without them it is unknown (a file without
+// profiles had "z_layer 0.00" printed, its zcenter attribute).
+TEST(Analysis, ASurfaceLayersHeightIsTheProfilesOrUnknown) {
+  SyntheticRun s;
+  s.surface = true;
+  RunAnalysis with = analyse_synthetic(s);
+  EXPECT_GT(with.z_layer, 10);  // the top 400 grains of a pile 19.8 high
+  s.nz = 0;
+  RunAnalysis without = analyse_synthetic(s);
+  EXPECT_TRUE(std::isnan(without.z_layer)) << without.z_layer;
+}
+
 // A phi window beyond the pile's surface averaged its empty bins in (--phi-window 1e300: 0.241 for
 // 0.585 on a real run, exit 0). The synthetic pile fills 22 of 25 bins at phi = 0.58.
 TEST(Analysis, PhiBulkLeavesOutBinsThatNoGrainReached) {
