@@ -843,6 +843,15 @@ RunFile read_run_file(const std::string &path) {
       throw RunFileError(path + ": a block ends before it begins (steps " +
                          KeywordArgs::show(first.values[b]) + " to " +
                          KeywordArgs::show(last.values[b]) + ")" + row);
+    // samples fall on multiples of `every` between the block's first and last step: more of
+    // them (blocks/samples 1e300) divided every sum by a count no run took
+    auto every = rf.meta.numbers.find("every");
+    if (every != rf.meta.numbers.end() && every->second > 0 && samples.values[b] > 0 &&
+        samples.values[b] > std::floor((last.values[b] - first.values[b]) / every->second) + 1)
+      throw RunFileError(path + ": a block holds " + KeywordArgs::show(samples.values[b]) +
+                         " samples, more than steps " + KeywordArgs::show(first.values[b]) +
+                         " to " + KeywordArgs::show(last.values[b]) + " give at every " +
+                         KeywordArgs::show(every->second) + row);
   }
   // every array read (and checked) before the blocks are allocated
   std::vector<Rows> arrays;

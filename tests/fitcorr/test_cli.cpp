@@ -734,6 +734,12 @@ INSTANTIATE_TEST_SUITE_P(
         DamageCase{"BlockEndsBeforeItBegins",
                    [](hid_t f) { set_first_value(f, "blocks/step_first", 1e12); },
                    "a block ends before it begins (steps 1e+12 to"},
+        DamageCase{"MoreSamplesThanSteps",
+                   [](hid_t f) {
+                     set_number(f, "every", 10);
+                     set_first_value(f, "blocks/samples", 1e6);
+                   },
+                   "a block holds 1e+06 samples, more than steps 0 to 999 give at every 10"},
         DamageCase{"FractionalFrames", [](hid_t f) { set_first_value(f, "corr/frames", 0.5); },
                    "dataset corr/frames holds a fractional count of frames (row 0)"},
         DamageCase{"IntegerNumerator", [](hid_t f) { as_integers(f, "corr/numerator"); },
