@@ -91,16 +91,6 @@ chutecorr::RunFile import_text(const TextImport &in) {
     }
     if (nrows != rf.shape.nr)
       throw chutecorr::RunFileError(in.corr_file + ": outputs differ in their number of rows");
-    // the second column is compute chute/corr's r = k dr: dr is taken from it, and another grid
-    // (a damaged row, another compute's output) gave correlations at other distances, exit 0
-    const double dr = nrows > 1 ? r[1] - r[0] : 1.0;
-    for (int k = 0; k < nrows; ++k)
-      if (rows[k].size() < 2 || !(dr > 0) ||
-          !(std::fabs(rows[k][1] - k * dr) <= 2e-5 * dr * std::max(1, k)))
-        throw chutecorr::RunFileError(
-            in.corr_file + ": the output of step " + std::to_string(step) + ", row " +
-            std::to_string(k + 1) + ": its r is not " + std::to_string(k) +
-            " x dr, the grid 0, dr, 2 dr, ... of compute chute/corr's first column");
     chutecorr::Block b;
     b.resize(rf.shape);
     b.step_first = b.step_last = step;
@@ -121,6 +111,15 @@ chutecorr::RunFile import_text(const TextImport &in) {
             b.denominator(l, a, k) = columns_of_row[columns.denominator(l, a)];
       }
     }
+    // the second column is compute chute/corr's r = k dr: dr is taken from it, and another grid
+    // (a damaged row, another compute's output) gave correlations at other distances, exit 0
+    const double dr = nrows > 1 ? r[1] - r[0] : 1.0;
+    for (int k = 0; k < nrows; ++k)
+      if (!(dr > 0) || !(std::fabs(rows[k][1] - k * dr) <= 2e-5 * dr * std::max(1, k)))
+        throw chutecorr::RunFileError(
+            in.corr_file + ": the output of step " + std::to_string(step) + ", row " +
+            std::to_string(k + 1) + ": its r is not " + std::to_string(k) +
+            " x dr, the grid 0, dr, 2 dr, ... of compute chute/corr's first column");
     for (int l = 0; l < nl; ++l) b.corr_frames[l] = 1;
     rf.blocks.push_back(b);
   }
