@@ -8,10 +8,12 @@
 # and inherited across exec and by its LAMMPS runs; it goes with the process (no stale lock).
 # A serial lmp's MPI_Init (Open MPI's singleton) starts an orted that inherits the lock too and
 # outlives lmp by a moment (17-50 ms here), so a run started just after an earlier one ended could
-# find the lock held (CI did, once): the lock is waited for up to 5 s before the run is refused.
+# find the lock held (CI did, once): the lock is waited for RUN_LOCK_WAIT seconds (default 2)
+# before the run is refused. (The kill-and-resume tests set 0 for the second start they make
+# while the first runs: each second waited there is a second more of the run they kill.)
 one_run_at_a_time() {
   exec 9> "$1"
-  flock -w 5 9 || { echo "${0##*/}: $2 (its lock $1 is held)" >&2; exit 1; }
+  flock -w "${RUN_LOCK_WAIT:-2}" 9 || { echo "${0##*/}: $2 (its lock $1 is held)" >&2; exit 1; }
 }
 
 # own_copies POLICY DIR SOURCE...: DIR holds a private copy of each SOURCE (by its base name), so

@@ -18,7 +18,9 @@ source "$(dirname "$0")/kill_when_written.sh"
 column=(bash "$repo/bench/validation/column.sh" tcut 25 20 "$repo/inputs/states/a25h20.data.gz")
 # the same column started again while it runs (a chain launched twice) stops at once
 second_start() {
-  if "${column[@]}" > "$tmp/twice.out" 2>&1; then fail "a second run of the column was let in"; fi
+  if RUN_LOCK_WAIT=0 "${column[@]}" > "$tmp/twice.out" 2>&1; then
+    fail "a second run of the column was let in"
+  fi
   grep -q "column tcut is already running" "$tmp/twice.out" || fail "twice: $(cat "$tmp/twice.out")"
 }
 before_kill=second_start

@@ -13,9 +13,10 @@ export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build BASES=authors RESTART_EVERY=50
 pile=$tmp/bench/hstop_driver/authors_h4
 fail() { echo "FAIL: $*"; exit 1; }
 source "$(dirname "$0")/kill_when_written.sh"
-# the same angle's driver started again while it runs stops at once
+# the same angle's driver started again while it runs stops at once (RUN_LOCK_WAIT=0: a wait for
+# the lock would let the run write its next restart file before the kill, bench/resume.sh)
 second_start() {
-  if bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/twice.out" 2>&1; then
+  if RUN_LOCK_WAIT=0 bash "$repo/bench/hstop_driver.sh" 25 4 20 20 > "$tmp/twice.out" 2>&1; then
     fail "a second driver of the same piles was let in"
   fi
   grep -q "the 25-degree piles are already being run" "$tmp/twice.out" || fail "twice: $(cat "$tmp/twice.out")"
