@@ -73,7 +73,8 @@ chutecorr::RunFile import_text(const TextImport &in) {
   rf.schema = chutecorr::kRunFileSchema;
   std::string line;
   long line_no = 0;
-  std::vector<double> r;
+  std::vector<double> r;  // the first output's r column, and its spacing
+  double dr = 1.0;
   while (std::getline(f, line)) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
@@ -88,6 +89,7 @@ chutecorr::RunFile import_text(const TextImport &in) {
     if (rf.blocks.empty()) {
       rf.shape = {nl, nc, nrows, 0, 0};
       for (const auto &row : rows) r.push_back(row.size() > 1 ? row[1] : NAN);
+      if (nrows > 1) dr = r[1] - r[0];
     }
     if (nrows != rf.shape.nr)
       throw chutecorr::RunFileError(in.corr_file + ": outputs differ in their number of rows");
@@ -113,7 +115,6 @@ chutecorr::RunFile import_text(const TextImport &in) {
     }
     // the second column is compute chute/corr's r = k dr: dr is taken from it, and another grid
     // (a damaged row, another compute's output) gave correlations at other distances, exit 0
-    const double dr = nrows > 1 ? r[1] - r[0] : 1.0;
     for (int k = 0; k < nrows; ++k)
       if (!(dr > 0) || !(std::fabs(rows[k][1] - k * dr) <= 2e-5 * dr * std::max(1, k)))
         throw chutecorr::RunFileError(
@@ -129,7 +130,7 @@ chutecorr::RunFile import_text(const TextImport &in) {
   chutecorr::RunDescription d;
   for (int c = 0; c < nc; ++c) d.components += (c ? "," : "") + comps[c].name();
   d.creator = "fitcorr import of fix ave/time text";
-  d.dr = r.size() > 1 ? r[1] - r[0] : 1.0;
+  d.dr = dr;
   d.theta = in.theta;
   d.g = in.g;
   d.layer_zcenter = in.z_layer;

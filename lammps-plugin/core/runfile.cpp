@@ -827,6 +827,7 @@ RunFile read_run_file(const std::string &path) {
   Rows first = read_rows(file, path, "blocks/step_first", 1);
   Rows samples = read_rows(file, path, "blocks/samples", 1);
   const long nb = std::min({last.count, first.count, samples.count});
+  const auto every = rf.meta.numbers.find("every");
   for (long b = 0; b < nb; ++b) {
     const std::string row = " (row " + std::to_string(b) + "): the file is damaged";
     if (samples.values[b] < 0)
@@ -845,7 +846,6 @@ RunFile read_run_file(const std::string &path) {
                          KeywordArgs::show(last.values[b]) + ")" + row);
     // samples fall on multiples of `every` between the block's first and last step: more of
     // them (blocks/samples 1e300) divided every sum by a count no run took
-    auto every = rf.meta.numbers.find("every");
     if (every != rf.meta.numbers.end() && every->second > 0 && samples.values[b] > 0 &&
         samples.values[b] > std::floor((last.values[b] - first.values[b]) / every->second) + 1)
       throw RunFileError(path + ": a block holds " + KeywordArgs::show(samples.values[b]) +
