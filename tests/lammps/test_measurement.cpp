@@ -934,6 +934,8 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
                             {"-var mu -1", "gamman and mu must not be negative"},
                             {"-var restartevery -5", "restartevery must be a whole number"},
                             {"-var layer sideways", "layer must be bulk or surface"},
+                            // an empty prefix wrote the hidden files .h5 and .data, exit 0
+                            {"-var out ''", "out must not be empty"},
                             // a typo was the typical contact law; 2 was on for some switches
                             {"-var contact stif", "contact must be typical, stiff or soft"},
                             {"-var rheology 2", "are switches, 0 or 1: got measure"},
