@@ -95,6 +95,12 @@ CorrelationSpec CorrelationRequest::finish(const PeriodicPlane &plane) const {
     s.nr = static_cast<int>(nr);
   } else {
     const double upto = rmax >= 0 ? rmax : half;
+    // a spacing beyond the range left r = 0 alone: a run measured C(0) only, and fitcorr said
+    // so at the end ("1 r points; the fit needs 7"). rmax 0 asks for r = 0 alone on purpose.
+    if (upto > 0 && s.dr > upto * (1 + 1e-12))
+      KeywordArgs::fail("dr " + KeywordArgs::show(s.dr) + " exceeds " +
+                        (rmax >= 0 ? "rmax " : "half the box, the default rmax, ") +
+                        KeywordArgs::show(upto) + ": the r grid would hold r = 0 alone");
     // bounded as a double before the cast: a tiny dr would overflow the int
     const double points = std::floor(upto / s.dr + 1e-9) + 1;
     if (!(points <= kMaxCorrelationPoints)) {

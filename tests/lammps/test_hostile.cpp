@@ -299,6 +299,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnitsSiWithoutDrAndWidth", in_units("si", corr("")),
                  "in units si give dr, width"},
         BadInput{"DrTiny", corr("dr 1e-12"), "r points up to rmax"},
+        // a spacing beyond the range: C(0) alone, said only by fitcorr after the run
+        BadInput{"DrBeyondRmax", corr("dr 1.5 rmax 1"), "dr 1.5 exceeds rmax 1: the r grid would"},
+        BadInput{"DrBeyondHalfTheBox", corr("dr 1e300"), "exceeds half the box, the default rmax"},
         BadInput{"DrNaN", corr("dr nan"), "instead of 'nan' || dr must be positive"},
         BadInput{"DrInf", corr("dr inf"), "instead of 'inf' || dr must be positive"},
         BadInput{"WidthTinyFft", corr("width 1e-4 method fft"), "width 0.0001 needs an fft grid"},

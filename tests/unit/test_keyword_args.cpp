@@ -165,6 +165,20 @@ TEST(KeywordParsers, CorrelationRequestSettlesTheGridFromTheBox) {
   } catch (const ArgumentError &e) {
     EXPECT_NE(std::string(e.what()).find("more than 1000000"), std::string::npos) << e.what();
   }
+  CorrelationRequest coarse;
+  coarse.spec.dr = 6;  // beyond the default rmax, half the box: r = 0 alone
+  try {
+    coarse.finish(plane);
+    FAIL();
+  } catch (const ArgumentError &e) {
+    EXPECT_EQ(std::string(e.what()),
+              "dr 6 exceeds half the box, the default rmax, 5: the r grid would hold r = 0 alone");
+  }
+  coarse.spec.dr = 5;  // r = 0 and 5
+  EXPECT_EQ(coarse.finish(plane).nr, 2);
+  coarse.spec.dr = 6;
+  coarse.rmax = 0;  // r = 0 alone, asked for
+  EXPECT_EQ(coarse.finish(plane).nr, 1);
   auto corr = [](KeywordArgs &k) {
     CorrelationRequest c;
     return c.parse_keyword(k);
