@@ -6,6 +6,8 @@
 # finished column also gets its result: replicas.md and replicas.json, `fitcorr table` of its last
 # three replica run files with --replicas (the registration's numbers and bars, docs/validation.md).
 # Commit a state only when it changed meaningfully (at most once per column per session).
+# REPLICAS="rep5b rep7 rep8" names the three instead, where a replica's run file was lost and
+# measured again (replica_again.sh; docs/validation.md says which column and why).
 #   bench/validation/archive_column.sh NAME
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
@@ -28,6 +30,15 @@ done
 if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
   last=$(( done_chunks - 1 ))
   reps=("$runs/rep$(( last - 2 )).h5" "$runs/rep$(( last - 1 )).h5" "$runs/rep$last.h5")
+  if [ -n "${REPLICAS:-}" ]; then
+    read -r -a named <<< "$REPLICAS"
+    [ ${#named[@]} = 3 ] || { echo "archive_column.sh: REPLICAS names ${#named[@]} replicas, not 3" >&2; exit 1; }
+    reps=("${named[@]/#/$runs/}")
+    reps=("${reps[@]/%/.h5}")
+  fi
+  for r in "${reps[@]}"; do
+    [ -f "$r" ] || { echo "archive_column.sh: no replica run file $r (lost? replica_again.sh, REPLICAS)" >&2; exit 1; }
+  done
   (cd "$runs" && "$build/fitcorr" table "${reps[@]##*/}" --replicas) > "$out/replicas.md"
   (cd "$runs" && "$build/fitcorr" table "${reps[@]##*/}" --replicas --format json) > "$out/replicas.json"
 fi

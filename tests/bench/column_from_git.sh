@@ -4,7 +4,8 @@
 # two chunks (the committed a25h20 state, filed at step 2e6), the logs of those chunks and of a
 # third archived mid-chunk. Made anew: chunks 0 and 1 marked done with their logs, not the third's;
 # chunk1.restart holds the state at step 2e6 as LAMMPS reads it; column.sh goes on from it (its
-# replica 2 starts at 2e6). An existing run folder and a finished column are refused.
+# replica 2 starts at 2e6). An existing run folder and a finished column are refused. A replica
+# measured again from a state at its step (replica_again.sh) starts there, and is never measured over.
 #   column_from_git.sh REPO BUILD
 set -euo pipefail
 repo=$1 build=$2
@@ -53,4 +54,15 @@ first=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }
 last=$(awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && $1 ~ /^[0-9]+$/ { s = $1 } END { print s }' \
   "$col/log.rep2")
 [ "$first" = 2000000 ] && [ "$last" = 2000100 ] || fail "replica 2 ran from $first to $last"
-echo "PASS: x made anew at step 2000000 (2 chunks done); column.sh went on from it"
+# a replica whose run file was lost, measured again from a state at its step (replica_again.sh)
+again=(env MEASURE=100 bash "$repo/bench/validation/replica_again.sh" x rep1b 1000000
+  "$tree/inputs/states/x.data.gz")
+"${again[@]}" > "$tmp/rep1b.out" 2>&1 || fail "replica_again.sh: $(cat "$tmp/rep1b.out")"
+first=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' "$col/log.rep1b")
+last=$(awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && $1 ~ /^[0-9]+$/ { s = $1 } END { print s }' \
+  "$col/log.rep1b")
+[ "$first" = 1000000 ] && [ "$last" = 1000100 ] || fail "rep1b ran from $first to $last"
+[ -f "$col/rep1b.h5" ] || fail "rep1b.h5 not written"
+"${again[@]}" > "$tmp/rep1b.again" 2>&1 && fail "rep1b was measured over"
+grep -q "is never measured over" "$tmp/rep1b.again" || fail "again: $(cat "$tmp/rep1b.again")"
+echo "PASS: x made anew at step 2000000 (2 chunks done); column.sh went on from it; a replica measured again at step 1000000"
