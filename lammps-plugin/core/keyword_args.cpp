@@ -102,6 +102,8 @@ std::string KeywordArgs::show(double v) {
 }
 
 void KeywordArgs::unknown() const {
+  // an empty word (a variable that expanded to nothing, or '' in the input) said nothing
+  if (keyword()[0] == '\0') fail("an empty word ('') where a keyword belongs");
   fail(std::string("unknown keyword ") + keyword());
 }
 

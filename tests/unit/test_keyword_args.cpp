@@ -86,6 +86,7 @@ TEST(KeywordArgs, ErrorsNameTheKeyword) {
             "nr: 99999999999999999999 is out of range");
   EXPECT_EQ(error({"frames", "maybe"}, 1, 2), "frames must be yes or no, got maybe");
   EXPECT_EQ(error({"colour", "red"}, 1, 3), "unknown keyword colour");
+  EXPECT_EQ(error({"", "red"}, 1, 3), "an empty word ('') where a keyword belongs");
 }
 
 // In a unit style other than lj, whose d = m = g = 1 the defaults are in, those keywords must be
