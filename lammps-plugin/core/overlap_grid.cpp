@@ -5,11 +5,20 @@
 
 namespace chutecorr {
 
+namespace {
+// Cells one diameter wide along an axis, at most `most` (and at least 1), counted as a double
+// before the int: a box 10^9 d tall asked for 3.6e10 cells (std::bad_alloc, an abort inside
+// LAMMPS), and 2^31 of them overflowed the int. Cells wider than a diameter only cost time.
+int cells_along(double length, double diameter, double most) {
+  return static_cast<int>(std::clamp(std::floor(length / diameter), 1.0, std::max(1.0, most)));
+}
+}  // namespace
+
 OverlapGrid::OverlapGrid(const PeriodicPlane &plane, double zlo, double zhi, double max_diameter)
     : plane_(plane), zlo_(zlo) {
-  nx_ = std::max(1, static_cast<int>(std::floor(plane.lx / max_diameter)));
-  ny_ = std::max(1, static_cast<int>(std::floor(plane.ly / max_diameter)));
-  nz_ = std::max(1, static_cast<int>(std::floor((zhi - zlo) / max_diameter)));
+  nx_ = cells_along(plane.lx, max_diameter, std::sqrt(kMaxCells));
+  ny_ = cells_along(plane.ly, max_diameter, std::sqrt(kMaxCells));
+  nz_ = cells_along(zhi - zlo, max_diameter, kMaxCells / (static_cast<double>(nx_) * ny_));
   cx_ = plane.lx / nx_;
   cy_ = plane.ly / ny_;
   cz_ = (zhi - zlo) / nz_;

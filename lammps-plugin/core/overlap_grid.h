@@ -1,6 +1,7 @@
 // Cell list for "does this new sphere overlap any placed sphere?" queries in a box that is
 // periodic in x and y and open in z. Cells are at least one largest diameter wide, so only the
-// 27 neighbouring cells need checking.
+// 27 neighbouring cells need checking. At most kMaxCells cells (a tall or wide box gets wider
+// cells: the same answers, more spheres per cell).
 #pragma once
 #include <vector>
 
@@ -10,6 +11,7 @@ namespace chutecorr {
 
 class OverlapGrid {
  public:
+  static constexpr double kMaxCells = 1 << 22;  // 4.2e6 cell lists, ~100 MB empty
   OverlapGrid(const PeriodicPlane &plane, double zlo, double zhi, double max_diameter);
   bool overlaps(const Sphere &s) const;
   void insert(const Sphere &s);

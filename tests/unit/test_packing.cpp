@@ -156,6 +156,34 @@ TEST(Fill, NoOverlapWithEachOtherOrTheBaseAndReproducible) {
   EXPECT_EQ(grains.back().x, again.back().x);
 }
 
+// The overlap grid's cells are one diameter wide only while they stay within kMaxCells: a box
+// 10^9 d tall asked for 3.6e10 cell lists (std::bad_alloc: LAMMPS aborted, chute.in -var h 1e9).
+// Coarser cells give the same answers, so a dense fill under a far obstacle has no overlap.
+TEST(Fill, ATallOrWideRegionKeepsItsGridBoundedAndItsAnswers) {
+  FillSpec f;
+  f.plane = {0, 0, 6, 6};
+  f.zlo = 0.5;
+  f.zhi = 6;
+  f.count = 90;  // volume fraction ~0.24 of the slab: many rejected tries
+  const std::vector<Sphere> far{{3, 3, 2e7, 1}};  // the grid spans 2e7 d: cells ~170 d tall
+  auto grains = fill_grains(f, far);
+  ASSERT_EQ(static_cast<long>(grains.size()), f.count);
+  EXPECT_EQ(count_overlaps_brute_force(grains, f.plane), 0);
+  f.zhi = 1e9;  // the region itself 10^9 d tall
+  EXPECT_EQ(static_cast<long>(fill_grains(f, {}).size()), f.count);
+  f.plane = {0, 0, 1e5, 6};  // wide: x cells capped at 2048, ~49 d each
+  f.zhi = 1.5;
+  f.count = 20000;
+  grains = fill_grains(f, {});
+  ASSERT_EQ(static_cast<long>(grains.size()), f.count);
+  // brute force over a strip (all pairs would be 2e8): the grains with x < 500
+  std::vector<Sphere> strip;
+  for (const Sphere &g : grains)
+    if (g.x < 500) strip.push_back(g);
+  EXPECT_GT(strip.size(), 50u);
+  EXPECT_EQ(count_overlaps_brute_force(strip, {0, 0, 1e5, 6}), 0);
+}
+
 TEST(Fill, TooManyGrainsIsAnError) {
   FillSpec f;
   f.plane = {0, 0, 5, 5};
