@@ -1016,6 +1016,19 @@ TEST(InputScript, TheEndStateReplacesItsFileWholeNeverInPlace) {
   EXPECT_EQ(third.exit_code, 0) << third.output;
 }
 
+// A prefix that looks like an option (-var out -1) was read by mv as one: the end state stayed
+// as -1.data.part with a warning, exit 0 (the chute.in mutation probe, session 19).
+TEST(InputScript, AnOutputPrefixLikeAnOptionStillGetsItsEndState) {
+  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                     tiny_chute_vars("-1", "-var measure 0 -var restartevery 5", "10"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("WARNING: Shell command"), std::string::npos) << r.output;
+  for (const char *kind : {"-1.data", "-1.restart"})
+    EXPECT_TRUE(std::ifstream(r.dir + "/" + kind).good()) << kind;
+  for (const char *kind : {"-1.data.part", "-1.restart.part"})
+    EXPECT_FALSE(std::ifstream(r.dir + "/" + kind).good()) << kind;
+}
+
 // No silent data loss: a second run with the same -var out refuses to replace the run file (and
 // names the variable that would allow it), and leaves the first file as it was.
 TEST(InputScript, ChuteInNeverReplacesARunFileUnasked) {
