@@ -96,14 +96,7 @@ void FixChuteBase::init() {
                "Fix chute/base: another fix freeze (ID {}) precedes the base's own; granular pair "
                "styles use only the first one. Remove it: fix chute/base keeps the base frozen",
                modify->fix[ifreeze]->id);
-  // LAMMPS built with exceptions ends an error->one (a data or restart file that cannot be
-  // opened, say) in MPI_Abort without flushing its output: to a pipe or a file, the screen and
-  // log lines up to it were lost, the script's own last words included. Every run and write_data
-  // initialises the fixes first, so their output up to here is kept (a flush per init, not step).
-  if (comm->me == 0) {
-    if (screen) fflush(screen);
-    if (logfile) fflush(logfile);
-  }
+  chutecorr::compat::keep_last_words(lmp);
 }
 
 // The base tiles the plane of the box the fix was defined in; a change_box between runs or a fix

@@ -346,6 +346,7 @@ void FixChuteH5::open_file() {
 }
 
 void FixChuteH5::init() {
+  chutecorr::compat::keep_last_words(lmp);  // a measured run's error->one, said to a pipe too
   int ic = modify->find_compute(corr_id_);
   if (ic < 0) error->all(FLERR, "Fix chute/h5: compute {} no longer exists", corr_id_);
   corr_ = dynamic_cast<ComputeChuteCorr *>(modify->compute[ic]);

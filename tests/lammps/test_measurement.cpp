@@ -1016,6 +1016,19 @@ TEST(InputScript, TheEndStateReplacesItsFileWholeNeverInPlace) {
   EXPECT_EQ(third.exit_code, 0) << third.output;
 }
 
+// LAMMPS's own error->one ends in MPI_Abort without flushing (29 Sep 2021 built with exceptions):
+// a blown-up run (-var dt 1e300) printed only Open MPI's "MPI_ABORT was invoked" to a pipe (and
+// nothing to its log file). Its message now comes through both.
+TEST(InputScript, LammpsOwnErrorOnOneRankIsSaidThroughAPipeAndTheLog) {
+  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                     tiny_chute_vars("t", "-var dt 1e300", "300"));
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Non-numeric atom coords"), std::string::npos) << r.output;
+  std::ifstream log(r.dir + "/log.lammps");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Non-numeric atom coords"), std::string::npos) << text;
+}
+
 // A prefix that looks like an option (-var out -1) was read by mv as one: the end state stayed
 // as -1.data.part with a warning, exit 0 (the chute.in mutation probe, session 19).
 TEST(InputScript, AnOutputPrefixLikeAnOptionStillGetsItsEndState) {
