@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -39,13 +40,21 @@ constexpr double kMaxProfileBins = 1.0e6;
 FixChuteH5::FixChuteH5(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
   // fix ID group chute/h5 N M file corr CORR-ID keyword value ...
   if (narg < 8) error->all(FLERR, "Illegal fix chute/h5 command: expected N M file corr ID");
-  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
-  per_block_ = utils::inumeric(FLERR, arg[4], false, lmp);
   path_ = arg[5];
   if (path_.empty()) error->all(FLERR, "Fix chute/h5: the file name is empty");
-  if (nevery <= 0) error->all(FLERR, "Fix chute/h5: N must be positive");
-  if (per_block_ <= 0) error->all(FLERR, "Fix chute/h5: M (samples per block) must be positive");
   try {
+    // N and M said by name (LAMMPS's utils::inumeric named neither, and 2^31 wrapped to a
+    // negative N: "N must be positive")
+    const auto positional = [](const char *text, const std::string &name) {
+      const long long v = chutecorr::KeywordArgs::integer_of(text, name);
+      if (v <= 0 || v > std::numeric_limits<int>::max())
+        chutecorr::KeywordArgs::fail(name + " must be in 1.." +
+                                     std::to_string(std::numeric_limits<int>::max()) + ", got " +
+                                     text);
+      return static_cast<int>(v);
+    };
+    nevery = positional(arg[3], "N (sample every N steps)");
+    per_block_ = positional(arg[4], "M (samples per block)");
     chutecorr::KeywordArgs a(narg, arg, 6);
     chutecorr::ProfileGrid profile;  // its bin, or 0 for none
     profile.bin = profile_bin_;

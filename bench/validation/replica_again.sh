@@ -40,7 +40,7 @@ zcat -f "$state" > "$label.state.data"
 printf 'plugin load %s\nread_restart %s\nreset_timestep %s\nwrite_restart %s\n' \
   "$runs/chuteplugin.so" "$label.remake.restart" "$step" "$label.start.restart" > "$label.remake.in"
 "$lmp" -in "$label.remake.in" -screen none -log "log.$label.make_restart.step"
-rm -f "$label.state.data" "$label.remake".* 
+rm -f "$label.state.data" "$label.remake".*
 "$lmp" "${common[@]}" -var restart "$label.start.restart" -var measure 1 -var h5mode create \
   -var run "$measure" -var out "$label" -var restartevery "$measure" -log "log.$label"
 rm -f "$label.start.restart" "$label.restart" "$label.restart.a" "$label.restart.b" "$label.data"

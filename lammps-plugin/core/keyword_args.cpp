@@ -57,13 +57,15 @@ double KeywordArgs::number_of(const char *s, const std::string &name) {
 }
 
 long long KeywordArgs::integer(int i) const {
-  const char *s = text(i);
+  return integer_of(text(i), keyword());
+}
+
+long long KeywordArgs::integer_of(const char *s, const std::string &name) {
   char *end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s, &end, 10);
-  if (end == s || *end != '\0')
-    fail(std::string(keyword()) + ": Expected integer parameter instead of '" + s + "'");
-  if (errno == ERANGE) fail(std::string(keyword()) + ": " + s + " is out of range");
+  if (end == s || *end != '\0') fail(name + ": Expected integer parameter instead of '" + s + "'");
+  if (errno == ERANGE) fail(name + ": " + s + " is out of range");
   return v;
 }
 

@@ -32,6 +32,7 @@ class KeywordArgs {
   double number(int i) const;
   // A positional value (not after a keyword), `name` for the message.
   static double number_of(const char *text, const std::string &name);
+  static long long integer_of(const char *text, const std::string &name);
   long long integer(int i) const;
   // The same with `message` for any error: for keywords whose values are checked together.
   double number_or(int i, const std::string &message) const;

@@ -2,13 +2,13 @@
 # Mutation probe of the four styles' arguments (docs/reliability.md, session 19): each word after
 # the style name of the style lines of INPUT set to NaN, inf, -inf, -1, 0, 0.5, 1e300, -1e300,
 # 1e-300, 2^31, 2^63, 1e9, text or an empty word, deleted, doubled, or the line cut there; LAMMPS
-# runs each copy in a folder of its own. Printed per run: exit code and CRASH / HANG / SILENT
-# (a non-zero exit without an ERROR) / ERR (its message) / OK with its warnings and, with
-# FITCORR, fitcorr table's phi_bulk, <v_x> and lambda_yy of the run file (an OK run is to be read:
-# should the value have been taken?).
+# runs each copy in a folder of its own. Printed per run: exit code and verdict (lammps_probe.py).
 #   style_mutations.py INPUT LMP OUT [STYLES [FITCORR]]   (STYLES e.g. chute/corr,chute/h5 or all;
 #   the plugin: chuteplugin.so beside LMP)
-import os, shutil, subprocess, sys
+import os, shutil, sys
+
+from lammps_probe import run_and_judge
+
 inp, lmp, out = sys.argv[1:4]
 styles = ('chute/base', 'chute/layer', 'chute/corr', 'chute/h5')
 if len(sys.argv) > 4 and sys.argv[4] != 'all': styles = tuple(sys.argv[4].split(','))
@@ -36,25 +36,6 @@ for k, (i, j, how, v) in enumerate(muts):
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
     open(os.path.join(d, 'run.in'), 'w').write('\n'.join(M))
-    try:
-        r = subprocess.run([lmp, '-in', 'run.in', '-var', 'plugin', plugin, '-log', 'none'],
-                           cwd=d, capture_output=True, text=True, timeout=60)
-        rc, so = r.returncode, r.stdout + r.stderr
-    except subprocess.TimeoutExpired:
-        rc, so = 'TIMEOUT', ''
-    err = [l for l in so.splitlines() if 'ERROR' in l][:1]
-    warn = sorted(set(l.split(' (/')[0][:150] for l in so.splitlines() if l.startswith('WARNING')))
-    flag, what = 'ERR', (err or [''])[0][:170]
-    if rc == 'TIMEOUT': flag = 'HANG'
-    elif rc < 0 or rc >= 128: flag = 'CRASH'
-    elif rc != 0 and not err: flag = 'SILENT'
-    elif rc == 0:
-        flag = 'OK' if 'DONE' in so else 'OK-NODONE'
-        what = ' / '.join(warn) or '-'
-        if fitcorr and os.path.exists(os.path.join(d, 'out.h5')):
-            t = subprocess.run([fitcorr, 'table', 'out.h5'], cwd=d, capture_output=True,
-                               text=True, timeout=120)
-            rows = [l.strip()[:40] for l in t.stdout.splitlines()
-                    if any(q in l for q in ('phi_bulk', '<v_x>', 'lambda_yy'))]
-            what += ' | ' + ' ; '.join(rows[:3]) + (' | fitcorr: ' + t.stderr.strip()[:120] if t.returncode else '')
+    rc, flag, what = run_and_judge([lmp, '-in', 'run.in', '-var', 'plugin', plugin, '-log', 'none'],
+                                   d, 'out.h5', fitcorr, done_word='DONE', timeout=60)
     print(k, w[3] if len(w) > 3 else '?', j, word, how, v, rc, flag, what, flush=True)

@@ -355,11 +355,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"EveryZero",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 0 5 x.h5 corr "
                                     "C\n"),
-                 "N must be positive"},
+                 "N (sample every N steps) must be in 1..2147483647, got 0"},
+        // 2^31 wrapped to a negative N ("N must be positive"); NaN was said without N's name
+        BadInput{"EveryBeyondInt",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 2147483648 5 "
+                                    "x.h5 corr C\n"),
+                 "N (sample every N steps) must be in 1..2147483647, got 2147483648"},
+        BadInput{"EveryNaN",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 nan 5 x.h5 "
+                                    "corr C\n"),
+                 "N (sample every N steps): Expected integer parameter instead of 'nan'"},
         BadInput{"PerBlockZero",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 0 x.h5 corr "
                                     "C\n"),
-                 "M (samples per block) must be positive"},
+                 "M (samples per block) must be in 1..2147483647, got 0"},
+        BadInput{"PerBlockFractional",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 0.5 x.h5 "
+                                    "corr C\n"),
+                 "M (samples per block): Expected integer parameter instead of '0.5'"},
         // was a segmentation fault: the profiles read atom->radius
         BadInput{"ProfilesWithoutRadii",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
