@@ -63,6 +63,9 @@ done
 # This file owns the target rule: columns_table.sh renders these rows.
 for dir in logs/columns/*/; do
   name=$(basename "$dir")
+  # the columns are aNAME; another run kept here the same way (issue #12's protocol row p23h40,
+  # on column.sh and archive_column.sh) is no Table I column
+  case $name in a*) ;; *) continue ;; esac
   if [ -f "$dir/replicas.json" ]; then
     rows+=("$(jq -n --arg name "$name" --slurpfile r "$dir/replicas.json" --slurpfile v "$dir/verdict.json" \
       --slurpfile p paper.json '
