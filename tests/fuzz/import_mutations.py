@@ -6,7 +6,7 @@
 # when imported, fitted. Printed: crashes, hangs, failures without a message, and imports that
 # wrote a file the reader then refuses.
 #   import_mutations.py CORR.txt PROFILE.txt FITCORR OUT
-import subprocess, sys, os, random
+import subprocess, sys, os
 corr, prof, fitcorr, out = sys.argv[1:5]
 os.makedirs(out, exist_ok=True)
 C = open(corr).read().split('\n'); P = open(prof).read().split('\n')

@@ -6,7 +6,7 @@
 # without a message; OUT/results.json holds every run (its exit code and last message line).
 # Not in ctest (minutes); h5py and numpy (setup.sh installs them).
 #   run_file_mutations.py RUNFILE FITCORR OUT [analysis options, e.g. --mean time]
-import h5py, numpy as np, shutil, subprocess, sys, os, json, itertools
+import h5py, numpy as np, shutil, subprocess, sys, os, json
 src, fitcorr, out = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(out, exist_ok=True)
 f = h5py.File(src, 'r')
@@ -72,7 +72,7 @@ for i, (kind, name, how, v) in enumerate(muts()):
     shutil.copy(src, path)
     try:
         apply(path, kind, name, how, v)
-    except Exception as e:
+    except Exception:  # a mutation the file cannot take (h5py refuses it): not a case
         os.remove(path); continue
     for c, args in cmds.items():
         a = [fitcorr] + args + ([f'{out}/plot{i}'] if c == 'plot' else []) + [path]
