@@ -296,6 +296,12 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   ctx.z_layer = d.layer_zcenter;
 
   Block total = run.total();
+  // blocks of no samples hold no sums (read_run_file): nothing to fit, said as such (a file of
+  // 10^5 empty blocks ended, after a minute of bootstrap, in "no correlation function could be
+  // fitted" for every component)
+  if (!(total.samples > 0))
+    throw RunFileError("the run file's " + std::to_string(run.blocks.size()) +
+                       " blocks hold no samples");
   // A surface layer has no fixed centre: read its shear rate and strain at its mean height, which
   // only the profiles tell (without them its height is unknown; the file's layer_zcenter, 0 for a
   // surface layer, was printed as "z_layer 0.00").

@@ -13,6 +13,7 @@ add_library(chutecorr_core STATIC
   correlation_kernels.cpp
   block.cpp
   runfile.cpp
+  memory_budget.cpp
   run_description.cpp
   profile.cpp
   breathing.cpp

@@ -21,6 +21,7 @@
 #include "file_kind.h"
 #include "fnv1a.h"
 #include "keyword_args.h"
+#include "memory_budget.h"
 #include "run_description.h"
 
 namespace chutecorr {
@@ -97,6 +98,7 @@ class Hid {
   ~Hid() {
     if (id_ >= 0) closer_(id_);
   }
+  Hid(Hid &&other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
   Hid(const Hid &) = delete;
   Hid &operator=(const Hid &) = delete;
   operator hid_t() const { return id_; }
@@ -324,6 +326,84 @@ int reserve_room(const std::string &path, double bytes, bool create) {
   return err;
 }
 
+// A dataset of a run file: its rows of `per_row` values (per_row as a double, so that no
+// product of the shape's entries wraps), checked before anything is allocated: floating point,
+// the row length, and no more rows than the file stores (a crafted extent of 10^11 rows would
+// otherwise be read as terabytes of fill values; our writer never compresses, 1000x is deflate's
+// largest ratio, for a file repacked with compression). What the rows take in memory is checked
+// by the reader against memory_budget_bytes(), for all its datasets at once.
+struct RowsDataset {
+  Hid dataset;
+  std::vector<hsize_t> dims;
+  long rows;
+};
+RowsDataset open_rows(hid_t file, const std::string &path, const std::string &name,
+                      double per_row) {
+  const std::string what = path + ": dataset " + name;
+  Hid d(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) throw RunFileError(what + " is missing");
+  const H5T_class_t type_class = H5Tget_class(Hid(H5Dget_type(d), H5Tclose));
+  if (type_class != H5T_FLOAT) throw RunFileError(what + " is not floating point");
+  Hid space(H5Dget_space(d), H5Sclose);
+  int rank = H5Sget_simple_extent_ndims(space);
+  std::vector<hsize_t> dims(std::max(rank, 1), 0);
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  double row = 1;
+  for (int i = 1; i < rank; ++i) row *= static_cast<double>(dims[i]);
+  if (rank < 1 || row != per_row) throw RunFileError(what + " does not match the shape attribute");
+  const double bytes = static_cast<double>(dims[0]) * row * sizeof(double);
+  const double stored = static_cast<double>(H5Dget_storage_size(d));
+  if (bytes > 1000 * stored + (64 << 20))
+    throw RunFileError(what + " claims " + std::to_string(dims[0]) + " rows, but the file " +
+                       "stores " + std::to_string(static_cast<long long>(stored)) +
+                       " bytes of it: the file is damaged");
+  const long rows = static_cast<long>(dims[0]);
+  return {std::move(d), std::move(dims), rows};
+}
+
+long count_rows(hid_t file, const std::string &path, const std::string &name, double per_row) {
+  return open_rows(file, path, name, per_row).rows;
+}
+
+// A reader's datasets, `bytes` in memory in all, against what the process can still take.
+void require_memory(const std::string &path, const std::string &what, double bytes) {
+  const double budget = memory_budget_bytes();
+  if (bytes > budget)
+    throw RunFileError(path + ": " + what + " would take " + show_bytes(bytes) +
+                       " in memory, more than this process can take now (" + show_bytes(budget) +
+                       "): the file is damaged, or too large to read here");
+}
+
+struct Rows {
+  long count = 0;
+  std::vector<double> values;
+};
+// The first min(rows, max_rows) rows of a dataset, every value finite.
+Rows read_rows(hid_t file, const std::string &path, const std::string &name, double per_row,
+               long max_rows) {
+  RowsDataset ds = open_rows(file, path, name, per_row);
+  Rows out;
+  out.count = std::min(ds.rows, max_rows);
+  const size_t per = static_cast<size_t>(per_row);
+  out.values.resize(static_cast<size_t>(out.count) * per);
+  if (!out.values.empty()) {
+    Hid space(H5Dget_space(ds.dataset), H5Sclose);
+    std::vector<hsize_t> start(ds.dims.size(), 0), count = ds.dims;
+    count[0] = static_cast<hsize_t>(out.count);
+    check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+          "select " + name);
+    const hsize_t n = out.values.size();
+    Hid memory(H5Screate_simple(1, &n, nullptr), H5Sclose);
+    check(H5Dread(ds.dataset, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, out.values.data()),
+          "read " + name);
+  }
+  for (size_t i = 0; i < out.values.size(); ++i)
+    if (!std::isfinite(out.values[i]))
+      throw RunFileError(path + ": dataset " + name + " holds a non-finite value (row " +
+                         std::to_string(i / per) + "): the file is damaged");
+  return out;
+}
+
 }  // namespace
 
 double RunMetadata::number(const std::string &key) const {
@@ -449,23 +529,19 @@ RunFileWriter::RunFileWriter(const std::string &given, Mode mode, const BlockSha
     for (const Block &b : old.blocks) block_last_steps_.push_back(b.step_last);
     Hid file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file.valid()) throw RunFileError("cannot open " + path + " for appending");
-    // continue the frame tables after their last complete frame
-    Hid d(H5Dopen2(file, "frames/index", H5P_DEFAULT), H5Dclose);
-    if (d.valid()) {
-      Hid space(H5Dget_space(d), H5Sclose);
-      hsize_t dims[2] = {0, 0};
-      H5Sget_simple_extent_dims(space, dims, nullptr);
-      nframes_ = static_cast<long>(dims[0]);
-      std::vector<double> idx(dims[0] * 4);
-      if (dims[0]) {
-        check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, idx.data()),
-              "read frames/index");
-        nframe_rows_ = static_cast<long>(idx[4 * (dims[0] - 1) + 2] + idx[4 * (dims[0] - 1) + 3]);
+    // continue the frame tables after their last complete frame (the index checked and sized
+    // as the reader's)
+    if (H5Lexists(file, "frames", H5P_DEFAULT) > 0 &&
+        H5Lexists(file, "frames/index", H5P_DEFAULT) > 0) {
+      const long n = count_rows(file, path, "frames/index", 4);
+      require_memory(path, "its frame index", 4.0 * n * sizeof(double));
+      const Rows idx = read_rows(file, path, "frames/index", 4, n);
+      nframes_ = idx.count;
+      for (long f = 0; f < idx.count; ++f) {
+        held_frame_steps_.push_back(idx.values[4 * f]);
+        held_frame_row_ends_.push_back(idx.values[4 * f + 2] + idx.values[4 * f + 3]);
       }
-      for (hsize_t f = 0; f < dims[0]; ++f) {
-        held_frame_steps_.push_back(idx[4 * f]);
-        held_frame_row_ends_.push_back(idx[4 * f + 2] + idx[4 * f + 3]);
-      }
+      if (nframes_ > 0) nframe_rows_ = static_cast<long>(held_frame_row_ends_.back());
     }
     return;
   }
@@ -669,51 +745,6 @@ namespace {
 constexpr double kMaxShapeEntry = 1e9;
 constexpr double kMaxBlockValues = 1099511627776.0;  // 2^40
 
-// A dataset of a run file: its rows of `per_row` values (per_row as a double, so that no
-// product of the shape's entries wraps), checked before anything is allocated: floating point,
-// the row length, and no more rows than the file stores (a crafted extent of 10^11 rows would
-// otherwise be read as terabytes of fill values; our writer never compresses, 1000x leaves room
-// for a file repacked with compression); then every value finite.
-struct Rows {
-  long count = 0;
-  std::vector<double> values;
-};
-Rows read_rows(hid_t file, const std::string &path, const std::string &name, double per_row) {
-  const std::string what = path + ": dataset " + name;
-  Rows out;
-  {
-    Hid d(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
-    if (!d.valid()) throw RunFileError(what + " is missing");
-    const H5T_class_t type_class = H5Tget_class(Hid(H5Dget_type(d), H5Tclose));
-    if (type_class != H5T_FLOAT) throw RunFileError(what + " is not floating point");
-    Hid space(H5Dget_space(d), H5Sclose);
-    int rank = H5Sget_simple_extent_ndims(space);
-    std::vector<hsize_t> dims(std::max(rank, 1), 0);
-    if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
-    double row = 1;
-    for (int i = 1; i < rank; ++i) row *= static_cast<double>(dims[i]);
-    if (rank < 1 || row != per_row)
-      throw RunFileError(what + " does not match the shape attribute");
-    const double bytes = static_cast<double>(dims[0]) * row * sizeof(double);
-    const double stored = static_cast<double>(H5Dget_storage_size(d));
-    if (bytes > 1000 * stored + (64 << 20))
-      throw RunFileError(what + " claims " + std::to_string(dims[0]) + " rows, but the file " +
-                         "stores " + std::to_string(static_cast<long long>(stored)) +
-                         " bytes of it: the file is damaged");
-    out.count = static_cast<long>(dims[0]);
-    out.values.resize(static_cast<size_t>(dims[0]) * static_cast<size_t>(row));
-    if (!out.values.empty())
-      check(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()),
-            "read " + name);
-  }
-  for (size_t i = 0; i < out.values.size(); ++i)
-    if (!std::isfinite(out.values[i]))
-      throw RunFileError(what + " holds a non-finite value (row " +
-                         std::to_string(i / static_cast<size_t>(per_row)) +
-                         "): the file is damaged");
-  return out;
-}
-
 // The shape attribute as a BlockShape, every entry checked first.
 BlockShape shape_of(const std::vector<double> &sh, const std::string &path) {
   if (sh.size() != 5 && sh.size() != 6 && sh.size() != 8)
@@ -823,10 +854,29 @@ RunFile read_run_file(const std::string &path) {
     throw RunFileError(path + ": " + e.what());
   }
   // the block index (its last dataset is written last: a block is complete once it is there)
-  Rows last = read_rows(file, path, "blocks/step_last", 1);
-  Rows first = read_rows(file, path, "blocks/step_first", 1);
-  Rows samples = read_rows(file, path, "blocks/samples", 1);
-  const long nb = std::min({last.count, first.count, samples.count});
+  const long nb = std::min({count_rows(file, path, "blocks/step_last", 1),
+                            count_rows(file, path, "blocks/step_first", 1),
+                            count_rows(file, path, "blocks/samples", 1)});
+  // every array holds a row per block of the index (rows after them are of a block a killed
+  // writer had begun); what the blocks take, read and then copied into Block, is checked first
+  const std::vector<BlockArray> fields = Block::arrays(rf.shape);
+  std::vector<bool> present(fields.size(), true);
+  double values_per_block = 3;  // the index's
+  for (size_t k = 0; k < fields.size(); ++k) {
+    const BlockArray &f = fields[k];
+    if (f.optional && H5Lexists(file, f.name, H5P_DEFAULT) <= 0) {
+      present[k] = false;
+      continue;
+    }
+    if (count_rows(file, path, f.name, static_cast<double>(f.size())) < nb)
+      throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
+    values_per_block += 2.0 * static_cast<double>(f.size());
+  }
+  require_memory(path, "its " + std::to_string(nb) + " blocks",
+                 static_cast<double>(nb) * values_per_block * sizeof(double));
+  const Rows last = read_rows(file, path, "blocks/step_last", 1, nb);
+  const Rows first = read_rows(file, path, "blocks/step_first", 1, nb);
+  const Rows samples = read_rows(file, path, "blocks/samples", 1, nb);
   const auto every = rf.meta.numbers.find("every");
   for (long b = 0; b < nb; ++b) {
     const std::string row = " (row " + std::to_string(b) + "): the file is damaged";
@@ -855,17 +905,15 @@ RunFile read_run_file(const std::string &path) {
   }
   // every array read (and checked) before the blocks are allocated
   std::vector<Rows> arrays;
-  const std::vector<BlockArray> fields = Block::arrays(rf.shape);
-  for (const BlockArray &f : fields) {
-    if (f.optional && H5Lexists(file, f.name, H5P_DEFAULT) <= 0) {
+  for (size_t k = 0; k < fields.size(); ++k) {
+    const BlockArray &f = fields[k];
+    if (!present[k]) {
       rf.has_u2_inst = false;  // the only optional field so far
       arrays.emplace_back();
       continue;
     }
-    arrays.push_back(read_rows(file, path, f.name, static_cast<double>(f.size())));
+    arrays.push_back(read_rows(file, path, f.name, static_cast<double>(f.size()), nb));
     const Rows &r = arrays.back();
-    if (r.count < nb)
-      throw RunFileError(path + ": dataset " + f.name + " has fewer blocks than the index");
     if (f.non_negative)
       for (size_t i = 0; i < static_cast<size_t>(nb) * f.size(); ++i)
         if (r.values[i] < 0)
@@ -916,8 +964,13 @@ std::vector<LayerFrameRecord> read_layer_frames(const std::string &path) {
   Hid file(open_for_reading(path), H5Fclose);
   if (!file.valid()) throw RunFileError("cannot open run file " + path);
   if (H5Lexists(file, "frames", H5P_DEFAULT) <= 0) return out;  // a run file without frames
-  const Rows index = read_rows(file, path, "frames/index", 4);
-  const Rows data = read_rows(file, path, "frames/data", 6);
+  const long nindex = count_rows(file, path, "frames/index", 4);
+  const long ndata = count_rows(file, path, "frames/data", 6);
+  // the rows, and the frames made of them
+  require_memory(path, "its " + std::to_string(nindex) + " frames",
+                 (4.0 * nindex + 2 * 6.0 * ndata) * sizeof(double));
+  const Rows index = read_rows(file, path, "frames/index", 4, nindex);
+  const Rows data = read_rows(file, path, "frames/data", 6, ndata);
   for (long k = 0; k < index.count; ++k) {
     const double *e = &index.values[4 * k];
     // step, lag, first row, rows: whole numbers, the rows inside frames/data

@@ -557,6 +557,53 @@ void as_integers(hid_t f, const char *name) {
   H5Dclose(d);
   H5Sclose(sp);
 }
+// a dataset made anew with `rows` rows of zeros, chunked and compressed (deflate), as h5repack or
+// h5py can write it: a few kB of the file for each 10 MB it claims
+void as_compressed_zeros(hid_t f, const std::string &name, hsize_t rows) {
+  hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  hid_t sp = H5Dget_space(d);
+  std::vector<hsize_t> dims(H5Sget_simple_extent_ndims(sp));
+  H5Sget_simple_extent_dims(sp, dims.data(), nullptr);
+  H5Sclose(sp);
+  H5Dclose(d);
+  H5Ldelete(f, name.c_str(), H5P_DEFAULT);
+  hsize_t per_row = 1;
+  for (size_t i = 1; i < dims.size(); ++i) per_row *= dims[i];
+  std::vector<hsize_t> chunk = dims;
+  chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(rows, (1 << 17) / per_row));  // 1 MiB
+  dims[0] = rows;
+  sp = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data());
+  H5Pset_deflate(plist, 1);
+  d = H5Dcreate2(f, name.c_str(), H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, plist, H5P_DEFAULT);
+  const std::vector<double> zeros(chunk[0] * per_row, 0.0);
+  for (hsize_t row = 0; row < rows; row += chunk[0]) {
+    std::vector<hsize_t> start(dims.size(), 0), count = dims;
+    start[0] = row;
+    count[0] = std::min(chunk[0], rows - row);
+    hid_t file_space = H5Dget_space(d);
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+    const hsize_t n = count[0] * per_row;
+    hid_t memory = H5Screate_simple(1, &n, nullptr);
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, memory, file_space, H5P_DEFAULT, zeros.data());
+    H5Sclose(memory);
+    H5Sclose(file_space);
+  }
+  H5Dclose(d);
+  H5Pclose(plist);
+  H5Sclose(sp);
+}
+// every block dataset so: `rows` blocks of no samples and no sums, which the reader accepts
+void every_block_compressed_zeros(const std::string &file, hsize_t rows) {
+  const chutecorr::BlockShape shape = chutecorr::read_run_file(file).shape;
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  for (const char *index : {"blocks/step_first", "blocks/step_last", "blocks/samples"})
+    as_compressed_zeros(f, index, rows);
+  for (const chutecorr::BlockArray &a : chutecorr::Block::arrays(shape))
+    if (H5Lexists(f, a.name, H5P_DEFAULT) > 0) as_compressed_zeros(f, a.name, rows);
+  H5Fclose(f);
+}
 }  // namespace damage
 
 struct DamageCase {
@@ -753,6 +800,43 @@ INSTANTIATE_TEST_SUITE_P(
                    },
                    "dataset blocks/step_last claims 100000000000 rows"}),
     [](const ::testing::TestParamInfo<DamageCase> &i) { return std::string(i.param.name); });
+
+// What a file's blocks take in memory is checked before any is read: a 3 MB file of compressed
+// zeros claiming 1.5 GB of blocks ended, under a 1 GB address-space limit (prlimit --as, as
+// ulimit -v), in std::bad_alloc or HDF5's "read corr/numerator failed"; without a limit a 25 MB
+// one takes more than this machine's memory, and the OOM killer may take another process.
+TEST_F(FitcorrCli, ABlockCountBeyondTheMemoryLeftIsRefusedBeforeAnyIsRead) {
+  double per_block = 3;  // the index's values, then each array read and copied into a Block
+  for (const chutecorr::BlockArray &a :
+       chutecorr::Block::arrays(chutecorr::read_run_file(file).shape))
+    per_block += 2.0 * static_cast<double>(a.size());
+  const auto rows = static_cast<hsize_t>(1.5e9 / (sizeof(double) * per_block)) + 1;
+  damage::every_block_compressed_zeros(file, rows);
+  ASSERT_LT(std::filesystem::file_size(file), 20u << 20) << "the file should claim, not hold";
+  for (const char *sub : {"table ", "fit "}) {
+    Result r = run(sub + file, "prlimit --as=1000000000 ");
+    EXPECT_EQ(r.code, 2) << sub << r.err;
+    EXPECT_NE(r.err.find("its " + std::to_string(rows) + " blocks would take 1.4 GiB in memory, " +
+                         "more than this process can take now ("),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("): the file is damaged, or too large to read here"), std::string::npos)
+        << r.err;
+  }
+}
+
+// Blocks of no samples and no sums are read (the reader allows them) but give nothing to fit:
+// said so, where a file of them ended in "no correlation function could be fitted" for every
+// component and lag, after a minute of bootstrap at 10^5 blocks.
+TEST_F(FitcorrCli, AFileOfEmptyBlocksSaysItHoldsNoSamples) {
+  damage::every_block_compressed_zeros(file, 3);
+  for (const char *sub : {"table ", "fit "}) {
+    Result r = run(sub + file);
+    EXPECT_EQ(r.code, 2) << sub << r.err;
+    EXPECT_NE(r.err.find("the run file's 3 blocks hold no samples"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("no exponential fit"), std::string::npos) << r.err;
+  }
+}
 
 // An attribute h5py rewrote as a variable-length UTF-8 string is read as the string it holds
 // (before, as an empty one: "the run file lacks ... components").
