@@ -242,8 +242,9 @@ std::string replay_input(const LmpRun &traj, const std::string &measure) {
 
 // Bit for bit: each lag's sums come from one rank, and the lags are dealt out per sample (with
 // 2 snapshots, lag 300 is ready every 3rd sample and 500 every 5th, so the deal changes from
-// sample to sample, and with it how many lags share one fft call).
-TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
+// sample to sample, and with it how many lags share one fft call); on 3 and 4 ranks some ranks
+// get no lag at some samples, and the layer's grains are spread over more subdomains.
+TEST(RunFileFromLammps, OneToFourRanksGiveTheSameSumsOnAReplayedTrajectory) {
   LmpRun traj = granular_trajectory();
   ASSERT_EQ(traj.exit_code, 0) << traj.output;
   std::string replay =
@@ -254,20 +255,25 @@ TEST(RunFileFromLammps, OneAndTwoRanksGiveTheSameSumsOnAReplayedTrajectory) {
   for (const char *method : {"method direct", "method fft"}) {
     std::string in = replay;
     in.replace(in.find("METHOD"), 6, method);
-    LmpRun one = run_lmp(in, 1), two = run_lmp(in, 2);
+    LmpRun one = run_lmp(in, 1);
     ASSERT_EQ(one.exit_code, 0) << one.output;
-    ASSERT_EQ(two.exit_code, 0) << two.output;
-    auto a = total_of(one.dir + "/run.h5"), b = total_of(two.dir + "/run.h5");
-    expect_same_sums(b, a, 0.0);
+    auto a = total_of(one.dir + "/run.h5");
     EXPECT_GT(a.corr_frames[2], 0);
     EXPECT_LT(a.corr_frames[2], a.corr_frames[0]) << "lag 500 should be ready only sometimes";
-    // the profiles too, bit for bit (exact fixed-point sums), and not empty
     ASSERT_FALSE(a.profile_volume.empty());
     EXPECT_GT(*std::max_element(a.profile_count.begin(), a.profile_count.end()), 0);
-    EXPECT_EQ(a.profile_volume, b.profile_volume);
-    EXPECT_EQ(a.profile_count, b.profile_count);
-    EXPECT_EQ(a.profile_vx, b.profile_vx);
-    EXPECT_EQ(a.profile_v2, b.profile_v2);
+    for (int ranks : {2, 3, 4}) {
+      LmpRun more = run_lmp(in, ranks);
+      ASSERT_EQ(more.exit_code, 0) << more.output;
+      auto b = total_of(more.dir + "/run.h5");
+      SCOPED_TRACE(std::string(method) + " on " + std::to_string(ranks) + " ranks");
+      expect_same_sums(b, a, 0.0);
+      // the profiles too, bit for bit (exact fixed-point sums)
+      EXPECT_EQ(a.profile_volume, b.profile_volume);
+      EXPECT_EQ(a.profile_count, b.profile_count);
+      EXPECT_EQ(a.profile_vx, b.profile_vx);
+      EXPECT_EQ(a.profile_v2, b.profile_v2);
+    }
   }
 }
 
