@@ -214,6 +214,24 @@ TEST(RunFileFromLammps, RestartGivesTheSameSumsAsAStraightRun) {
                    1e-12);
 }
 
+// `run N pre no post no` skips the fixes' init and setup between runs (LAMMPS's way to go on
+// cheaply); the lags, snapshots and blocks go on as in one run, and a run in pieces of other
+// lengths (`every`-aligned or not) gives the straight run's sums.
+TEST(RunFileFromLammps, RunsInPiecesWithPreNoGiveTheSameSumsAsAStraightRun) {
+  LmpRun straight = run_lmp(free_streaming() + kMeasure +
+                            "fix H all chute/h5 10 7 straight.h5 corr C\nrun 2000\n");
+  ASSERT_EQ(straight.exit_code, 0) << straight.output;
+  for (const char *pieces : {"run 1000\nrun 1000 pre no post no\n",
+                             "run 555\nrun 700 pre no\nrun 745 pre no post no\n"}) {
+    LmpRun split =
+        run_lmp(free_streaming() + kMeasure + "fix H all chute/h5 10 7 split.h5 corr C\n" + pieces);
+    ASSERT_EQ(split.exit_code, 0) << split.output;
+    SCOPED_TRACE(pieces);
+    expect_same_sums(total_of(split.dir + "/split.h5"), total_of(straight.dir + "/straight.h5"),
+                     1e-12);
+  }
+}
+
 namespace {
 // A granular trajectory, dumped at full precision (replayed with rerun by replay_input).
 LmpRun granular_trajectory() {
