@@ -115,6 +115,10 @@ add_test(NAME ColumnsTableIsRegenerated
 add_test(NAME ChuteInRheologyDefaultsAreTheFit
   COMMAND bash ${PROJECT_SOURCE_DIR}/bench/rheology_fit.sh --check)
 
+# a column ended without a stationary verdict is a miss without marks (registration item 7)
+add_test(NAME ColumnWithoutAStationaryVerdictIsAMiss
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_miss.sh ${PROJECT_SOURCE_DIR})
+
 # issue #12's registered same-state test (bench/validation/same_state.py) on made-up replicas
 add_test(NAME SameStateTestHasTheRegisteredBound
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/same_state.sh ${PROJECT_SOURCE_DIR})

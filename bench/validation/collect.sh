@@ -60,6 +60,9 @@ done
 # across its replicas, the verdict's pile drifts, and a mark per target (registration item 9: "✓"
 # when the replica mean is within the target, "✗ (≈)" when the miss is within two replica standard
 # errors of the target's edge, else "✗"); an unfinished one its steps so far and last verdict.
+# A column that column.sh ended at its last chunk (MAXCHUNKS, 12) without a stationary verdict is
+# a miss (registration item 7: a column that is not stationary is not measured): its last three
+# replicas are kept for information, without marks.
 # This file owns the target rule: columns_table.sh renders these rows.
 for dir in logs/columns/*/; do
   name=$(basename "$dir")
@@ -70,14 +73,18 @@ for dir in logs/columns/*/; do
     rows+=("$(jq -n --arg name "$name" --slurpfile r "$dir/replicas.json" --slurpfile v "$dir/verdict.json" \
       --slurpfile p paper.json '
       $r[0] as $r | $r.quantities as $q | $v[0] as $v | $p[0].rows["t" + ($name | ltrimstr("a"))] as $paper |
+      ($v.verdict == "stationary") as $stationary |
       def q($key): $q[$key] | {value: .mean, err_replicas: .se_replicas, err_bootstrap: .se_bootstrap,
         replicas: .values, drift_across_replicas: .drift};
       # target: tol relative to the paper value, or absolute (abs true)
       def mark($x; $ref; $tol; $abs):
         (if $abs then $tol else $tol * $ref end) as $lim | (($x.value - $ref) | fabs) as $d |
         $x + {paper: $ref, target: (if $abs then {abs: $tol} else {rel: $tol} end),
-              mark: (if $d <= $lim then "✓" elif $d <= $lim + 2 * $x.err_replicas then "✗ (≈)" else "✗" end)};
-      {name: $name, reading: "pre-registered (docs/validation.md, Pre-registration)", status: "finished",
+              mark: (if ($stationary | not) then "–"
+                     elif $d <= $lim then "✓" elif $d <= $lim + 2 * $x.err_replicas then "✗ (≈)" else "✗" end)};
+      {name: $name, reading: "pre-registered (docs/validation.md, Pre-registration)",
+       status: (if $stationary then "finished"
+                else "finished, not stationary: a miss (its replicas for information, no marks)" end),
        theta: $q.theta.mean, h: $q.h.mean, z_layer: $q.z_layer.mean, replicas: $r.replicas,
        error_bar: "err_replicas (s/sqrt(n) across the replicas) decides the mark; err_bootstrap: the moving-block bootstrap bar of the mean",
        steps: $v.last_step,

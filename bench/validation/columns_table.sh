@@ -6,15 +6,18 @@
 #   bench/validation/columns_table.sh [RESULTS]   (default: the committed results.json)
 set -euo pipefail
 val=$(cd "$(dirname "$0")" && pwd)
-jq -r '.[] | select(.status == "finished" and (.reading // "" | startswith("pre-registered"))) |
-  . as $c | $c.stationarity as $v |
+jq -r '.[] | select((.status // "" | startswith("finished")) and (.reading // "" | startswith("pre-registered"))) |
+  . as $c | $c.stationarity as $v | ($c.status == "finished") as $stationary |
   def f($x; $n): ($x * pow(10; $n) | round / pow(10; $n) | tostring);
   def pct($x): f($x * 100; 2) + " %";
   def line($what; $x; $n):
     "| \($what) | \(f($x.value; $n)) ± \(f($x.err_replicas; $n)) (\(f($x.err_bootstrap; $n))) | \($x.paper) | " +
     (if $x.target.abs then "± \($x.target.abs)" else "± \($x.target.rel * 100 | round) %" end) +
     " | \(((($x.value - $x.paper) / $x.paper) * 100 * 10 | round / 10)) % | \($x.mark) |";
-  "**\($c.paper.theta)°, h \($c.paper.h)** (`\($c.name)`): stationary after \($c.steps) steps; drifts over the last \($v.window_steps) steps: h \(pct($v.drift.h.value)) ± \(pct($v.drift.h.err)), ⟨v_x⟩ \(pct($v.drift.vx.value)) ± \(pct($v.drift.vx.err)), KE \(pct($v.drift.ke.value)) ± \(pct($v.drift.ke.err)).",
+  "**\($c.paper.theta)°, h \($c.paper.h)** (`\($c.name)`): " +
+    (if $stationary then "stationary after \($c.steps) steps"
+     else "**a miss: not stationary** after \($c.steps) steps, where its chunks end (registration item 7: not measured; its last three replicas below for information, without marks)" end) +
+    "; drifts over the last \($v.window_steps) steps: h \(pct($v.drift.h.value)) ± \(pct($v.drift.h.err)), ⟨v_x⟩ \(pct($v.drift.vx.value)) ± \(pct($v.drift.vx.err)), KE \(pct($v.drift.ke.value)) ± \(pct($v.drift.ke.err)).",
   "",
   "| quantity | mean of 3 replicas ± s/√3 (bootstrap bar) | Table I | target | difference | |",
   "|---|---|---|---|---|---|",
