@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The paper's own plots of Table I's columns (issue #11, item 5): lambda_yy(eps = 0.1) against I
-# and against h_stop, for Table I (paper.json) and for every finished pre-registered column
-# (logs/columns/NAME/replicas.json: the replica mean and its standard error s/sqrt(3)), with I
-# under the registered convention (I_bulk). docs/figures/columns_lambda_yy_vs_{I,hstop}.svg and
+# and against h_stop, for Table I (paper.json) and for every finished pre-registered column that
+# is stationary (logs/columns/NAME/replicas.json: the replica mean and its standard error
+# s/sqrt(3)), with I under the registered convention (I_bulk). docs/figures/columns_lambda_yy_vs_{I,hstop}.svg and
 # bench/results/columns_lambda_yy.tsv.
 #   bench/validation/columns_figures.sh
 set -euo pipefail
@@ -15,6 +15,8 @@ tsv=$res/columns_lambda_yy.tsv
     "$val/paper.json"
   for f in "$val"/logs/columns/*/replicas.json; do
     [ -f "$f" ] || continue
+    # a column ended without a stationary verdict is a miss, no result (collect.sh)
+    [ "$(jq -r .verdict "$(dirname "$f")/verdict.json")" = stationary ] || continue
     jq -r --slurpfile p "$val/paper.json" '.quantities as $q |
       ($p[0].rows[] | select(.theta == $q.theta.mean and .h == $q.h.mean) | .h_stop) as $hs |
       ["columns_h\($q.h.mean)", $q.theta.mean, $q.h.mean, $q.I_bulk.mean, $hs,
