@@ -9,8 +9,9 @@
 
 namespace chutecorr {
 
-// The smallest of: the memory the kernel says it can give without swapping (MemAvailable), and
-// what the address-space and data limits (ulimit -v, -d) leave above this process's present size.
+// The smallest of: the memory the kernel says it can give without swapping (MemAvailable), what
+// the process's memory cgroup leaves below its limit (a container's), and what the address-space
+// and data limits (ulimit -v, -d) leave above this process's present size.
 double memory_budget_bytes();
 
 // "1.5 GiB", "300 MiB": a byte count for messages.
