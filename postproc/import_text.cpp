@@ -121,6 +121,36 @@ chutecorr::RunFile import_text(const TextImport &in) {
             in.corr_file + ": the output of step " + std::to_string(step) + ", row " +
             std::to_string(k + 1) + ": its r is not " + std::to_string(k) +
             " x dr, the grid 0, dr, 2 dr, ... of compute chute/corr's first column");
+    // At r = 0 Eq. (8) of Sec. II is the same sum along x and along y: components of one
+    // velocity component (xx and yx, say) have the same C there, and so have the two
+    // denominators. Text output does not name its columns, so this is what tells a --components
+    // list in another order than the compute's (or another compute's columns) from the right one.
+    // (1e-3 of the value: fix ave/time prints 6 digits, and a format of 4 passes; the velocity
+    // components' variances differ by 10-50 % in a chute flow.)
+    const auto differ = [](double a, double b) {
+      return !(std::fabs(a - b) <= 1e-3 * std::max(std::fabs(a), std::fabs(b)) + 1e-300);
+    };
+    for (int l = 0; l < nl; ++l) {
+      if (columns.denominator(l, 0) >= 0 && columns.denominator(l, 1) >= 0 &&
+          differ(b.denominator(l, 0, 0), b.denominator(l, 1, 0)))
+        throw chutecorr::RunFileError(
+            in.corr_file + ": the output of step " + std::to_string(step) +
+            ": its two denominators differ at r = 0, where Eq. (8) makes them the same: not "
+            "compute chute/corr's columns for --components " +
+            in.components + "?");
+      for (int c = 0; c < nc; ++c)
+        for (int e = c + 1; e < nc; ++e)
+          if (comps[c].beta == comps[e].beta && comps[c].alpha != comps[e].alpha &&
+              differ(b.numerator(l, c, 0), b.numerator(l, e, 0)))
+            throw chutecorr::RunFileError(
+                in.corr_file + ": the output of step " + std::to_string(step) + ": components " +
+                comps[c].name() + " and " + comps[e].name() +
+                " share a velocity component, so Eq. (8) gives them the same value at r = 0, but "
+                "they hold " +
+                chutecorr::KeywordArgs::show(b.numerator(l, c, 0)) + " and " +
+                chutecorr::KeywordArgs::show(b.numerator(l, e, 0)) +
+                ": is --components the compute chute/corr's list, in its order?");
+    }
     for (int l = 0; l < nl; ++l) b.corr_frames[l] = 1;
     rf.blocks.push_back(b);
   }

@@ -1,10 +1,12 @@
 // compute chute/layer, compute chute/corr and fix chute/h5 in LAMMPS, on motions with known
 // answers, across restarts and rank counts, and with bad input.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <tuple>
@@ -636,6 +638,25 @@ TEST(RunFileFromLammps, FixAveTimeTextImportedByFitcorrGivesTheSameCorrelations)
               chutecorr::read_run_file(r.dir + "/run.h5").total().corr_numerator);
   }
   EXPECT_EQ(std::system((onto + " --overwrite > /dev/null 2>&1").c_str()), 0);
+  // the columns in another order than the compute's: text names no column, but at r = 0 the
+  // components of one velocity component hold the same sum (Eq. (8)), and this order pairs xx
+  // with the compute's xy (a swap within one velocity component, xy with yy, stays unnoticed)
+  const std::string reordered = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
+                                "/corr.txt --lags 10,200 --components xx,yx,xy,yy,xz,yz -o " +
+                                r.dir + "/reordered.h5 2>&1";
+  std::string refused;
+  int status = -1;
+  if (FILE *p = popen(reordered.c_str(), "r")) {
+    char buf[4096];
+    while (size_t n = fread(buf, 1, sizeof buf, p)) refused.append(buf, n);
+    status = pclose(p);
+  }
+  EXPECT_EQ(WEXITSTATUS(status), 2) << refused;
+  EXPECT_NE(refused.find("components xx and yx share a velocity component, so Eq. (8) gives them "
+                         "the same value at r = 0"),
+            std::string::npos)
+      << refused;
+  EXPECT_FALSE(std::filesystem::exists(r.dir + "/reordered.h5"));
   chutecorr::RunFile a = chutecorr::read_run_file(r.dir + "/run.h5");
   chutecorr::RunFile b = chutecorr::read_run_file(r.dir + "/imported.h5");
   chutecorr::Block ta = a.total(), tb = b.total();
