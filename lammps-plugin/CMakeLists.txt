@@ -56,6 +56,7 @@ add_library(chuteplugin_styles OBJECT
   compute_chute_layer.cpp
   compute_chute_corr.cpp
   fix_chute_h5.cpp
+  command_chute_numbers.cpp
 )
 string(TOUPPER "${LAMMPS_SIZES}" sizes_upper)
 function(chutecorr_lammps_settings target)

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "chutecorr_version.h"
+#include "command_chute_numbers.h"
 #include "compute.h"
 #include "compute_chute_corr.h"
 #include "compute_chute_layer.h"
@@ -27,19 +28,30 @@ Fix *make_fix(LAMMPS *lmp, int argc, char **argv) {
 }
 
 template <class T>
+Command *make_command(LAMMPS *lmp) {
+  return new T(lmp);
+}
+
+template <class T>
 Compute *make_compute(LAMMPS *lmp, int argc, char **argv) {
   return new T(lmp, argc, argv);
 }
 
+// Styles with arguments (fix, compute) are made by a creator of (lmp, narg, arg), commands by
+// one of (lmp): LAMMPS's plugin_t keeps them as creator.v2 and creator.v1.
 void register_style(void *lmp, void *handle, void *regfunc, const char *style, const char *name,
-                    const char *info, lammpsplugin_factory2 *creator) {
+                    const char *info, lammpsplugin_factory2 *creator,
+                    lammpsplugin_factory1 *command_creator = nullptr) {
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
   plugin.style = style;
   plugin.name = name;
   plugin.info = info;
   plugin.author = "chutecorr developers";
-  plugin.creator.v2 = creator;
+  if (command_creator)
+    plugin.creator.v1 = command_creator;
+  else
+    plugin.creator.v2 = creator;
   plugin.handle = handle;
   (*(lammpsplugin_regfunc)regfunc)(&plugin, lmp);
 }
@@ -82,4 +94,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   register_style(lmp, handle, regfunc, "fix", "chute/h5",
                  CHUTECORR_INFO("HDF5 run file of correlations, layer statistics and profiles"),
                  (lammpsplugin_factory2 *)&make_fix<FixChuteH5>);
+  register_style(lmp, handle, regfunc, "command", "chute/numbers",
+                 CHUTECORR_INFO("stops a script naming a variable that is not a number"), nullptr,
+                 (lammpsplugin_factory1 *)&make_command<CommandChuteNumbers>);
 }

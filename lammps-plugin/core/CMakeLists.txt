@@ -8,6 +8,7 @@ add_library(chutecorr_core STATIC
   steady_state.cpp
   stationarity.cpp
   keyword_args.cpp
+  number_word.cpp
   layer.cpp
   correlation.cpp
   correlation_kernels.cpp

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <optional>
+#include <string>
 
 namespace chutecorr {
 
@@ -17,5 +18,13 @@ inline std::optional<double> number_word(const char *word) {
   if (end == word || *end != '\0') return std::nullopt;
   return v;
 }
+
+// Why a script variable's text is not a number LAMMPS's formulas can take ("" when it is): a
+// finite number, or arithmetic of finite numbers such as 2*10 or (1e-4)/2. A word in a formula is
+// taken by LAMMPS for a thermo keyword, and before the box exists it ends in "Variable
+// evaluation before simulation box is defined", naming neither the word nor the -var it came
+// from (`-var h nan`); a number beyond a double's range is inf without a word (`-var dt 1e400`).
+// Checked by command chute/numbers before any of them is used.
+std::string why_not_arithmetic(const std::string &text);
 
 }  // namespace chutecorr

@@ -489,3 +489,26 @@ INSTANTIATE_TEST_SUITE_P(
                      "*\nfix i all nve/sphere\nrun 20\n",
                  "the scene's theta is new since x.h5 was opened"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
+
+// command chute/numbers (inputs/chute.in's check of its -var numbers): each failure names the
+// variable; LAMMPS itself said "Variable evaluation before simulation box is defined" for a word
+INSTANTIATE_TEST_SUITE_P(
+    ChuteNumbers, HostileInput,
+    ::testing::Values(
+        BadInput{"NoName", "plugin load PLUGIN\nchute/numbers\n", "expected variable names"},
+        BadInput{"Undefined", "plugin load PLUGIN\nchute/numbers h\n",
+                 "chute/numbers: no variable h is defined"},
+        BadInput{"AWord", "plugin load PLUGIN\nvariable h index nan\nchute/numbers h\n",
+                 "chute/numbers: variable h is 'nan': not a number"},
+        BadInput{"BeyondADouble", "plugin load PLUGIN\nvariable dt index 1e400\nchute/numbers dt\n",
+                 "variable dt is '1e400': 1e400 is beyond the range of a double"},
+        BadInput{"Empty", "plugin load PLUGIN\nvariable n string ''\nchute/numbers n\n",
+                 "variable n is '': empty, not a number"},
+        BadInput{"AtomStyle", "plugin load PLUGIN\nvariable q atom 1\nchute/numbers q\n",
+                 "variable q holds no text to read as a number"},
+        // arithmetic of numbers passes; a later name that holds a word still fails
+        BadInput{"ArithmeticPassesThenAWordFails",
+                 "plugin load PLUGIN\nvariable a index 2*10\nvariable b index 20d\n"
+                 "chute/numbers a b\n",
+                 "variable b is '20d': not a number"}),
+    [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });

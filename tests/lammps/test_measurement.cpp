@@ -941,7 +941,7 @@ TEST(InputScript, RheologyStartTakesTheMuIPredictedSpeed) {
   // bad constants: named, before any grain is made
   for (auto [bad, named] : {std::pair{" -var I0 -1", "needs I0 > 0"},
                             {" -var mu2 0.3", "mus < mu2"},
-                            {" -var mus abc", "mus_value"}}) {
+                            {" -var mus abc", "variable mus is 'abc': not a number"}}) {
     LmpRun r2 = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                         tiny_chute_vars("t", std::string(bad) + law, "10"));
     EXPECT_NE(r2.exit_code, 0) << bad;
@@ -984,7 +984,14 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
                             // a typo was the typical contact law; 2 was on for some switches
                             {"-var contact stif", "contact must be typical, stiff or soft"},
                             {"-var rheology 2", "are switches, 0 or 1: got measure"},
-                            {"-var measure 1 -var surface 2", "are switches, 0 or 1"}}) {
+                            {"-var measure 1 -var surface 2", "are switches, 0 or 1"},
+                            // a word: LAMMPS's "Variable evaluation before simulation box is
+                            // defined", naming its helper h_value; 1e400 ran as inf
+                            {"-var h nan", "variable h is 'nan': not a number"},
+                            {"-var theta steep", "variable theta is 'steep': not a number"},
+                            {"-var dt 1e400", "variable dt is '1e400': 1e400 is beyond"},
+                            {"-var rheology 1 -var I0 big", "variable I0 is 'big': not a number"},
+                            {"-var measure 1 -var zlayer top", "variable zlayer is 'top'"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                        std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
     EXPECT_NE(r.exit_code, 0) << bad;

@@ -11,6 +11,7 @@
 #include "correlation.h"
 #include "keyword_args.h"
 #include "layer.h"
+#include "number_word.h"
 #include "packing.h"
 #include "profile.h"
 #include "stationarity.h"
@@ -91,6 +92,23 @@ TEST(KeywordArgs, ErrorsNameTheKeyword) {
 
 // In a unit style other than lj, whose d = m = g = 1 the defaults are in, those keywords must be
 // given: each entry by any one of its keywords, the error naming the entries not given.
+// command chute/numbers' test of a script variable: what LAMMPS's formulas read as arithmetic of
+// finite numbers passes, every word (LAMMPS would take it for a thermo keyword) and every number
+// beyond a double's range (LAMMPS: inf, without a word) is refused with its reason.
+TEST(NumberWord, ScriptVariablesMustBeArithmeticOfFiniteNumbers) {
+  for (const char *good : {"20", "-5", "1.0e-4", ".5", "2*10", "(1e-4)/2", " 25 ", "1e308",
+                           "2^3", "0", "-0.0", "1E-5"})
+    EXPECT_EQ(why_not_arithmetic(good), "") << good;
+  for (const char *bad : {"nan", "NaN", "inf", "-inf", "x", "20x", "2e", "PI", "h", "0x10",
+                          "0x1p3", "1,5", "20 d", "v_h"})
+    EXPECT_NE(why_not_arithmetic(bad).find("not a number"), std::string::npos) << bad;
+  EXPECT_EQ(why_not_arithmetic("1e400"), "1e400 is beyond the range of a double");
+  EXPECT_EQ(why_not_arithmetic("-1e400"), "1e400 is beyond the range of a double");
+  EXPECT_EQ(why_not_arithmetic(""), "empty, not a number");
+  EXPECT_EQ(why_not_arithmetic("  "), "empty, not a number");
+  EXPECT_NE(why_not_arithmetic("()"), "");  // no number at all
+}
+
 TEST(KeywordArgs, UnitsOtherThanLjNeedTheKeywordsOfLengthAndMass) {
   auto walked = [](Line &line) {
     KeywordArgs a = line.args();
