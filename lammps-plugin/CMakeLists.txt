@@ -57,6 +57,7 @@ add_library(chuteplugin_styles OBJECT
   compute_chute_corr.cpp
   fix_chute_h5.cpp
   command_chute_numbers.cpp
+  command_chute_choice.cpp
 )
 string(TOUPPER "${LAMMPS_SIZES}" sizes_upper)
 function(chutecorr_lammps_settings target)

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "chutecorr_version.h"
+#include "command_chute_choice.h"
 #include "command_chute_numbers.h"
 #include "compute.h"
 #include "compute_chute_corr.h"
@@ -97,4 +98,7 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc) {
   register_style(lmp, handle, regfunc, "command", "chute/numbers",
                  CHUTECORR_INFO("stops a script naming a variable that is not a number"), nullptr,
                  (lammpsplugin_factory1 *)&make_command<CommandChuteNumbers>);
+  register_style(lmp, handle, regfunc, "command", "chute/choice",
+                 CHUTECORR_INFO("stops a script naming a variable that is none of its words"),
+                 nullptr, (lammpsplugin_factory1 *)&make_command<CommandChuteChoice>);
 }

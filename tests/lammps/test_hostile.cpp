@@ -490,8 +490,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "the scene's theta is new since x.h5 was opened"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });
 
-// command chute/numbers (inputs/chute.in's check of its -var numbers): each failure names the
-// variable; LAMMPS itself said "Variable evaluation before simulation box is defined" for a word
+// commands chute/numbers and chute/choice (inputs/chute.in's check of its -var numbers and
+// words): each failure names the variable; LAMMPS itself said "Variable evaluation before
+// simulation box is defined" for a word where a number belongs
 INSTANTIATE_TEST_SUITE_P(
     ChuteNumbers, HostileInput,
     ::testing::Values(
@@ -510,5 +511,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ArithmeticPassesThenAWordFails",
                  "plugin load PLUGIN\nvariable a index 2*10\nvariable b index 20d\n"
                  "chute/numbers a b\n",
-                 "variable b is '20d': not a number"}),
+                 "variable b is '20d': not a number"},
+        // command chute/choice (chute.in's word variables): LAMMPS's if said "Invalid Boolean
+        // syntax" of a number compared with a word
+        BadInput{"ChoiceNoWords", "plugin load PLUGIN\nvariable c index a\nchute/choice c\n",
+                 "expected a variable name and its words"},
+        BadInput{"ChoiceUndefined", "plugin load PLUGIN\nchute/choice c a b\n",
+                 "chute/choice: no variable c is defined"},
+        BadInput{"ChoiceNoneOfItsWords",
+                 "plugin load PLUGIN\nvariable c index 0\nchute/choice c typical stiff\n",
+                 "chute/choice: variable c is '0': not one of typical, stiff"},
+        BadInput{"ChoiceIsExact",
+                 "plugin load PLUGIN\nvariable c index Stiff\nchute/choice c typical stiff\n",
+                 "variable c is 'Stiff': not one of typical, stiff"}),
     [](const ::testing::TestParamInfo<BadInput> &info) { return std::string(info.param.name); });

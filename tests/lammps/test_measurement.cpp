@@ -966,32 +966,36 @@ TEST(InputScript, TangentialDampingTakesTheContactLawsFactor) {
 // The script's own numbers: LAMMPS runs a negative timestep backwards and a zero one not at all,
 // silently; chute.in stops first, naming the variable.
 TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
-  for (auto [bad, named] : {std::pair{"-var dt -1e-4", "dt must be positive"},
-                            {"-var dt 0", "dt must be positive"},
-                            {"-var fast -1", "fast and warm must not be negative"},
-                            {"-var warm -5", "fast and warm must not be negative"},
-                            {"-var replicate 1.5", "replicate must be a whole number"},
-                            {"-var replicate 2", "replicate 2 needs -var start"},
-                            {"-var lx 0", "lx and ly must be positive"},
-                            {"-var n -5", "n must be a whole number >= 0"},
-                            {"-var h -5 -var n 0", "h must be positive"},
-                            {"-var kn 0", "kn must be positive"},
-                            {"-var mu -1", "gamman and mu must not be negative"},
-                            {"-var restartevery -5", "restartevery must be a whole number"},
-                            {"-var layer sideways", "layer must be bulk or surface"},
-                            // an empty prefix wrote the hidden files .h5 and .data, exit 0
-                            {"-var out ''", "out must not be empty"},
-                            // a typo was the typical contact law; 2 was on for some switches
-                            {"-var contact stif", "contact must be typical, stiff or soft"},
-                            {"-var rheology 2", "are switches, 0 or 1: got measure"},
-                            {"-var measure 1 -var surface 2", "are switches, 0 or 1"},
-                            // a word: LAMMPS's "Variable evaluation before simulation box is
-                            // defined", naming its helper h_value; 1e400 ran as inf
-                            {"-var h nan", "variable h is 'nan': not a number"},
-                            {"-var theta steep", "variable theta is 'steep': not a number"},
-                            {"-var dt 1e400", "variable dt is '1e400': 1e400 is beyond"},
-                            {"-var rheology 1 -var I0 big", "variable I0 is 'big': not a number"},
-                            {"-var measure 1 -var zlayer top", "variable zlayer is 'top'"}}) {
+  for (auto [bad, named] :
+       {std::pair{"-var dt -1e-4", "dt must be positive"},
+        {"-var dt 0", "dt must be positive"},
+        {"-var fast -1", "fast and warm must not be negative"},
+        {"-var warm -5", "fast and warm must not be negative"},
+        {"-var replicate 1.5", "replicate must be a whole number"},
+        {"-var replicate 2", "replicate 2 needs -var start"},
+        {"-var lx 0", "lx and ly must be positive"},
+        {"-var n -5", "n must be a whole number >= 0"},
+        {"-var h -5 -var n 0", "h must be positive"},
+        {"-var kn 0", "kn must be positive"},
+        {"-var mu -1", "gamman and mu must not be negative"},
+        {"-var restartevery -5", "restartevery must be a whole number"},
+        {"-var layer sideways", "variable layer is 'sideways': not one of bulk, surface"},
+        // an empty prefix wrote the hidden files .h5 and .data, exit 0
+        {"-var out ''", "out must not be empty"},
+        // a typo was the typical contact law; 2 was on for some switches
+        {"-var contact stif", "variable contact is 'stif': not one of typical, stiff, soft"},
+        // a number: LAMMPS's "Invalid Boolean syntax in if command"
+        {"-var contact 0", "variable contact is '0': not one of typical"},
+        {"-var h5mode 1", "variable h5mode is '1': not one of auto, create"},
+        {"-var rheology 2", "are switches, 0 or 1: got measure"},
+        {"-var measure 1 -var surface 2", "are switches, 0 or 1"},
+        // a word: LAMMPS's "Variable evaluation before simulation box is defined", naming its
+        // helper h_value; 1e400 ran as inf
+        {"-var h nan", "variable h is 'nan': not a number"},
+        {"-var theta steep", "variable theta is 'steep': not a number"},
+        {"-var dt 1e400", "variable dt is '1e400': 1e400 is beyond"},
+        {"-var rheology 1 -var I0 big", "variable I0 is 'big': not a number"},
+        {"-var measure 1 -var zlayer top", "variable zlayer is 'top'"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                        std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
     EXPECT_NE(r.exit_code, 0) << bad;
@@ -1072,8 +1076,8 @@ TEST(InputScript, TheEndStateReplacesItsFileWholeNeverInPlace) {
 // a blown-up run (-var dt 1e300) printed only Open MPI's "MPI_ABORT was invoked" to a pipe (and
 // nothing to its log file). Its message now comes through both.
 TEST(InputScript, LammpsOwnErrorOnOneRankIsSaidThroughAPipeAndTheLog) {
-  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
-                     tiny_chute_vars("t", "-var dt 1e300", "300"));
+  LmpRun r =
+      run_lmp("include SOURCE/inputs/chute.in\n", 1, tiny_chute_vars("t", "-var dt 1e300", "300"));
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("Non-numeric atom coords"), std::string::npos) << r.output;
   std::ifstream log(r.dir + "/log.lammps");

@@ -1,0 +1,22 @@
+#include "command_chute_choice.h"
+
+#include <string>
+
+#include "error.h"
+#include "script_variable.h"
+
+using namespace LAMMPS_NS;
+
+void CommandChuteChoice::command(int narg, char **arg) {
+  if (narg < 2)
+    error->all(FLERR, "Illegal chute/choice command: expected a variable name and its words");
+  const char *text = chutecorr::script_variable_text(input, error, "chute/choice", arg[0]);
+  if (text == nullptr) return;
+  std::string words;
+  for (int i = 1; i < narg; ++i) {
+    if (std::string(text) == arg[i]) return;
+    words += (i > 1 ? ", " : "") + std::string(arg[i]);
+  }
+  error->all(FLERR, "chute/choice: variable " + std::string(arg[0]) + " is '" + std::string(text) +
+                        "': not one of " + words);
+}
