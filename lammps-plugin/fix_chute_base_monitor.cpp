@@ -11,6 +11,7 @@
 #include "comm.h"
 #include "core/breathing.h"
 #include "core/fnv1a.h"
+#include "core/restart_record.h"
 #include "core/stationarity.h"
 #include "core/steady_state.h"
 #include "error.h"
@@ -152,11 +153,6 @@ double FixChuteBase::drift_per_million(int q, bool error) const {
 }
 
 namespace {
-// close the scene the window's samples were taken in: kSceneMark after theta, g, dt (older
-// files), kSceneAndContactMark after theta, g, dt and the contact law (older still: no mark)
-constexpr double kSceneMark = 7.0e300;
-constexpr double kSceneAndContactMark = 7.5e300;
-
 // A style and its accelerated variants (-sf omp, ...) are one contact law. Not LAMMPS's
 // utils::strip_style_suffix: it is missing in 29 Sep 2021, and it strips only the suffix of this
 // run's -sf, so a state written under an explicit gran/hertz/history/omp and continued without
@@ -197,55 +193,73 @@ std::uint64_t FixChuteBase::contact_law() const {
 }
 
 // The stationarity window goes into restart files, so a chunked run keeps its verdict; the
-// flow-state and breathing windows start anew. Layout: count of the values that follow, the
-// window in steps (0: none yet), then the samples (step, h, <v_x>, ke), then the scene they were
-// taken in (theta, g, dt, the contact law as two exact 32-bit halves) and kSceneAndContactMark.
+// flow-state and breathing windows start anew. The record is sealed (core/restart_record.h);
+// its body: the window in steps (0: none yet), the samples (step, h, <v_x>, ke), then the scene
+// they were taken in (theta, g, dt, the contact law as two exact 32-bit halves).
+namespace {
+constexpr std::size_t kSceneValues = 5;
+constexpr std::size_t kValuesPerSample = 4;
+}  // namespace
+
 void FixChuteBase::write_restart(FILE *fp) {
-  std::vector<double> buf{0.0, stationarity_ ? stationarity_->window_steps() : 0.0};
+  std::vector<double> body{stationarity_ ? stationarity_->window_steps() : 0.0};
   if (stationarity_) {
     std::vector<double> flat = stationarity_->pack();
-    buf.insert(buf.end(), flat.begin(), flat.end());
+    body.insert(body.end(), flat.begin(), flat.end());
   }
   const std::uint64_t law = contact_law();
-  buf.insert(buf.end(), {theta_deg_, g_, update->dt, static_cast<double>(law >> 32),
-                         static_cast<double>(law & 0xffffffffULL), kSceneAndContactMark});
-  buf[0] = static_cast<double>(buf.size() - 1);
+  body.insert(body.end(), {theta_deg_, g_, update->dt, static_cast<double>(law >> 32),
+                           static_cast<double>(law & 0xffffffffULL)});
+  const std::vector<double> record = chutecorr::seal_record(body);
   if (comm->me == 0) {
-    int size = static_cast<int>(buf.size() * sizeof(double));
+    int size = static_cast<int>(record.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(buf.data(), sizeof(double), buf.size(), fp);
+    fwrite(record.data(), sizeof(double), record.size(), fp);
   }
 }
 
 void FixChuteBase::restart(char *raw) {
-  const double *buf = reinterpret_cast<const double *>(raw);
-  const size_t n = static_cast<size_t>(buf[0]);
-  if (n < 1 || !(buf[1] > 0)) return;
-  size_t end = n + 1;  // one past the last sample value
-  const bool with_contact = n >= 7 && buf[n] == kSceneAndContactMark;
-  if (with_contact || (n >= 5 && buf[n] == kSceneMark)) {
-    // A state continued at another angle or gravity (-var restart with another -var theta) is a
-    // pile that relaxes: the old scene's window said "stationary" of it until it slid past.
-    const size_t scene = with_contact ? n - 5 : n - 3;  // theta, g, dt [, law's halves]
-    const double theta = buf[scene], g = buf[scene + 1];
-    end = scene;
-    if (differ(theta, theta_deg_) || differ(g, g_)) {
-      if (comm->me == 0)
-        error->warning(FLERR,
-                       "Fix chute/base: the restart file's pile ran at theta {} and g {}, this "
-                       "scene's are {} and {}: its stationarity verdict starts afresh",
-                       theta, g, theta_deg_, g_);
-      return;
-    }
-    // the timestep and the pair style are set after this fix: checked at setup
-    restored_dt_ = buf[scene + 2];
-    if (with_contact)
-      restored_contact_law_ = (static_cast<std::uint64_t>(buf[scene + 3]) << 32) |
-                              static_cast<std::uint64_t>(buf[scene + 4]);
+  const auto max_body = static_cast<std::size_t>(
+      1 + kValuesPerSample * chutecorr::kMaxStationaritySamples + kSceneValues);
+  const chutecorr::OpenedRecord record =
+      chutecorr::open_record(reinterpret_cast<const double *>(raw), max_body);
+  if (record.kind == chutecorr::OpenedRecord::Kind::older) {
+    // records before the seal were read by a count word of their own, which a damaged file
+    // turned into reads past the record: not read at all now; the window only is lost
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix chute/base: the restart file's record of this fix is from an older "
+                     "chutecorr: its stationarity verdict starts afresh");
+    return;
   }
-  const double w = stationary_.window > 0 ? stationary_.window : buf[1];
+  const std::vector<double> &body = record.body;
+  if (record.kind == chutecorr::OpenedRecord::Kind::damaged || body.size() < 1 + kSceneValues ||
+      (body.size() - 1 - kSceneValues) % kValuesPerSample != 0)
+    error->all(FLERR, "Fix chute/base: the restart file's record of this fix is damaged: " +
+                          (record.why.empty() ? std::to_string(body.size()) +
+                                                    " values are not a window, whole samples "
+                                                    "and the scene"
+                                              : record.why));
+  if (!(body[0] > 0)) return;  // no window yet
+  const size_t scene = body.size() - kSceneValues;
+  // A state continued at another angle or gravity (-var restart with another -var theta) is a
+  // pile that relaxes: the old scene's window said "stationary" of it until it slid past.
+  const double theta = body[scene], g = body[scene + 1];
+  if (differ(theta, theta_deg_) || differ(g, g_)) {
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix chute/base: the restart file's pile ran at theta {} and g {}, this "
+                     "scene's are {} and {}: its stationarity verdict starts afresh",
+                     theta, g, theta_deg_, g_);
+    return;
+  }
+  // the timestep and the pair style are set after this fix: checked at setup
+  restored_dt_ = body[scene + 2];
+  restored_contact_law_ = (static_cast<std::uint64_t>(body[scene + 3]) << 32) |
+                          static_cast<std::uint64_t>(body[scene + 4]);
+  const double w = stationary_.window > 0 ? stationary_.window : body[0];
   stationarity_ = std::make_unique<chutecorr::StationarityMonitor>(w, 3, stationary_.limit);
-  stationarity_->unpack(std::vector<double>(buf + 2, buf + end));
+  stationarity_->unpack(std::vector<double>(body.begin() + 1, body.begin() + scene));
 }
 
 // The window's samples are so many steps apart; at another timestep a drift per step means

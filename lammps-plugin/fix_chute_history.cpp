@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "core/restart_record.h"
 #include "domain.h"
 #include "error.h"
 #include "update.h"
@@ -366,16 +367,23 @@ int FixChuteHistory::pack_restart(int i, double *buf) {
 // (called for atom `nlocal` = i, which already holds a row: the fix is defined after the atoms)
 void FixChuteHistory::unpack_restart(int nlocal, int nth) {
   if (row_[nlocal] < 0) row_[nlocal] = take_row();
+  // each fix's values start with their count (LAMMPS's layout of a grain's restart values);
+  // counts are compared as doubles and the walk kept within the grain's stored values, so a
+  // damaged count can neither overflow an int nor send the reads past them
   double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; ++i) m += static_cast<int>(extra[nlocal][m]);
-  int n = static_cast<int>(extra[nlocal][m]) - 1;
-  if (n != ncols_) {
-    // restart written with other lags or snapshots: keep positions, drop snapshots
+  const double stored = atom->nextra_store;
+  double m = 0;
+  for (int i = 0; i < nth && m < stored; ++i) {
+    const double count = extra[nlocal][static_cast<int>(m)];
+    m = count >= 1 && count <= stored ? m + std::floor(count) : stored;
+  }
+  if (!(m + ncols_ + 1 <= stored) || extra[nlocal][static_cast<int>(m)] != ncols_ + 1) {
+    // restart written with other lags or snapshots (or a damaged count): keep positions, drop
+    // snapshots
     set_arrays(nlocal);
     return;
   }
-  scatter(nlocal, &extra[nlocal][m + 1]);
+  scatter(nlocal, &extra[nlocal][static_cast<int>(m) + 1]);
 }
 
 int FixChuteHistory::size_restart(int) {
@@ -386,49 +394,74 @@ int FixChuteHistory::maxsize_restart() {
 }
 
 void FixChuteHistory::write_restart(FILE *fp) {
-  // layout: count, every, nlags, last update, then per lag: lag, slots, stamps...; then the
-  // positions' step (files written before it was kept end with the stamps)
-  std::vector<double> buf{0.0, static_cast<double>(every_), static_cast<double>(nlags()),
-                          static_cast<double>(last_update_)};
+  // a sealed record (core/restart_record.h); its body: every, nlags, last update, then per lag:
+  // lag, slots, stamps...; then the positions' step
+  std::vector<double> body{static_cast<double>(every_), static_cast<double>(nlags()),
+                           static_cast<double>(last_update_)};
   for (int l = 0; l < nlags(); ++l) {
-    buf.push_back(static_cast<double>(lags_[l]));
-    buf.push_back(slots_[l]);
-    for (bigint s : stamp_[l]) buf.push_back(static_cast<double>(s));
+    body.push_back(static_cast<double>(lags_[l]));
+    body.push_back(slots_[l]);
+    for (bigint s : stamp_[l]) body.push_back(static_cast<double>(s));
   }
-  buf.push_back(static_cast<double>(positions_step_));
-  buf[0] = static_cast<double>(buf.size() - 1);
+  body.push_back(static_cast<double>(positions_step_));
+  const std::vector<double> record = chutecorr::seal_record(body);
   if (comm->me == 0) {
-    int size = static_cast<int>(buf.size() * sizeof(double));
+    int size = static_cast<int>(record.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(buf.data(), sizeof(double), buf.size(), fp);
+    fwrite(record.data(), sizeof(double), record.size(), fp);
   }
 }
 
 void FixChuteHistory::restart(char *raw) {
-  auto *buf = reinterpret_cast<double *>(raw);
-  const int count = static_cast<int>(buf[0]);
-  int m = 1;
-  int every = static_cast<int>(buf[m++]);
-  int n = static_cast<int>(buf[m++]);
-  bigint last = static_cast<bigint>(buf[m++]);
-  bool same = every == every_ && n == nlags();
-  for (int l = 0; same && l < n; ++l) {
-    same = static_cast<bigint>(buf[m]) == lags_[l] && static_cast<int>(buf[m + 1]) == slots_[l];
-    if (!same) break;
-    for (int s = 0; s < slots_[l]; ++s) stamp_[l][s] = static_cast<bigint>(buf[m + 2 + s]);
-    m += 2 + slots_[l];
+  // the most a record of this fix holds: its bounds on lags and snapshots (a lag keeps at most
+  // kMaxSnapshots + 1 slots)
+  const std::size_t max_body =
+      4 + static_cast<std::size_t>(kMaxLags) * (3 + static_cast<std::size_t>(kMaxSnapshots));
+  const chutecorr::OpenedRecord record =
+      chutecorr::open_record(reinterpret_cast<const double *>(raw), max_body);
+  if (record.kind == chutecorr::OpenedRecord::Kind::damaged)
+    error->all(FLERR,
+               "Compute chute/layer: the restart file's record of its lag history is "
+               "damaged: " +
+                   record.why);
+  const std::vector<double> &body = record.body;
+  // this run's lags, their slots and every: then the stamps are this run's, value for value
+  size_t expected = 4;
+  for (int l = 0; l < nlags(); ++l) expected += 2 + static_cast<size_t>(slots_[l]);
+  bool same = record.kind == chutecorr::OpenedRecord::Kind::sealed && body.size() == expected &&
+              body[0] == every_ && body[1] == nlags();
+  for (size_t l = 0, m = 3; same && l < static_cast<size_t>(nlags()); ++l) {
+    same = body[m] == static_cast<double>(lags_[l]) && body[m + 1] == slots_[l];
+    m += 2 + static_cast<size_t>(slots_[l]);
   }
   if (!same) {
     for (auto &st : stamp_) std::fill(st.begin(), st.end(), -1);
     if (comm->me == 0)
-      error->warning(FLERR,
-                     "Compute chute/layer: restart file has other lags; snapshots start anew");
+      error->warning(FLERR, record.kind == chutecorr::OpenedRecord::Kind::older
+                                ? "Compute chute/layer: restart file's lag history is from an "
+                                  "older chutecorr; snapshots start anew"
+                                : "Compute chute/layer: restart file has other lags; snapshots "
+                                  "start anew");
     return;
+  }
+  const auto last = static_cast<bigint>(body[2]);
+  for (size_t l = 0, m = 3; l < static_cast<size_t>(nlags()); ++l) {
+    for (int s = 0; s < slots_[l]; ++s) {
+      // a stamp is a step of a snapshot this history took: none (-1) or one at most `last`
+      const double stamp = body[m + 2 + s];
+      if (!(stamp == -1 || (stamp >= 0 && stamp <= body[2] && std::floor(stamp) == stamp)))
+        error->all(FLERR,
+                   "Compute chute/layer: the restart file's record of its lag history "
+                   "is damaged: a snapshot's step {} is not one before step {}",
+                   stamp, last);
+      stamp_[l][s] = static_cast<bigint>(stamp);
+    }
+    m += 2 + static_cast<size_t>(slots_[l]);
   }
   last_update_ = last;
   expected_from_ = last;
   expected_to_ = last + every_ - 1;
-  positions_step_ = m <= count ? static_cast<bigint>(buf[m]) : -1;  // -1: an older file
+  positions_step_ = static_cast<bigint>(body[expected - 1]);
 }
 
 double FixChuteHistory::memory_usage() {

@@ -18,6 +18,7 @@ add_executable(core_tests
   unit/test_profile.cpp
   unit/test_hstop.cpp
   unit/test_axis_ticks.cpp
+  unit/test_restart_record.cpp
 )
 target_link_libraries(core_tests PRIVATE chutecorr_core fitcorr_analysis fitcorr_report
                       GTest::gtest_main)

@@ -9,6 +9,7 @@ add_library(chutecorr_core STATIC
   stationarity.cpp
   keyword_args.cpp
   number_word.cpp
+  restart_record.cpp
   layer.cpp
   correlation.cpp
   correlation_kernels.cpp

@@ -8,6 +8,7 @@ add_executable(lammps_tests
   test_chute_base.cpp
   test_measurement.cpp
   test_hostile.cpp
+  test_restart_records.cpp
 )
 target_include_directories(lammps_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(lammps_tests PRIVATE
