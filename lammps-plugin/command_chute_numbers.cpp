@@ -1,10 +1,12 @@
 #include "command_chute_numbers.h"
 
+#include <cmath>
 #include <string>
 
 #include "error.h"
 #include "number_word.h"
 #include "script_variable.h"
+#include "variable.h"
 
 using namespace LAMMPS_NS;
 
@@ -17,5 +19,11 @@ void CommandChuteNumbers::command(int narg, char **arg) {
     if (!why.empty())
       error->all(FLERR, "chute/numbers: variable " + std::string(arg[i]) + " is '" +
                             std::string(text) + "': " + why);
+    // arithmetic of finite numbers can still leave a double's range (1e308*10): evaluated here
+    // by LAMMPS's own formula reader (a word-free formula needs no box), as the script will
+    const double value = input->variable->compute_equal(text);
+    if (!std::isfinite(value))
+      error->all(FLERR, "chute/numbers: variable " + std::string(arg[i]) + " is '" +
+                            std::string(text) + "': it evaluates to " + std::to_string(value));
   }
 }

@@ -503,6 +503,10 @@ INSTANTIATE_TEST_SUITE_P(
                  "chute/numbers: variable h is 'nan': not a number"},
         BadInput{"BeyondADouble", "plugin load PLUGIN\nvariable dt index 1e400\nchute/numbers dt\n",
                  "variable dt is '1e400': 1e400 is beyond the range of a double"},
+        // each number finite, the arithmetic beyond a double: LAMMPS evaluated it to inf
+        BadInput{"ArithmeticBeyondADouble",
+                 "plugin load PLUGIN\nvariable h index 1e308*10\nchute/numbers h\n",
+                 "variable h is '1e308*10': it evaluates to inf"},
         BadInput{"Empty", "plugin load PLUGIN\nvariable n string ''\nchute/numbers n\n",
                  "variable n is '': empty, not a number"},
         BadInput{"AtomStyle", "plugin load PLUGIN\nvariable q atom 1\nchute/numbers q\n",
