@@ -995,12 +995,30 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
         {"-var theta steep", "variable theta is 'steep': not a number"},
         {"-var dt 1e400", "variable dt is '1e400': 1e400 is beyond"},
         {"-var rheology 1 -var I0 big", "variable I0 is 'big': not a number"},
-        {"-var measure 1 -var zlayer top", "variable zlayer is 'top'"}}) {
+        {"-var measure 1 -var zlayer top", "variable zlayer is 'top'"},
+        // counts of steps: LAMMPS's "Expected integer parameter instead of '0.5'" named the
+        // value, not the -var
+        {"-var run 0.5", "run, warm and thermo must be whole numbers of steps"},
+        {"-var thermo -1", "run, warm and thermo must be whole numbers of steps"},
+        {"-var warm 1e300", "run, warm and thermo must be whole numbers of steps"},
+        {"-var restartevery 1e10", "restartevery must be a whole number"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                        std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
     EXPECT_NE(r.exit_code, 0) << bad;
     EXPECT_NE(r.output.find(named), std::string::npos) << bad << "\n" << r.output;
   }
+}
+
+// Counts of steps written as floating-point numbers (-var run 1e6) are whole numbers all the
+// same: LAMMPS's run and thermo refused them ("Expected integer parameter instead of '1e6'").
+TEST(InputScript, StepCountsWrittenAsFloatingPointNumbersRun) {
+  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                     "-var warm 1e1 -var restartevery 2.0e2 " +
+                         tiny_chute_vars("t", "-var measure 0 -var thermo 1e2", "3e2"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Loop time of"), std::string::npos) << r.output;
+  // thermo every 100 steps of the 300-step run: its last line at step 310 (after warm's 10)
+  EXPECT_NE(r.output.find("\n     310 "), std::string::npos) << r.output;
 }
 
 // A continued state keeps its grains, so -var h is then only the run file's attribute h, from
