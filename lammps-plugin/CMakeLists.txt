@@ -48,6 +48,7 @@ message(STATUS "chutecorr: LAMMPS ${LAMMPS_VERSION_NUMBER} from ${LAMMPS_SOURCE_
 
 # The styles, compiled once; chuteplugin.cpp (the registration and its version check) per module.
 add_library(chuteplugin_styles OBJECT
+  contact_law.cpp
   fix_chute_base.cpp
   fix_chute_base_parse.cpp
   fix_chute_base_scene.cpp

@@ -9,15 +9,14 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "contact_law.h"
 #include "core/breathing.h"
-#include "core/fnv1a.h"
 #include "core/restart_record.h"
 #include "core/stationarity.h"
 #include "core/steady_state.h"
 #include "error.h"
 #include "fix_chute_base.h"
 #include "force.h"
-#include "pair.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -153,43 +152,14 @@ double FixChuteBase::drift_per_million(int q, bool error) const {
 }
 
 namespace {
-// A style and its accelerated variants (-sf omp, ...) are one contact law. Not LAMMPS's
-// utils::strip_style_suffix: it is missing in 29 Sep 2021, and it strips only the suffix of this
-// run's -sf, so a state written under an explicit gran/hertz/history/omp and continued without
-// the suffix would read as another law.
-std::string without_accelerator_suffix(std::string style) {
-  for (const char *suffix : {"/kk/host", "/kk/device", "/kk", "/omp", "/opt", "/intel", "/gpu"}) {
-    const std::string s(suffix);
-    if (style.size() > s.size() && style.compare(style.size() - s.size(), s.size(), s) == 0)
-      return style.substr(0, style.size() - s.size());
-  }
-  return style;
-}
 bool differ(double a, double b) {
   return std::fabs(a - b) > 1e-12 * std::max(std::fabs(a), std::fabs(b));
 }
 }  // namespace
 
-// The contact law as a number: a hash (fnv1a.h) of the pair style's name and of the
-// record it writes into restart files itself (its settings and per-type coefficients, e.g. kn,
-// kt, gamma_n, gamma_t, mu of gran/hertz/history), so a change of any of them is seen without this
-// fix knowing any style's members. 0: no pair style.
+// The contact law as a number (contact_law.h); 0: no pair style. Collective.
 std::uint64_t FixChuteBase::contact_law() const {
-  if (!force->pair || !force->pair_style) return 0;
-  std::string record = without_accelerator_suffix(force->pair_style);
-  record.push_back('\0');
-  if (force->pair->restartinfo) {
-    char *data = nullptr;
-    size_t size = 0;
-    FILE *fp = open_memstream(&data, &size);
-    if (fp) {
-      force->pair->write_restart(fp);
-      fclose(fp);
-      record.append(data, size);
-    }
-    free(data);
-  }
-  return chutecorr::fnv1a(record);
+  return chutecorr::contact_law_hash(lmp);
 }
 
 // The stationarity window goes into restart files, so a chunked run keeps its verdict; the
