@@ -17,6 +17,7 @@
 #include "comm.h"
 #include "compute_chute_corr.h"
 #include "compute_chute_layer.h"
+#include "contact_law.h"
 #include "core/run_description.h"
 #include "domain.h"
 #include "error.h"
@@ -247,11 +248,18 @@ void FixChuteH5::check_request_unchanged() const {
                  k, since);
   }
   if (const auto d = chutecorr::measurement_difference(opened_, now)) {
+    // the file is opened when the fix is defined: its blocks' contact law must be known then
+    if (d.name == "contact_law" && d.first == "none")
+      error->all(FLERR,
+                 "Fix chute/h5: the pair style {} is new{}, which was opened without one: "
+                 "define the pair style before fix chute/h5",
+                 force->pair_style ? force->pair_style : "", since);
     if (d.is_array)
       error->all(FLERR, "Fix chute/h5: the {}{} changed{}{}{}", d.name,
                  d.name == "lags_steps" ? " (the lags)" : "", since, anew, mix);
     error->all(FLERR, "Fix chute/h5: {} changed from {} to {}{}{}{}", d.name, d.first, d.second,
-               since, anew, mix);
+               since, d.name == "contact_law" ? " (pair_style or pair_coeff given anew?)" : anew,
+               mix);
   }
   if (!(request_shape() == shape_))
     error->all(FLERR, "Fix chute/h5: the request's block shape changed{}{}{}", since, anew, mix);
@@ -279,6 +287,7 @@ chutecorr::RunMetadata FixChuteH5::scene_metadata() const {
   d.method = corr_->method_name();
   d.mean = corr_->mean_name();  // what the correlations subtracted (the compute may override)
   d.pair_style = force->pair_style ? force->pair_style : "none";
+  d.contact_law = chutecorr::contact_law_name(lmp);  // collective
   d.dt = update->dt;
   d.every = nevery;
   d.samples_per_block = per_block_;

@@ -15,6 +15,7 @@ namespace chutecorr {
 struct RunDescription {
   // provenance
   std::string creator, lammps_version, plugin_version, pair_style;
+  std::string contact_law;  // contact_law.h: the pair style and a hash of its coefficients
   // the scene (fix chute/base), in the run file's z frame
   double theta = NAN, g = NAN, zbase = 0, area = NAN;  // g NaN: not given (readers take 1)
   double diameter = NAN;    // of the flowing grains; NaN: not given (readers take 1, units lj)
@@ -110,6 +111,7 @@ inline const std::vector<Field> &fields() {
       str("lammps_version", &R::lammps_version, kDescribes),
       str("plugin_version", &R::plugin_version, kDescribes),
       str("pair_style", &R::pair_style, kDescribes),
+      str("contact_law", &R::contact_law, kMeasures),
       num("theta", &R::theta, kMeasures),
       num("g", &R::g, kMeasures),
       num("diameter", &R::diameter, kMeasures),

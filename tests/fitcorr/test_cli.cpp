@@ -905,6 +905,17 @@ TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
   EXPECT_EQ(mixed.code, 1);
   EXPECT_NE(mixed.err.find("are not replicas of one measurement: theta"), std::string::npos)
       << mixed.err;
+  // nor under another contact law (another k_n, say: fix chute/h5 names the law by the pair
+  // style and a hash of its coefficients); they were averaged, exit 0
+  SyntheticRun softer;
+  softer.contact_law = "gran/hertz/history 00000000deadbeef";
+  softer.write(dir + "/softer.h5");
+  Result law = run("table" + args + " " + dir + "/softer.h5 --replicas");
+  EXPECT_EQ(law.code, 1);
+  EXPECT_NE(law.err.find("are not replicas of one measurement: contact_law gran/hertz/history "
+                         "0123456789abcdef against gran/hertz/history 00000000deadbeef"),
+            std::string::npos)
+      << law.err;
   // one file twice, or a copy of it: not independent (a zero scatter would shrink the bar)
   Result twice = run("table" + args + " " + files[0] + " --replicas");
   EXPECT_EQ(twice.code, 1);

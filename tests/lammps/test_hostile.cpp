@@ -418,6 +418,28 @@ INSTANTIATE_TEST_SUITE_P(
                                     "corr C\nrun 20\nunfix H\ntimestep 0.02\n"
                                     "fix H2 all chute/h5 10 5 x.h5 corr C mode append\n"),
                  "was written with dt = 0.01, this run has 0.02"},
+        // another contact law (here pair zero's cutoff; k_n of a granular style alike): its
+        // blocks were appended to the file of the first, exit 0
+        BadInput{"AppendWithAnotherContactLaw",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\nrun 20\nunfix H\npair_style zero 2.0\n"
+                                    "pair_coeff * *\n"
+                                    "fix H2 all chute/h5 10 5 x.h5 corr C mode append\n"),
+                 "was written with contact_law 'zero "},
+        BadInput{"ContactLawChangedBetweenRuns",
+                 streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
+                                    "corr C\nrun 20\npair_coeff * * 3.0\n"),
+                 "Fix chute/h5: contact_law changed from zero "},
+        // the file is opened when the fix is defined, and its contact law with it
+        BadInput{"PairStyleDefinedAfterTheFile",
+                 "plugin load PLUGIN\nunits lj\natom_style sphere\nboundary p p f\n"
+                 "lattice sc 1.0\nregion box block 0 4 0 4 0 10\ncreate_box 1 box\n"
+                 "create_atoms 1 box\ncomm_modify vel yes\nvelocity all set 1.0 0.0 0.0\n"
+                 "timestep 0.01\nfix nve all nve\n" +
+                     kLayer +
+                     "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 corr C\n"
+                     "pair_style zero 1.0\npair_coeff * *\nrun 20\n",
+                 "the pair style zero is new since x.h5 was opened, which was opened without one"},
         BadInput{"AppendWithOtherLags",
                  streaming(kLayer + "compute C all chute/corr L\nfix H all chute/h5 10 5 x.h5 "
                                     "corr C\nrun 20\nunfix H\nuncompute C\nuncompute L\n"
