@@ -1001,7 +1001,8 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
         {"-var run 0.5", "run, warm and thermo must be whole numbers of steps"},
         {"-var thermo -1", "run, warm and thermo must be whole numbers of steps"},
         {"-var warm 1e300", "run, warm and thermo must be whole numbers of steps"},
-        {"-var restartevery 1e10", "restartevery must be a whole number"}}) {
+        {"-var restartevery 1e10",
+         "restartevery must be a whole number from 0 (no restart files) to 2147483647"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                        std::string(bad) + " " + tiny_chute_vars("t", "-var measure 0", "10"));
     EXPECT_NE(r.exit_code, 0) << bad;
