@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <tuple>
 
 #include "correlation.h"
@@ -1019,7 +1020,8 @@ TEST(InputScript, StepCountsWrittenAsFloatingPointNumbersRun) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("Loop time of"), std::string::npos) << r.output;
   // thermo every 100 steps of the 300-step run: its last line at step 310 (after warm's 10)
-  EXPECT_NE(r.output.find("\n     310 "), std::string::npos) << r.output;
+  // (the column's width differs between LAMMPS versions)
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("\n +310 +150 "))) << r.output;
 }
 
 // A continued state keeps its grains, so -var h is then only the run file's attribute h, from
