@@ -104,7 +104,6 @@ class FixChuteBase : public Fix {
   void watch_breathing(double height);
   void restart_monitors_after_a_time_jump();
   void check_restored_scene();
-  std::uint64_t contact_law() const;
 
   // scene
   double theta_deg_, g_ = 1.0;
@@ -140,7 +139,7 @@ class FixChuteBase : public Fix {
   double last_sample_step_ = -1;  // of the monitors (a gap other than nevery: a time jump)
   bool time_jump_reported_ = false;
   double restored_dt_ = -1;  // the timestep of a restart file's window, until the first setup
-  std::uint64_t restored_contact_law_ = 0;  // its contact law (contact_law()), 0: not recorded
+  std::uint64_t restored_contact_law_ = 0;  // its contact law (contact_law_hash), 0: not recorded
 
   // breathing-mode detector on the flow height
   chutecorr::BreathingOptions breathing_options_;

@@ -157,11 +157,6 @@ bool differ(double a, double b) {
 }
 }  // namespace
 
-// The contact law as a number (contact_law.h); 0: no pair style. Collective.
-std::uint64_t FixChuteBase::contact_law() const {
-  return chutecorr::contact_law_hash(lmp);
-}
-
 // The stationarity window goes into restart files, so a chunked run keeps its verdict; the
 // flow-state and breathing windows start anew. The record is sealed (core/restart_record.h);
 // its body: the window in steps (0: none yet), the samples (step, h, <v_x>, ke), then the scene
@@ -177,7 +172,7 @@ void FixChuteBase::write_restart(FILE *fp) {
     std::vector<double> flat = stationarity_->pack();
     body.insert(body.end(), flat.begin(), flat.end());
   }
-  const std::uint64_t law = contact_law();
+  const std::uint64_t law = chutecorr::contact_law_hash(lmp);  // collective
   body.insert(body.end(), {theta_deg_, g_, update->dt, static_cast<double>(law >> 32),
                            static_cast<double>(law & 0xffffffffULL)});
   const std::vector<double> record = chutecorr::seal_record(body);
@@ -244,7 +239,7 @@ void FixChuteBase::check_restored_scene() {
                      "{}: its stationarity verdict starts afresh",
                      restored_dt_, update->dt);
   }
-  if (restored_contact_law_ != 0 && stationarity_ && restored_contact_law_ != contact_law()) {
+  if (restored_contact_law_ != 0 && stationarity_ && restored_contact_law_ != chutecorr::contact_law_hash(lmp)) {
     stationarity_->clear();
     if (comm->me == 0)
       error->warning(FLERR,

@@ -379,8 +379,8 @@ void FixChuteHistory::unpack_restart(int nlocal, int nth) {
   }
   if (!(m + ncols_ + 1 <= stored) || extra[nlocal][static_cast<int>(m)] != ncols_ + 1) {
     // restart written with other lags or snapshots (or a damaged count): keep positions, drop
-    // snapshots
-    set_arrays(nlocal);
+    // snapshots (in the row this grain already holds)
+    start_row(nlocal);
     return;
   }
   scatter(nlocal, &extra[nlocal][static_cast<int>(m) + 1]);
@@ -428,10 +428,15 @@ void FixChuteHistory::restart(char *raw) {
   // this run's lags, their slots and every: then the stamps are this run's, value for value
   size_t expected = 4;
   for (int l = 0; l < nlags(); ++l) expected += 2 + static_cast<size_t>(slots_[l]);
+  // one walk over the record's lags: each must be this run's lag with its slots; its stamps are
+  // kept to be checked once the whole record is known to be this run's
   bool same = record.kind == chutecorr::OpenedRecord::Kind::sealed && body.size() == expected &&
               body[0] == every_ && body[1] == nlags();
+  std::vector<std::vector<double>> stamps;
   for (size_t l = 0, m = 3; same && l < static_cast<size_t>(nlags()); ++l) {
     same = body[m] == static_cast<double>(lags_[l]) && body[m + 1] == slots_[l];
+    stamps.emplace_back(body.begin() + static_cast<std::ptrdiff_t>(m + 2),
+                        body.begin() + static_cast<std::ptrdiff_t>(m + 2 + slots_[l]));
     m += 2 + static_cast<size_t>(slots_[l]);
   }
   if (!same) {
@@ -445,10 +450,10 @@ void FixChuteHistory::restart(char *raw) {
     return;
   }
   const auto last = static_cast<bigint>(body[2]);
-  for (size_t l = 0, m = 3; l < static_cast<size_t>(nlags()); ++l) {
-    for (int s = 0; s < slots_[l]; ++s) {
+  for (size_t l = 0; l < stamps.size(); ++l)
+    for (size_t s = 0; s < stamps[l].size(); ++s) {
       // a stamp is a step of a snapshot this history took: none (-1) or one at most `last`
-      const double stamp = body[m + 2 + s];
+      const double stamp = stamps[l][s];
       if (!(stamp == -1 || (stamp >= 0 && stamp <= body[2] && std::floor(stamp) == stamp)))
         error->all(FLERR,
                    "Compute chute/layer: the restart file's record of its lag history "
@@ -456,8 +461,6 @@ void FixChuteHistory::restart(char *raw) {
                    stamp, last);
       stamp_[l][s] = static_cast<bigint>(stamp);
     }
-    m += 2 + static_cast<size_t>(slots_[l]);
-  }
   last_update_ = last;
   expected_from_ = last;
   expected_to_ = last + every_ - 1;
