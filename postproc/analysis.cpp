@@ -442,6 +442,25 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
 
   if (run.shape.nz > 0) {
     out.profile = profiles(ctx, total);
+    // a window narrower than the profile's bins left phi_bulk, or the shear rate and I, null
+    // without a word (--phi-window 1e-300, --gdot-window 1e-300: exit 0)
+    int phi_bins = 0, gdot_bins = 0;
+    for (size_t i = 0; i < out.profile.z.size(); ++i) {
+      const double dz = std::fabs(out.profile.z[i] - ctx.z_layer);
+      phi_bins += dz <= opt.phi_window;
+      gdot_bins += dz <= opt.gdot_window && std::isfinite(out.profile.vx[i]);
+    }
+    if (phi_bins == 0)
+      out.warnings.push_back("the phi window (" + KeywordArgs::show(ctx.z_layer) + " +- " +
+                             KeywordArgs::show(opt.phi_window) +
+                             ") holds no bin centre of the profile (bins " +
+                             KeywordArgs::show(ctx.bin) + " wide): no phi_bulk (--phi-window)");
+    if (gdot_bins < 2)
+      out.warnings.push_back("the shear-rate window (" + KeywordArgs::show(ctx.z_layer) + " +- " +
+                             KeywordArgs::show(opt.gdot_window) + ") holds " +
+                             std::to_string(gdot_bins) +
+                             " profile bins with grains, its fit needs 2: no gdot or I "
+                             "(--gdot-window)");
     const Overburden weight(out.profile, ctx.bin, ctx.zlo);
     for (size_t i = 0; i < out.profile.z.size(); ++i) {
       double gd = shear_rate(ctx, out.profile, out.profile.z[i]);

@@ -76,7 +76,16 @@ void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
       ->check(kPositive);
   cmd->add_option("--bootstrap", opt.bootstrap, "block-bootstrap resamples (0: none)")
       ->check(CLI::Range(0, 1000000));
-  cmd->add_option("--seed", opt.seed, "seed of the bootstrap");
+  // a seed is its digits: CLI11 took "-1" (as 2^64 - 1) and an empty word (as the default)
+  cmd->add_option("--seed", opt.seed, "seed of the bootstrap (a whole number >= 0)")
+      ->check(CLI::Validator(
+          [](std::string &s) {
+            return !s.empty() && s.size() <= 19 &&
+                           s.find_first_not_of("0123456789") == std::string::npos
+                       ? std::string()
+                       : "needs a whole number of at most 19 digits, got '" + s + "'";
+          },
+          "DIGITS"));
   cmd->add_option("--bootstrap-block", opt.bootstrap_block,
                   "file blocks per resampled block (0: from a blocking analysis; default 0)")
       ->check(CLI::Range(0, 1000000));
@@ -352,10 +361,15 @@ int main(int argc, char **argv) {
   imp->add_option("--z-layer", text.z_layer, "layer centre above the base")->check(kFinite);
   imp->add_option("--area", text.area, "base area Lx Ly")->check(kPositive);
   imp->add_option("--profile", text.profile_file,
-                  "fix ave/chunk output (bin/1d z): Chunk Coord1 Ncount ... vx");
-  imp->add_option("--vx-column", text.profile_vx_column, "1-based column of v_x in the chunk rows")
-      ->check(CLI::Range(3, 1000));
-  imp->add_option("--bin", text.profile_bin, "chunk bin size")->check(kPositive);
+                  "fix ave/chunk output (bin/1d z): Chunk Coord1 Ncount ... vx (needs --z-layer)")
+      ->check(kNamed);
+  imp->add_option("--vx-column", text.profile_vx_column,
+                  "1-based column of v_x in the chunk rows (after Chunk, Coord1, Ncount)")
+      ->check(CLI::Range(4, 1000));
+  imp->add_option(
+         "--bin", text.profile_bin,
+         "chunk bin size (default: the spacing of the chunks' Coord1, which it must match)")
+      ->check(kPositive);
   imp->add_option("-o,--output", output, "the run file to write")->required()->check(kNamed);
   bool overwrite = false;
   imp->add_flag("--overwrite", overwrite, "replace the output file if it exists (else an error)");
@@ -385,6 +399,12 @@ int main(int argc, char **argv) {
   }
   try {
     if (imp->parsed()) {
+      // the shear rate is taken from the profile at the layer's centre: z = 0 by default was the
+      // bottom bin's, without a word
+      if (!text.profile_file.empty() && imp->count("--z-layer") == 0)
+        throw Failure{kUsage,
+                      "--profile needs --z-layer: the layer's centre, where the shear rate is "
+                      "taken from the profile"};
       std::stringstream ls(lags);
       std::string item;
       while (std::getline(ls, item, ',')) {

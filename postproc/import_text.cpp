@@ -55,6 +55,31 @@ std::vector<std::vector<double>> read_rows(std::ifstream &f, int n, const std::s
   return rows;
 }
 
+// The bin of a profile whose chunk centres are `centre`: their even spacing, which a given bin
+// (not NAN) must match; a profile of one chunk needs the given one.
+double profile_bin_from_centres(const std::vector<double> &centre, double given,
+                                const std::string &file) {
+  if (centre.size() < 2) {
+    if (std::isfinite(given)) return given;
+    throw chutecorr::RunFileError(file + ": a profile of one chunk: give its bin size (--bin)");
+  }
+  const double spacing = (centre.back() - centre.front()) / static_cast<double>(centre.size() - 1);
+  const double rounding = 1e-5 * std::max(std::fabs(centre.front()), std::fabs(centre.back()));
+  for (size_t i = 0; i < centre.size(); ++i)
+    if (!(spacing > 0) ||
+        std::fabs(centre[i] - (centre.front() + static_cast<double>(i) * spacing)) >
+            rounding + 1e-3 * spacing)
+      throw chutecorr::RunFileError(
+          file + ": the chunk centres (Coord1) are not evenly spaced upwards (chunk " +
+          std::to_string(i + 1) + " at " + chutecorr::KeywordArgs::show(centre[i]) +
+          "): not a profile over bin/1d z");
+  if (std::isfinite(given) && std::fabs(given - spacing) > 1e-3 * spacing)
+    throw chutecorr::RunFileError("--bin " + chutecorr::KeywordArgs::show(given) +
+                                  " is not the profile's bin: its chunk centres (Coord1) are " +
+                                  chutecorr::KeywordArgs::show(spacing) + " apart");
+  return spacing;
+}
+
 }  // namespace
 
 chutecorr::RunFile import_text(const TextImport &in) {
@@ -173,6 +198,7 @@ chutecorr::RunFile import_text(const TextImport &in) {
     if (!(in.area > 0)) throw chutecorr::RunFileError("profiles need the base area (--area)");
     std::ifstream p = text_input(in.profile_file);
     std::vector<double> count, vx;
+    std::vector<double> centre;  // each chunk's Coord1: the same in every output
     int outputs = 0;
     line_no = 0;
     while (std::getline(p, line)) {
@@ -190,8 +216,17 @@ chutecorr::RunFile import_text(const TextImport &in) {
       // were dropped, and with them the grains of a pile that grew.)
       if (nchunks > static_cast<int>(count.size())) count.resize(nchunks, 0), vx.resize(nchunks, 0);
       for (int i = 0; i < nchunks; ++i) {
-        if (static_cast<int>(rows[i].size()) < std::max(3, in.profile_vx_column))
+        if (static_cast<int>(rows[i].size()) < std::max(4, in.profile_vx_column))
           throw chutecorr::RunFileError(in.profile_file + ": a chunk row lacks the v_x column");
+        if (i == static_cast<int>(centre.size())) centre.push_back(rows[i][1]);
+        // bins that move (a chunk/atom origin at the box's moving top or centre) are not one
+        // profile: their average would mix depths
+        if (std::fabs(rows[i][1] - centre[i]) > 1e-5 * std::max(1.0, std::fabs(centre[i])))
+          throw chutecorr::RunFileError(
+              in.profile_file + ":" + std::to_string(line_no) + ": chunk " + std::to_string(i + 1) +
+              " is centred at " + chutecorr::KeywordArgs::show(rows[i][1]) +
+              ", an earlier output's at " + chutecorr::KeywordArgs::show(centre[i]) +
+              ": bins that move cannot be averaged (bin/1d z lower keeps them in place)");
         if (rows[i][2] < 0)
           throw chutecorr::RunFileError(in.profile_file + ": a chunk row counts " +
                                         chutecorr::KeywordArgs::show(rows[i][2]) + " grains");
@@ -203,6 +238,16 @@ chutecorr::RunFile import_text(const TextImport &in) {
     if (outputs == 0)
       throw chutecorr::RunFileError(in.profile_file + " holds no output of fix ave/chunk");
     rf.shape.nz = static_cast<int>(count.size());
+    // The bins and their bottom from the chunks' centres (Coord1, as fix ave/chunk prints them,
+    // to about 6 digits): a --bin or an origin assumed at z = 0 that the file contradicts put
+    // every depth, phi_bulk and the shear rate at the layer somewhere else without a word.
+    const double bin = profile_bin_from_centres(centre, in.profile_bin, in.profile_file);
+    const double zlo = centre.front() - bin / 2, zhi = zlo + rf.shape.nz * bin;
+    if (!(in.z_layer >= zlo && in.z_layer <= zhi))
+      throw chutecorr::RunFileError(
+          "--z-layer " + chutecorr::KeywordArgs::show(in.z_layer) +
+          " is outside the profile (its bins span z = " + chutecorr::KeywordArgs::show(zlo) +
+          " to " + chutecorr::KeywordArgs::show(zhi) + "): the shear rate is taken there");
     // Centre counting: phi of a bin = (grains with centres in it) x grain volume / bin volume.
     const double grain = M_PI / 6 * in.diameter * in.diameter * in.diameter;
     for (auto &b : rf.blocks) {
@@ -216,8 +261,8 @@ chutecorr::RunFile import_text(const TextImport &in) {
         b.profile_vx[i] = vx[i] / outputs;
       }
     }
-    d.profile_bin = in.profile_bin;
-    d.profile_zlo = 0;
+    d.profile_bin = bin;
+    d.profile_zlo = zlo;
   }
   rf.meta = d.to_metadata();
   // what the run-file reader would refuse is refused here, before a file is written

@@ -17,8 +17,10 @@ struct TextImport {
   double theta = 0, z_layer = 0, g = 1;
   double area = NAN;  // not given: the file has no area attribute (an area of 0 is unreadable)
   std::string profile_file;   // optional: fix ave/chunk over bin/1d z with Ncount and vx
-  int profile_vx_column = 4;  // 1-based column of v_x in the chunk rows
-  double profile_bin = 0.9, diameter = 1.0;
+  int profile_vx_column = 4;  // 1-based column of v_x in the chunk rows (3 is Ncount)
+  // the chunks' bin: NAN takes it from the profile's centres (Coord1), which it must match
+  double profile_bin = NAN;
+  double diameter = 1.0;
 };
 
 // Each output of fix ave/time becomes one block (its values are averages, so each counts as one

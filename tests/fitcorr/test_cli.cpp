@@ -1012,7 +1012,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"PlotOutputEmpty", "plot FILE -o ''", "--output: needs a name"},
         BadOption{"ImportOutputEmpty", "import FILE --lags 200 -o ''", "--output: needs a name"},
         BadOption{"ImportZLayerInf", "import FILE --lags 200 --z-layer inf -o x.h5", "--z-layer"},
-        BadOption{"ImportBinNaN", "import FILE --lags 200 --bin nan -o x.h5", "--bin"}),
+        BadOption{"ImportBinNaN", "import FILE --lags 200 --bin nan -o x.h5", "--bin"},
+        BadOption{"SeedNegative", "fit FILE --seed -1", "--seed"},
+        BadOption{"SeedEmpty", "fit FILE --seed ''", "--seed"},
+        BadOption{"SeedFraction", "table FILE --seed 2.5", "--seed"}),
     [](const ::testing::TestParamInfo<BadOption> &info) { return std::string(info.param.name); });
 
 // L / lambda (issue #16): an exactly exponential C(r) gives ln(1/0.07) = 2.66, and the fit's own
@@ -1074,7 +1077,7 @@ TEST_F(FitcorrCli, ImportRefusesTextTheRunFileCouldNotHold) {
     std::ofstream(dir + "/c.txt") << c;
     std::ofstream(dir + "/p.txt") << p;
     return run("import " + dir + "/c.txt --lags 10 --profile " + dir +
-               "/p.txt --vx-column 4 --area 16 --overwrite -o " + dir + "/i.h5");
+               "/p.txt --vx-column 4 --area 16 --z-layer 1 --overwrite -o " + dir + "/i.h5");
   };
   Result control = import(corr("10 3", "0.25"), profile);
   ASSERT_EQ(control.code, 0) << control.err;
@@ -1090,6 +1093,92 @@ TEST_F(FitcorrCli, ImportRefusesTextTheRunFileCouldNotHold) {
   EXPECT_EQ(negative_count.code, 2);
   EXPECT_NE(negative_count.err.find("a chunk row counts -3 grains"), std::string::npos)
       << negative_count.err;
+}
+
+// Windows narrower than the profile's bins: phi_bulk, or the shear rate and I, are null and the
+// report says why (both were null without a word, exit 0).
+TEST_F(FitcorrCli, WindowsThatHoldTooFewBinsAreSaid) {
+  Result normal = run("fit " + file + " --bootstrap 20");
+  ASSERT_EQ(normal.code, 0) << normal.err;
+  EXPECT_EQ(normal.out.find("window ("), std::string::npos) << normal.out;
+  Result narrow = run("fit " + file + " --bootstrap 20 --phi-window 1e-300 --gdot-window 1e-300");
+  ASSERT_EQ(narrow.code, 0) << narrow.err;
+  EXPECT_NE(narrow.out.find("holds no bin centre of the profile"), std::string::npos) << narrow.out;
+  EXPECT_NE(narrow.out.find("profile bins with grains, its fit needs 2: no gdot or I "
+                            "(--gdot-window)"),
+            std::string::npos)
+      << narrow.out;
+}
+
+// An imported profile's depths are the file's own: its bin and bottom from the chunks' centres
+// (Coord1), a --bin or a layer that contradicts them refused. The bin was --bin's (0.9 unless
+// given) and the bottom z = 0, whatever the file said: on a profile of bin 1 (tests/fuzz's
+// text_output.in) the default gave phi_bulk 0.551 and a shear rate of 0 where the file's own bin
+// gives 0.502 and 0.036, --bin 0.5 gave 0.958, all with exit 0; --vx-column 3 took the grain count
+// (Ncount) as v_x, and a missing --z-layer took the shear rate at z = 0.
+TEST_F(FitcorrCli, ImportedProfilesKeepTheFilesOwnBins) {
+  std::ofstream(dir + "/c.txt") << "# fix ave/time\n10 3\n1 0 1 1 1 1 1 1 1 1\n2 0.25 0.5 0.5 0.5 "
+                                   "0.5 0.5 0.5 0.5 0.5\n3 0.5 0.2 0.2 0.2 0.2 0.2 0.2 0.2 0.2\n";
+  auto import = [&](const std::string &profile, const std::string &options) {
+    std::ofstream(dir + "/p.txt") << profile;
+    return run("import " + dir + "/c.txt --lags 10 --profile " + dir + "/p.txt --area 16 " +
+               options + " --overwrite -o " + dir + "/i.h5");
+  };
+  auto bins = [&]() {
+    const chutecorr::RunDescription d =
+        chutecorr::RunDescription::from_metadata(chutecorr::read_run_file(dir + "/i.h5").meta);
+    return std::make_pair(d.profile_bin, d.profile_zlo);
+  };
+  // bin/1d z lower 0.5 from an origin at z = 1 (bins 1-1.5, 1.5-2, 2-2.5), two outputs
+  const std::string half =
+      "# chunk\n10 3 6\n1 1.25 2 1.0\n2 1.75 2 2.0\n3 2.25 2 3.0\n"
+      "20 3 6\n1 1.25 2 1.0\n2 1.75 2 2.0\n3 2.25 2 3.0\n";
+  Result own = import(half, "--z-layer 1.75");
+  ASSERT_EQ(own.code, 0) << own.err;
+  EXPECT_DOUBLE_EQ(bins().first, 0.5);
+  EXPECT_DOUBLE_EQ(bins().second, 1.0);
+  Result same = import(half, "--z-layer 1.75 --bin 0.5");
+  EXPECT_EQ(same.code, 0) << same.err;
+  Result other_bin = import(half, "--z-layer 1.75 --bin 0.9");
+  EXPECT_EQ(other_bin.code, 2);
+  EXPECT_NE(other_bin.err.find("--bin 0.9 is not the profile's bin: its chunk centres (Coord1) "
+                               "are 0.5 apart"),
+            std::string::npos)
+      << other_bin.err;
+  Result outside = import(half, "--z-layer 5");
+  EXPECT_EQ(outside.code, 2);
+  EXPECT_NE(outside.err.find("--z-layer 5 is outside the profile (its bins span z = 1 to 2.5)"),
+            std::string::npos)
+      << outside.err;
+  Result no_layer = import(half, "");
+  EXPECT_EQ(no_layer.code, 1);
+  EXPECT_NE(no_layer.err.find("--profile needs --z-layer"), std::string::npos) << no_layer.err;
+  Result count_as_vx = import(half, "--z-layer 1.75 --vx-column 3");
+  EXPECT_EQ(count_as_vx.code, 1);
+  EXPECT_NE(count_as_vx.err.find("--vx-column"), std::string::npos) << count_as_vx.err;
+  Result moved = import(
+      "# chunk\n10 2 4\n1 1.25 2 1.0\n2 1.75 2 2.0\n"
+      "20 2 4\n1 1.5 2 1.0\n2 2.0 2 2.0\n",
+      "--z-layer 1.75");
+  EXPECT_EQ(moved.code, 2);
+  EXPECT_NE(moved.err.find("chunk 1 is centred at 1.5, an earlier output's at 1.25"),
+            std::string::npos)
+      << moved.err;
+  Result uneven =
+      import("# chunk\n10 3 6\n1 0.5 2 1.0\n2 1.5 2 2.0\n3 3.5 2 3.0\n", "--z-layer 1.5");
+  EXPECT_EQ(uneven.code, 2);
+  EXPECT_NE(uneven.err.find("not evenly spaced upwards (chunk 2 at 1.5)"), std::string::npos)
+      << uneven.err;
+  Result one_chunk = import("# chunk\n10 1 2\n1 0.5 2 1.0\n", "--z-layer 0.5");
+  EXPECT_EQ(one_chunk.code, 2);
+  EXPECT_NE(one_chunk.err.find("a profile of one chunk: give its bin size (--bin)"),
+            std::string::npos)
+      << one_chunk.err;
+  EXPECT_EQ(import("# chunk\n10 1 2\n1 0.5 2 1.0\n", "--z-layer 0.5 --bin 1").code, 0);
+  EXPECT_DOUBLE_EQ(bins().second, 0.0);
+  EXPECT_EQ(
+      run("import " + dir + "/c.txt --lags 10 --profile '' --z-layer 1 -o " + dir + "/e.h5").code,
+      1);
 }
 
 // Text inputs that are no text, or numbers that are none: each said as what it is. A folder was "a

@@ -38,7 +38,7 @@ for which, lines in (('corr', C), ('prof', P)):
         cp, pp = f'{out}/c.txt', f'{out}/p.txt'
         open(cp, 'w').write(apply(C, m) if which == 'corr' else '\n'.join(C))
         open(pp, 'w').write(apply(P, m) if which == 'prof' else '\n'.join(P))
-        a = [fitcorr, 'import', cp, '--lags', '10,30', '--profile', pp, '--vx-column', '4', '--area', '64', '-o', f'{out}/i.h5', '--overwrite']
+        a = [fitcorr, 'import', cp, '--lags', '10,30', '--profile', pp, '--vx-column', '4', '--area', '64', '--z-layer', '5', '-o', f'{out}/i.h5', '--overwrite']
         try:
             r = subprocess.run(a, capture_output=True, text=True, timeout=30); rc, se = r.returncode, r.stderr
         except subprocess.TimeoutExpired:

@@ -754,8 +754,8 @@ TEST(RunFileFromLammps, FixAveChunkProfilesImportedByFitcorrAreTheLatticesOwn) {
                      "fix P all ave/chunk 10 5 50 bins vx file prof.txt\nrun 1000\n");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string import = std::string(CHUTECORR_FITCORR) + " import " + r.dir +
-                             "/corr.txt --lags 10,200 --dt 0.001 --area 16 --bin 1 --z-layer 5 ";
-  ASSERT_EQ(std::system((import + "--profile " + r.dir + "/prof.txt -o " + r.dir +
+                             "/corr.txt --lags 10,200 --dt 0.001 --area 16 --bin 1 ";
+  ASSERT_EQ(std::system((import + "--z-layer 5 --profile " + r.dir + "/prof.txt -o " + r.dir +
                          "/lattice.h5 > /dev/null")
                             .c_str()),
             0);
@@ -770,9 +770,9 @@ TEST(RunFileFromLammps, FixAveChunkProfilesImportedByFitcorrAreTheLatticesOwn) {
     grown << "# Timestep Number-of-chunks Total-count\n100 2 32\n 1 0.5 16 40\n 2 1.5 16 40.5\n"
              "200 3 48\n 1 0.5 16 40\n 2 1.5 16 40.5\n 3 2.5 16 41\n";
   }
-  ASSERT_EQ(std::system(
-                (import + "--profile " + r.dir + "/grown.txt -o " + r.dir + "/grown.h5 > /dev/null")
-                    .c_str()),
+  ASSERT_EQ(std::system((import + "--z-layer 1.5 --profile " + r.dir + "/grown.txt -o " + r.dir +
+                         "/grown.h5 > /dev/null")
+                            .c_str()),
             0);
   const chutecorr::Block grown = chutecorr::read_run_file(r.dir + "/grown.h5").blocks.front();
   ASSERT_EQ(grown.profile_count.size(), 3u);
