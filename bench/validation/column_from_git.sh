@@ -62,4 +62,4 @@ rm -f remake.state.data remake.restart remake.restart.a remake.restart.b remake.
 echo "$(date -u +%FT%TZ) run folder made anew from the repository (column_from_git.sh): $restart remade from inputs/states/$name.data.gz at step $steps (contact histories afresh; log.make_restart); the chunks after it run again" >> progress.log
 cd ..
 mv "$runs.part" "$runs"
-echo "column_from_git.sh: $name: $done_chunks chunks done, $restart at step $steps; go on with bench/validation/column.sh $name $theta $h PARENT"
+echo "column_from_git.sh: $name: $done_chunks chunks done, $restart at step $steps; go on with bench/validation/column.sh $name $theta $h PARENT (PARENT is not read: chunk 0 is done)"

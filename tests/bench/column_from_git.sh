@@ -47,13 +47,16 @@ grep -q "exists already" "$tmp/again.out" || fail "again: $(cat "$tmp/again.out"
 "${make[@]}" y 25 20 > "$tmp/done.out" 2>&1 && fail "a finished column was made anew"
 grep -q "is finished" "$tmp/done.out" || fail "finished: $(cat "$tmp/done.out")"
 # column.sh goes on: its replica 2 starts from the remade file, at step 2e6
-column=(env MEASURE=100 bash "$tree/bench/validation/column.sh" x 25 20
-  "$tree/inputs/states/x.data.gz")
+# (its PARENT is not read once chunk 0 is done: one that does not exist here is no error)
+column=(env MEASURE=100 bash "$tree/bench/validation/column.sh" x 25 20 "$tmp/no-such-parent.data")
 kill_when_written "$col/rep2.restart" 300 "$tmp/column.out" "${column[@]}"
 first=$(awk '/^ *Step/ { on = 1; next } on && $1 ~ /^[0-9]+$/ { print $1; exit }' "$col/log.rep2")
 last=$(awk '/^ *Step/ { on = 1; next } /^Loop/ { on = 0 } on && $1 ~ /^[0-9]+$/ { s = $1 } END { print s }' \
   "$col/log.rep2")
 [ "$first" = 2000000 ] && [ "$last" = 2000100 ] || fail "replica 2 ran from $first to $last"
+[ ! -e "$col/start.data" ] &&
+  ! awk '/made anew/ { on = 1 } on && /^continuing|rebase/' "$col/progress.log" | grep -q . ||
+  fail "the parent was read after chunk 0: $(tail -n 3 "$col/progress.log")"
 # a replica whose run file was lost, measured again from a state at its step (replica_again.sh)
 again=(env MEASURE=100 bash "$repo/bench/validation/replica_again.sh" x rep1b 1000000
   "$tree/inputs/states/x.data.gz")
