@@ -248,10 +248,21 @@ void check_replicas(const std::vector<std::string> &files,
     const double hi = chutecorr::RunDescription::from_metadata(metas[i]).user_number("h");
     if (!d && std::isfinite(h0) && std::isfinite(hi) && h0 != hi)
       d = {"h", chutecorr::KeywordArgs::show(h0), chutecorr::KeywordArgs::show(hi), false};
-    if (d)
-      throw Failure{kUsage, "--replicas: " + files[0] + " and " + files[i] +
-                                " are not replicas of one measurement: " + d.name +
-                                (d.is_array ? " differs" : " " + d.first + " against " + d.second)};
+    if (!d) continue;
+    // the law is named by the pair style's restart record, which a LAMMPS version may write
+    // otherwise for the same coefficients (pair granular: 29 Sep 2021 against 4 Feb 2025)
+    std::string versions;
+    const auto v0 = metas[0].strings.find("lammps_version"),
+               vi = metas[i].strings.find("lammps_version");
+    if (d.name == "contact_law" && v0 != metas[0].strings.end() && vi != metas[i].strings.end() &&
+        v0->second != vi->second)
+      versions = " (written by LAMMPS " + v0->second + " and " + vi->second +
+                 ", which may record the same coefficients of a pair style differently: see the "
+                 "run file's contact_law)";
+    throw Failure{kUsage, "--replicas: " + files[0] + " and " + files[i] +
+                              " are not replicas of one measurement: " + d.name +
+                              (d.is_array ? " differs" : " " + d.first + " against " + d.second) +
+                              versions};
   }
 }
 

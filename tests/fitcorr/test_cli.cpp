@@ -916,6 +916,25 @@ TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
                          "0123456789abcdef against gran/hertz/history 00000000deadbeef"),
             std::string::npos)
       << law.err;
+  // ... and where the two LAMMPS versions differ, the message says that a version may name the
+  // same law otherwise (pair granular does: 29 Sep 2021 against 4 Feb 2025)
+  SyntheticRun newer = softer;
+  newer.lammps_version = "4 Feb 2025";
+  newer.noise = 0.01;
+  newer.seed = 6;
+  newer.write(dir + "/newer.h5");
+  SyntheticRun older;
+  older.lammps_version = "29 Sep 2021";
+  older.noise = 0.01;
+  older.seed = 5;
+  older.write(dir + "/older.h5");
+  Result versions = run("table " + dir + "/older.h5 " + dir + "/newer.h5 --replicas");
+  EXPECT_EQ(versions.code, 1);
+  EXPECT_NE(versions.err.find("0123456789abcdef against gran/hertz/history 00000000deadbeef "
+                              "(written by LAMMPS 29 Sep 2021 and 4 Feb 2025, which may record"),
+            std::string::npos)
+      << versions.err;
+  EXPECT_EQ(law.err.find("written by LAMMPS"), std::string::npos) << law.err;
   // one file twice, or a copy of it: not independent (a zero scatter would shrink the bar)
   Result twice = run("table" + args + " " + files[0] + " --replicas");
   EXPECT_EQ(twice.code, 1);

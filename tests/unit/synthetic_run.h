@@ -39,6 +39,7 @@ struct SyntheticRun {
   double diameter = NAN;  // the run file's diameter attribute (NaN: none, as imported files)
   bool frames = false;    // raw frames: one of two grains at each block's last step
   std::string contact_law = "gran/hertz/history 0123456789abcdef";  // as fix chute/h5 names it
+  std::string lammps_version;  // the writer's LAMMPS (empty: none written)
 
   double lambda(int c, int l) const { return lambda0[c] + lambda_slope * std::log(lags_tau[l]); }
   double vx(double z) const {
@@ -66,6 +67,7 @@ struct SyntheticRun {
     d.diameter = diameter;
     d.frames = frames ? 1 : 0;
     d.contact_law = contact_law;
+    d.lammps_version = lammps_version;
     d.user["h"] = h;
     d.layer_zcenter = surface ? 0 : z_layer;
     d.layer_is_surface = surface ? 1 : 0;
