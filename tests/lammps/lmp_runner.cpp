@@ -65,7 +65,8 @@ LmpRun run_lmp(const std::string &input, int nprocs, const std::string &vars,
            " ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ";
   cmd += wrapper.empty() ? "" : wrapper + " ";
   if (nprocs > 1)
-    cmd += std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+    // (through env: after a wrapper such as timeout, an assignment would be taken for a command)
+    cmd += std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
            CHUTECORR_MPIEXEC + " --oversubscribe -np " + std::to_string(nprocs) + " ";
   cmd += std::string(CHUTECORR_LMP) + " -in in.test -log log.lammps -echo none " + vars +
          " </dev/null 2>&1";

@@ -3,6 +3,7 @@
 // result; internal fixes removed behind a style's back are detected. Each case is one LAMMPS run.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "lmp_runner.h"
@@ -54,8 +55,14 @@ std::string layer(const std::string &args) {
 class HostileInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(HostileInput, EndsInAClearErrorNamingTheKeyword) {
-  // a hang would hit the wrapper's limit (exit 137): never a pass
-  expect_lammps_error(run_lmp(GetParam().input, 1, "", "timeout -s KILL 120"), GetParam().message);
+  // a hang would hit the wrapper's limit (exit 137): never a pass. CHUTECORR_HOSTILE_NP=2 runs
+  // every case on two ranks (.ci/run does): an error that one rank finds and the other does not
+  // must still end the run with the message, never a rank waiting in a collective forever
+  const char *np = std::getenv("CHUTECORR_HOSTILE_NP");
+  const int ranks = np ? std::atoi(np) : 1;
+  ASSERT_GE(ranks, 1) << "CHUTECORR_HOSTILE_NP=" << np;
+  expect_lammps_error(run_lmp(GetParam().input, ranks, "", "timeout -s KILL 120"),
+                      GetParam().message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
