@@ -918,17 +918,19 @@ TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
       << law.err;
   // ... and where the two LAMMPS versions differ, the message says that a version may name the
   // same law otherwise (pair granular does: 29 Sep 2021 against 4 Feb 2025)
-  SyntheticRun newer = softer;
-  newer.lammps_version = "4 Feb 2025";
-  newer.noise = 0.01;
-  newer.seed = 6;
-  newer.write(dir + "/newer.h5");
-  SyntheticRun older;
-  older.lammps_version = "29 Sep 2021";
-  older.noise = 0.01;
-  older.seed = 5;
-  older.write(dir + "/older.h5");
-  Result versions = run("table " + dir + "/older.h5 " + dir + "/newer.h5 --replicas");
+  auto written_by = [&](const std::string &law, const std::string &lammps, std::uint64_t seed) {
+    SyntheticRun r;
+    r.contact_law = law;
+    r.lammps_version = lammps;
+    r.noise = 0.01;
+    r.seed = seed;
+    const std::string path = dir + "/lammps" + std::to_string(seed) + ".h5";
+    r.write(path);
+    return path;
+  };
+  const std::string older = written_by(SyntheticRun().contact_law, "29 Sep 2021", 5);
+  const std::string newer = written_by(softer.contact_law, "4 Feb 2025", 6);
+  Result versions = run("table " + older + " " + newer + " --replicas");
   EXPECT_EQ(versions.code, 1);
   EXPECT_NE(versions.err.find("0123456789abcdef against gran/hertz/history 00000000deadbeef "
                               "(written by LAMMPS 29 Sep 2021 and 4 Feb 2025, which may record"),
