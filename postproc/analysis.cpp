@@ -317,11 +317,12 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
   // 0.585, exit 0; a surface layer's default window reaches above the pile too)
   std::vector<std::string> notes;
   ctx.phi_bins.assign(run.shape.nz, 0);
-  int empty = 0;
+  int empty = 0, in_window = 0;
   double empty_from = INFINITY;
   for (int i = 0; i < run.shape.nz; ++i) {
     const double z = ctx.zlo + (i + 0.5) * ctx.bin;
     if (!(std::fabs(z - ctx.z_layer) <= opt.phi_window)) continue;
+    ++in_window;
     if (total.profile_volume[i] > 0) {
       ctx.phi_bins[i] = 1;
     } else {
@@ -334,6 +335,13 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
                     KeywordArgs::show(opt.phi_window) + ") reaches " + std::to_string(empty) +
                     " bins from z = " + KeywordArgs::show(empty_from) +
                     " that no grain reached: phi_bulk leaves them out");
+  // a window narrower than the profile's bins left phi_bulk null without a word
+  // (--phi-window 1e-300: exit 0)
+  if (run.shape.nz > 0 && in_window == 0)
+    notes.push_back("the phi window (" + KeywordArgs::show(ctx.z_layer) + " +- " +
+                    KeywordArgs::show(opt.phi_window) +
+                    ") holds no bin centre of the profile (bins " + KeywordArgs::show(ctx.bin) +
+                    " wide): no phi_bulk (--phi-window)");
 
   RunAnalysis out;
   out.time_mean = opt.time_mean;
@@ -442,19 +450,12 @@ RunAnalysis analyse(const RunFile &run, const AnalysisOptions &opt) {
 
   if (run.shape.nz > 0) {
     out.profile = profiles(ctx, total);
-    // a window narrower than the profile's bins left phi_bulk, or the shear rate and I, null
-    // without a word (--phi-window 1e-300, --gdot-window 1e-300: exit 0)
-    int phi_bins = 0, gdot_bins = 0;
-    for (size_t i = 0; i < out.profile.z.size(); ++i) {
-      const double dz = std::fabs(out.profile.z[i] - ctx.z_layer);
-      phi_bins += dz <= opt.phi_window;
-      gdot_bins += dz <= opt.gdot_window && std::isfinite(out.profile.vx[i]);
-    }
-    if (phi_bins == 0)
-      out.warnings.push_back("the phi window (" + KeywordArgs::show(ctx.z_layer) + " +- " +
-                             KeywordArgs::show(opt.phi_window) +
-                             ") holds no bin centre of the profile (bins " +
-                             KeywordArgs::show(ctx.bin) + " wide): no phi_bulk (--phi-window)");
+    // a window narrower than the profile's bins left the shear rate and I null without a word
+    // (--gdot-window 1e-300: exit 0)
+    int gdot_bins = 0;
+    for (size_t i = 0; i < out.profile.z.size(); ++i)
+      gdot_bins += std::fabs(out.profile.z[i] - ctx.z_layer) <= opt.gdot_window &&
+                   std::isfinite(out.profile.vx[i]);
     if (gdot_bins < 2)
       out.warnings.push_back("the shear-rate window (" + KeywordArgs::show(ctx.z_layer) + " +- " +
                              KeywordArgs::show(opt.gdot_window) + ") holds " +

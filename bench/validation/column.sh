@@ -68,18 +68,15 @@ count_type() { zcat -f "$1" | awk -v t="$2" '/^Atoms/ { on = 1; next } /^Velocit
 # PARENT is read by chunk 0 alone: a column whose chunk 0 is done (one made anew from the
 # repository, column_from_git.sh) goes on without it (the parent of another machine, or a new
 # mu(I) fill, was looked for, made and never used)
-if [ -f chunk0.done ]; then
-  :
-elif [ ! -f start.data ] && [ "$parent" = rheology ]; then
-  # PARENT rheology: a new fill on the authors' base started at the mu(I) law's speed (inputs/
-  # chute.in -var rheology 1; the protocol study at h = 40, issue #12), not a continuation
-  "${lmp[@]}" "${common[@]}" -var bfile data.chute -var btilex 20 -var btiley 10 -var n "$nflow" \
-    -var rheology 1 -var run 0 -var out fresh -log log.fresh
-  mv fresh.data start.data
-  echo "a new fill, mu(I) start (rheology 1)" >> progress.log
-fi
 if [ ! -f chunk0.done ] && [ ! -f start.data ]; then
-  if [ "$(count_type "$parent" 2)" = "$nbase" ] && [ "$(count_type "$parent" 1)" = "$nflow" ]; then
+  if [ "$parent" = rheology ]; then
+    # PARENT rheology: a new fill on the authors' base started at the mu(I) law's speed (inputs/
+    # chute.in -var rheology 1; the protocol study at h = 40, issue #12), not a continuation
+    "${lmp[@]}" "${common[@]}" -var bfile data.chute -var btilex 20 -var btiley 10 -var n "$nflow" \
+      -var rheology 1 -var run 0 -var out fresh -log log.fresh
+    mv fresh.data start.data
+    echo "a new fill, mu(I) start (rheology 1)" >> progress.log
+  elif [ "$(count_type "$parent" 2)" = "$nbase" ] && [ "$(count_type "$parent" 1)" = "$nflow" ]; then
     zcat -f "$parent" > start.data   # a state of another column: already on the authors' base
     echo "continuing $parent (on the authors' base) at theta $theta" >> progress.log
   else
