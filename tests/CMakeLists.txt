@@ -85,6 +85,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME ColumnFolderIsMadeAnewFromTheRepository
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_from_git.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(ColumnFolderIsMadeAnewFromTheRepository PROPERTIES TIMEOUT 600)
+  # Appendix B's size test: column.sh on a 40 d x 40 d base at h = 10 (SIDE, LAGS)
+  add_test(NAME ColumnTakesALargerBaseAndAThinnerPile
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_side.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(ColumnTakesALargerBaseAndAThinnerPile PROPERTIES TIMEOUT 600)
   # a study started twice stops at once; private copies never change under a running job
   add_test(NAME BenchStudiesLockTheirFolderAndKeepTheirCopiesApart
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/study_lock.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})

@@ -6,7 +6,8 @@
 #
 #   nohup bench/validation/column.sh NAME THETA H PARENT [NP] > /dev/null 2>&1 &
 #
-# NAME e.g. a25h20; H 20 or 40 (9089 or 17 889 grains in all, z_layer 11.5 or 25.0); PARENT a
+# NAME e.g. a25h20; H 20 or 40 (9089 or 17 889 grains in all, z_layer 11.5 or 25.0), or 10 (the
+# size test of Appendix B: 4689 in all, z_layer 6.0); PARENT a
 # data file: a state on fix chute/base's own base (its base is replaced: rebase_state.py) or a
 # state of another column (a*.data.gz, already on the authors' base: continued at THETA), or
 # the word rheology: a new fill on the authors' base from the mu(I) start (-var rheology 1).
@@ -15,6 +16,9 @@
 # three replicas). It stops once the verdict is "stationary" with three replicas in the window,
 # or after MAXCHUNKS chunks (default 12). Rerunning the command resumes after the last finished
 # part, and inside a chunk from its newest restart file (every RESTART_EVERY steps, default 2e5).
+# SIDE (default 20) is the square base's side in d, a multiple of 20: the counts above are per
+# 20 d x 20 d and scale with the area (Appendix B: SIDE=40). LAGS, if set, replaces chute.in's
+# lags of the measured replicas (Appendix B: with 10000 steps, its 1 tau0).
 # Everything goes to $CHUTECORR_RUNS/columns/NAME (outside git); the script runs from a private
 # copy of itself, of inputs/chute.in and of the plugin, so the tree may change meanwhile; a rerun
 # whose tree differs from those copies stops, naming them (COPIES=keep: go on with the column's
@@ -52,17 +56,28 @@ fi
 cd "$runs"
 source ./resume.sh  # restart_complete, newest_restart
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# the totals per 20 d x 20 d count the base (registration item 2); h = 10's from that item's
+# N = 289 + 440 h, its layer at mid-pile (Appendix B's registration)
 case $h in
+  10) total=4689 zlayer=6.0 ;;
   20) total=9089 zlayer=11.5 ;;
   40) total=17889 zlayer=25.0 ;;
-  *) echo "column.sh: H must be 20 or 40" >&2; exit 2 ;;
+  *) echo "column.sh: H must be 10, 20 or 40" >&2; exit 2 ;;
 esac
-nbase=$(awk '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == 2 && $5 < 20 && $6 < 10 { n++ } END { print 2 * n }' data.chute)
-nflow=$(( total - nbase ))
+side=${SIDE:-20}
+if ! [[ $side =~ ^[1-9][0-9]{0,3}$ ]] || (( side % 20 != 0 )); then
+  echo "column.sh: SIDE must be a multiple of 20 (d), up to 9980; got '$side'" >&2; exit 2
+fi
+squares=$(( (side / 20) * (side / 20) ))
+# the authors' base is a 20 d x 10 d tile (pre-registration item 1): side/20 x side/10 of them
+nbase=$(awk -v tiles=$(( (side / 20) * (side / 10) )) '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == 2 && $5 < 20 && $6 < 10 { n++ } END { print tiles * n }' data.chute)
+nflow=$(( total * squares - nbase ))
+lags=()
+[ -n "${LAGS:-}" ] && lags=(-var lags "$LAGS")
 lmp=("$(cat lmp.path)")
 [ "$np" -gt 1 ] && lmp=(mpirun -np "$np" "$(cat lmp.path)")
 common=(-in chute.in -var plugin "$runs/chuteplugin.so" -var theta "$theta" -var h "$h"
-  -var zlayer "$zlayer" -var thermo 10000 -screen none)
+  -var lx "$side" -var ly "$side" -var zlayer "$zlayer" -var thermo 10000 -screen none)
 echo "$(date -u +%FT%TZ) column $name theta $theta h $h: $nflow flowing + $nbase base grains, parent $parent" >> progress.log
 count_type() { zcat -f "$1" | awk -v t="$2" '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == t { n++ } END { print n + 0 }'; }
 # PARENT is read by chunk 0 alone: a column whose chunk 0 is done (one made anew from the
@@ -89,7 +104,7 @@ for (( k = 0; k < maxchunks; k++ )); do
   else from=(-var restart "chunk$((k - 1)).restart"); fi
   # (a replica whose restart file was cut short by a kill is measured again: h5mode overwrite)
   if ! restart_complete "rep$k.restart"; then
-    "${lmp[@]}" "${common[@]}" "${from[@]}" -var measure 1 -var h5mode overwrite -var run "$measure" -var out "rep$k" \
+    "${lmp[@]}" "${common[@]}" "${from[@]}" -var measure 1 "${lags[@]}" -var h5mode overwrite -var run "$measure" -var out "rep$k" \
       -var restartevery "$measure" -log "log.rep$k"
     rm -f rep$k.restart.a rep$k.restart.b rep$k.data
   fi
