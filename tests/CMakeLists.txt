@@ -124,6 +124,10 @@ add_test(NAME ChuteInRheologyDefaultsAreTheFit
 add_test(NAME ColumnWithoutAStationaryVerdictIsAMiss
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_miss.sh ${PROJECT_SOURCE_DIR})
 
+# the forecast of when a relaxing column passes the registered rule (bench/validation/forecast.py)
+add_test(NAME ForecastFindsTheRelaxationAndWhenTheRuleIsMet
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/forecast.sh ${PROJECT_SOURCE_DIR})
+
 # issue #12's registered same-state test (bench/validation/same_state.py) on made-up replicas
 add_test(NAME SameStateTestHasTheRegisteredBound
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/same_state.sh ${PROJECT_SOURCE_DIR})
