@@ -128,6 +128,10 @@ add_test(NAME ColumnWithoutAStationaryVerdictIsAMiss
 add_test(NAME ForecastFindsTheRelaxationAndWhenTheRuleIsMet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/forecast.sh ${PROJECT_SOURCE_DIR})
 
+# the pile's correlation time in a column's window (bench/validation/correlation_time.py)
+add_test(NAME CorrelationTimeOfAnAr1PileSpeed
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/correlation_time.sh ${PROJECT_SOURCE_DIR})
+
 # issue #12's registered same-state test (bench/validation/same_state.py) on made-up replicas
 add_test(NAME SameStateTestHasTheRegisteredBound
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/same_state.sh ${PROJECT_SOURCE_DIR})
