@@ -109,4 +109,8 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except OSError as e:  # a log that is missing or unreadable: said, not a traceback
+        print(f"forecast.py: cannot read {e.filename}: {e.strerror}", file=sys.stderr)
+        sys.exit(2)

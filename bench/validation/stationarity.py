@@ -117,4 +117,8 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except OSError as e:  # a log that is missing or unreadable: said, not a traceback
+        print(f"stationarity.py: cannot read {e.filename}: {e.strerror}", file=sys.stderr)
+        sys.exit(2)
