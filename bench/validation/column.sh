@@ -30,6 +30,19 @@ build=${CHUTECORR_BUILD:-$here/build}  # lmp, chuteplugin.so, data.chute (anothe
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 chunk=${CHUNK:-1000000} measure=${MEASURE:-200000} maxchunks=${MAXCHUNKS:-12}
 restart_every=${RESTART_EVERY:-200000}  # restart files inside a chunk, to resume a stopped one
+# the totals per 20 d x 20 d count the base (registration item 2); h = 10's from that item's
+# N = 289 + 440 h, its layer at mid-pile (Appendix B's registration); checked before the run
+# folder is made
+case $h in
+  10) total=4689 zlayer=6.0 ;;
+  20) total=9089 zlayer=11.5 ;;
+  40) total=17889 zlayer=25.0 ;;
+  *) echo "column.sh: H must be 10, 20 or 40" >&2; exit 2 ;;
+esac
+side=${SIDE:-20}
+if ! [[ $side =~ ^[1-9][0-9]{0,3}$ ]] || (( side % 20 != 0 )); then
+  echo "column.sh: SIDE must be a multiple of 20 (d), up to 9980; got '$side'" >&2; exit 2
+fi
 # a finished column is not run again (a chain of columns may be restarted from its top)
 if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
   echo "column.sh: $name finished before ($runs/progress.log); nothing to do" >&2
@@ -56,18 +69,6 @@ fi
 cd "$runs"
 source ./resume.sh  # restart_complete, newest_restart
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-# the totals per 20 d x 20 d count the base (registration item 2); h = 10's from that item's
-# N = 289 + 440 h, its layer at mid-pile (Appendix B's registration)
-case $h in
-  10) total=4689 zlayer=6.0 ;;
-  20) total=9089 zlayer=11.5 ;;
-  40) total=17889 zlayer=25.0 ;;
-  *) echo "column.sh: H must be 10, 20 or 40" >&2; exit 2 ;;
-esac
-side=${SIDE:-20}
-if ! [[ $side =~ ^[1-9][0-9]{0,3}$ ]] || (( side % 20 != 0 )); then
-  echo "column.sh: SIDE must be a multiple of 20 (d), up to 9980; got '$side'" >&2; exit 2
-fi
 squares=$(( (side / 20) * (side / 20) ))
 # the authors' base is a 20 d x 10 d tile (pre-registration item 1): side/20 x side/10 of them
 nbase=$(awk -v tiles=$(( (side / 20) * (side / 10) )) '/^Atoms/ { on = 1; next } /^Velocities/ { exit } on && NF >= 7 && $2 == 2 && $5 < 20 && $6 < 10 { n++ } END { print tiles * n }' data.chute)

@@ -3,8 +3,8 @@
 # docs/validation.md): SIDE=40 H=10 makes a 40 d x 40 d fill of 4 x 4689 grains (registration
 # item 2's N = 289 + 440 h per 20 d x 20 d, the base counted) on 2 x 4 tiles of the authors'
 # 20 d x 10 d base, and measures the layer at z = 6 with the lags asked for. A SIDE that is no
-# whole number of 20 d squares, and an H without a registered count, are refused before anything
-# runs.
+# whole number of 20 d squares, and an H without a registered count, are refused before the run
+# folder is made.
 #   column_side.sh REPO BUILD
 set -euo pipefail
 repo=$1 build=$2
@@ -14,11 +14,12 @@ export CHUTECORR_RUNS=$tmp CHUTECORR_BUILD=$build CHUNK=400 MEASURE=200 RESTART_
 fail() { echo "FAIL: $*"; exit 1; }
 column() { bash "$repo/bench/validation/column.sh" "$@"; }
 for bad in 30 0 abc 40.0 -40 020; do
-  if SIDE=$bad column "tbad$RANDOM" 23 10 rheology > "$tmp/bad.out" 2>&1; then fail "SIDE '$bad' was taken"; fi
+  if SIDE=$bad column tbad 23 10 rheology > "$tmp/bad.out" 2>&1; then fail "SIDE '$bad' was taken"; fi
   grep -q "SIDE must be a multiple of 20" "$tmp/bad.out" || fail "SIDE '$bad': $(cat "$tmp/bad.out")"
 done
-if column thbad 23 30 rheology > "$tmp/bad.out" 2>&1; then fail "H 30 was taken"; fi
+if column tbad 23 30 rheology > "$tmp/bad.out" 2>&1; then fail "H 30 was taken"; fi
 grep -q "H must be 10, 20 or 40" "$tmp/bad.out" || fail "H 30: $(cat "$tmp/bad.out")"
+[ -e "$tmp/columns/tbad" ] && fail "a refused column left a run folder"
 SIDE=40 LAGS="100 200" column tside 23 10 rheology > "$tmp/run.out" 2>&1 ||
   fail "the column failed: $(tail -n 5 "$tmp/run.out")"
 col=$tmp/columns/tside
