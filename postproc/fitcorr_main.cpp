@@ -347,6 +347,11 @@ int main(int argc, char **argv) {
   tab->add_flag("--replicas", replicas,
                 "the files are independent replicas of one state: one column of their mean, the "
                 "standard error across them and the bootstrap bar (md, csv, json)");
+  double lambda_at = NAN;
+  tab->add_option("--lambda-at", lambda_at,
+                  "with --replicas: also lambda of every component at this lag (tau0), e.g. 1 "
+                  "for Appendix B's size test")
+      ->check(kPositive);
   add_analysis_options(tab, opt);
 
   auto *plt = app.add_subcommand(
@@ -488,6 +493,9 @@ int main(int argc, char **argv) {
         std::cout << fitcorr::fit_text(files[0], a);
     } else if (tab->parsed()) {
       if (!output.empty()) refuse_to_replace_a_run_file(output, files);
+      if (tab->count("--lambda-at") > 0 && !replicas)
+        throw Failure{kUsage,
+                      "--lambda-at needs --replicas (one file's lambda at every lag: fitcorr fit)"};
       std::vector<chutecorr::RunAnalysis> runs;
       std::vector<chutecorr::RunMetadata> metas(files.size());
       if (replicas) refuse_copies(files);
@@ -495,7 +503,10 @@ int main(int argc, char **argv) {
       if (replicas) check_replicas(files, metas, runs);
       std::string text;
       try {
-        text = replicas ? fitcorr::replicas_table(files, runs, table_format)
+        const std::vector<fitcorr::TableRow> extra =
+            std::isfinite(lambda_at) ? fitcorr::lambda_rows_at(runs.front(), lambda_at)
+                                     : std::vector<fitcorr::TableRow>{};
+        text = replicas ? fitcorr::replicas_table(files, runs, table_format, extra)
                         : fitcorr::table(files, runs, table_format);
       } catch (const std::invalid_argument &e) {
         throw Failure{kUsage, e.what()};

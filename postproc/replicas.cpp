@@ -19,7 +19,41 @@ std::string fixed(double v, int digits) {
   return o.str();
 }
 
+// The lag of a run at lag_tau (the lags are whole steps, so a relative 1e-9 tells them apart).
+const chutecorr::LagResult *lag_at(const chutecorr::RunAnalysis &a, double lag_tau) {
+  for (const auto &lag : a.lags)
+    if (std::fabs(lag.lag_tau - lag_tau) <= 1e-9 * std::fabs(lag_tau)) return &lag;
+  return nullptr;
+}
+
 }  // namespace
+
+std::vector<TableRow> lambda_rows_at(const chutecorr::RunAnalysis &a, double lag_tau) {
+  const chutecorr::LagResult *lag = lag_at(a, lag_tau);
+  if (lag == nullptr) {
+    std::ostringstream o;
+    o << "--lambda-at " << lag_tau << ": the files have no lag at " << lag_tau << " tau0 (theirs:";
+    for (const auto &l : a.lags) o << " " << l.lag_tau;
+    o << ")";
+    throw std::invalid_argument(o.str());
+  }
+  std::ostringstream at;
+  at << lag_tau;
+  std::vector<TableRow> rows;
+  for (const auto &comp : lag->comps) {
+    const std::string name = comp.name;
+    rows.push_back({"lambda_" + name + "_at", "lambda_" + name + "(dt = " + at.str() + " tau0)/d",
+                    "$\\lambda_{" + name + "}(\\Delta t = " + at.str() + "\\tau_0)/d$",
+                    [name, lag_tau](const chutecorr::RunAnalysis &r) {
+                      if (const chutecorr::LagResult *l = lag_at(r, lag_tau))
+                        for (const auto &c : l->comps)
+                          if (c.name == name) return std::make_pair(c.lambda, c.lambda_err);
+                      return std::make_pair(double(NAN), double(NAN));
+                    },
+                    2});
+  }
+  return rows;
+}
 
 ReplicaStat replica_stat(const std::vector<chutecorr::RunAnalysis> &runs, const TableRow &row) {
   ReplicaStat s;
@@ -49,18 +83,20 @@ ReplicaStat replica_stat(const std::vector<chutecorr::RunAnalysis> &runs, const 
 
 std::string replicas_table(const std::vector<std::string> &files,
                            const std::vector<chutecorr::RunAnalysis> &runs,
-                           const std::string &format) {
+                           const std::string &format, const std::vector<TableRow> &extra) {
   if (runs.size() < 2)
     throw std::invalid_argument(
         "--replicas needs at least two run files (three or more for a "
         "meaningful standard error)");
+  std::vector<TableRow> rows = table_rows();
+  rows.insert(rows.end(), extra.begin(), extra.end());
   std::ostringstream o;
   if (format == "json") {
     nlohmann::json j;
     j["replicas"] = files;
     j["n"] = runs.size();
     j["error_bar"] = "se_replicas: the standard error s/sqrt(n) across the replicas";
-    for (const TableRow &r : table_rows()) {
+    for (const TableRow &r : rows) {
       ReplicaStat s = replica_stat(runs, r);
       nlohmann::json values = nlohmann::json::array();
       for (double v : s.values) values.push_back(json_number(v));
@@ -76,7 +112,7 @@ std::string replicas_table(const std::vector<std::string> &files,
     o << "quantity,mean,se_replicas,se_bootstrap,drift";
     for (const auto &f : files) o << "," << f;
     o << "\n";
-    for (const TableRow &r : table_rows()) {
+    for (const TableRow &r : rows) {
       ReplicaStat s = replica_stat(runs, r);
       o << r.key << "," << fixed(s.mean, r.digits + 2) << "," << fixed(s.se_replicas, r.digits + 2)
         << "," << fixed(s.se_bootstrap, r.digits + 2) << "," << fixed(s.drift, 4);
@@ -93,7 +129,7 @@ std::string replicas_table(const std::vector<std::string> &files,
   o << "\n|---|---|---|---|";
   for (size_t i = 0; i < files.size(); ++i) o << "---|";
   o << "\n";
-  for (const TableRow &r : table_rows()) {
+  for (const TableRow &r : rows) {
     ReplicaStat s = replica_stat(runs, r);
     o << "| " << r.label << " | " << fixed(s.mean, r.digits + 1) << " ± "
       << fixed(s.se_replicas, r.digits + 1) << " | ± " << fixed(s.se_bootstrap, r.digits + 1)

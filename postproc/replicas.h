@@ -24,10 +24,15 @@ struct ReplicaStat {
 // NaN where a replica lacks the value.
 ReplicaStat replica_stat(const std::vector<chutecorr::RunAnalysis> &runs, const TableRow &row);
 
-// md, csv or json: one row per Table I quantity (throws std::invalid_argument otherwise, or for
-// fewer than two replicas).
+// Rows of lambda_ab at one lag (in tau0), one per correlation component of the run: Appendix B
+// compares lambda_xx and lambda_yy at dt = 1 tau0 across replicas, which Table I's rows lack.
+// Throws std::invalid_argument naming the run's lags if none lies at lag_tau.
+std::vector<TableRow> lambda_rows_at(const chutecorr::RunAnalysis &a, double lag_tau);
+
+// md, csv or json: one row per Table I quantity, then the extra rows (throws
+// std::invalid_argument otherwise, or for fewer than two replicas).
 std::string replicas_table(const std::vector<std::string> &files,
                            const std::vector<chutecorr::RunAnalysis> &runs,
-                           const std::string &format);
+                           const std::string &format, const std::vector<TableRow> &extra = {});
 
 }  // namespace fitcorr

@@ -854,6 +854,63 @@ TEST_F(FitcorrCli, AVariableLengthStringAttributeIsRead) {
   EXPECT_EQ(after.out, before.out);
 }
 
+// --replicas --lambda-at: each component's lambda at that lag across replicas. Replicas whose
+// C(r) is the known exponential give the synthetic lambda itself with no scatter; noisy ones give
+// the mean and s/sqrt(n) of each file's own fit (fitcorr fit --format json). A lag the files
+// lack is a usage error listing theirs.
+TEST_F(FitcorrCli, LambdaAtGivesEveryComponentAcrossReplicas) {
+  auto replicas = [&](double noise, const std::string &stem) {
+    std::vector<std::string> files;
+    for (int k = 0; k < 3; ++k) {
+      SyntheticRun s;
+      s.noise = noise;
+      s.seed = 21 + k;
+      s.bagnold_a = 0.3 + 0.01 * k;  // files that differ (in their profiles) even without noise
+      files.push_back(dir + "/" + stem + std::to_string(k) + ".h5");
+      s.write(files.back());
+    }
+    return files;
+  };
+  const SyntheticRun truth;
+  const std::vector<std::string> exact = replicas(0, "exact");
+  Result r = run("table " + exact[0] + " " + exact[1] + " " + exact[2] +
+                 " --replicas --lambda-at 1 --format json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out)["quantities"];
+  for (size_t c = 0; c < truth.comps.size(); ++c) {
+    const auto &q = j["lambda_" + truth.comps[c] + "_at"];
+    EXPECT_NEAR(q["mean"].get<double>(), truth.lambda(static_cast<int>(c), 2), 1e-6) << c;
+    EXPECT_NEAR(q["se_replicas"].get<double>(), 0, 1e-9) << c;
+  }
+  const std::vector<std::string> noisy = replicas(0.02, "noisy");
+  const std::string args = noisy[0] + " " + noisy[1] + " " + noisy[2];
+  Result t = run("table " + args + " --replicas --lambda-at 0.3 --format json --seed 5");
+  ASSERT_EQ(t.code, 0) << t.err;
+  auto q = nlohmann::json::parse(t.out)["quantities"]["lambda_yy_at"];
+  std::vector<double> v;
+  for (const auto &f : noisy) {
+    Result fit = run("fit " + f + " --format json --seed 5");
+    ASSERT_EQ(fit.code, 0) << fit.err;
+    const auto parsed = nlohmann::json::parse(fit.out);  // kept: the loop walks a part of it
+    for (const auto &comp : parsed["lags"][1]["components"])
+      if (comp["name"] == "yy") v.push_back(comp["lambda"]["value"].get<double>());
+  }
+  ASSERT_EQ(v.size(), 3u);
+  const double mean = (v[0] + v[1] + v[2]) / 3;
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  EXPECT_NEAR(q["mean"].get<double>(), mean, 1e-12);
+  EXPECT_NEAR(q["se_replicas"].get<double>(), std::sqrt(ss / 2 / 3), 1e-12);
+  EXPECT_EQ(run("table " + args + " --replicas --lambda-at 0.3").code, 0);
+  EXPECT_EQ(run("table " + args + " --replicas --lambda-at 0.3 --format csv").code, 0);
+  Result none = run("table " + args + " --replicas --lambda-at 0.5");
+  EXPECT_EQ(none.code, 1);
+  EXPECT_NE(
+      none.err.find("--lambda-at 0.5: the files have no lag at 0.5 tau0 (theirs: 0.1 0.3 1 3)"),
+      std::string::npos)
+      << none.err;
+}
+
 // --replicas: the mean and standard error across files equal those computed from each file's own
 // fit (fitcorr fit --format json, an independent path), and the bootstrap bar is sqrt(sum e^2)/n.
 TEST_F(FitcorrCli, ReplicasGiveTheMeanAndTheStandardErrorAcrossFiles) {
@@ -1018,6 +1075,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"FitFormat", "fit FILE --format yaml", "--format"},
         BadOption{"TableReplicasTex", "table FILE FILE --replicas --format tex", "--replicas"},
         BadOption{"TableOneReplica", "table FILE --replicas", "--replicas"},
+        BadOption{"LambdaAtWithoutReplicas", "table FILE --lambda-at 1", "--lambda-at needs"},
+        BadOption{"LambdaAtNaN", "table FILE FILE --replicas --lambda-at nan", "--lambda-at"},
+        BadOption{"LambdaAtZero", "table FILE FILE --replicas --lambda-at 0", "--lambda-at"},
+        BadOption{"LambdaAtNegative", "table FILE FILE --replicas --lambda-at -1", "--lambda-at"},
         BadOption{"NoSubcommandFile", "FILE", "subcommand"},
         BadOption{"ImportLagNaN", "import FILE --lags nan -o x.h5", "--lags"},
         BadOption{"ImportLagNegative", "import FILE --lags 200,-5 -o x.h5", "--lags"},
