@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "analysis.h"
@@ -194,6 +195,18 @@ chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOp
         kNoFit,
         path + ": no correlation function could be fitted (non-positive C or too few points)"};
   return a;
+}
+
+// The analysis's warnings (a leaking base, grains above the profiles, a strain beyond the lags,
+// ...) of a file whose numbers go into a table or figures: fit prints them in its own output,
+// table and plot dropped them, and a Table I column could be read without them. A file given
+// more than once has them said once.
+void say_warnings(const std::string &path, const chutecorr::RunAnalysis &a) {
+  static std::set<std::string> said;
+  for (const auto &w : a.warnings) {
+    const std::string line = "fitcorr: " + path + ": warning: " + w;
+    if (said.insert(line).second) std::cerr << line << "\n";
+  }
 }
 
 // Whether two files hold the same bytes (one file twice, a link or a copy): told before any
@@ -501,6 +514,7 @@ int main(int argc, char **argv) {
       if (replicas) refuse_copies(files);
       for (size_t i = 0; i < files.size(); ++i) runs.push_back(load(files[i], opt, &metas[i]));
       if (replicas) check_replicas(files, metas, runs);
+      for (size_t i = 0; i < files.size(); ++i) say_warnings(files[i], runs[i]);
       std::string text;
       try {
         const std::vector<fitcorr::TableRow> extra =
@@ -527,7 +541,10 @@ int main(int argc, char **argv) {
                                      : hstop_text(brackets, hstop_theta, paper));
     } else if (plt->parsed()) {
       std::vector<chutecorr::RunAnalysis> runs;
-      for (const auto &f : files) runs.push_back(load(f, opt));
+      for (const auto &f : files) {
+        runs.push_back(load(f, opt));
+        say_warnings(f, runs.back());
+      }
       const int made = mkdir(output.c_str(), 0755), why = errno;
       struct stat st;
       if (stat(output.c_str(), &st) == 0 && !S_ISDIR(st.st_mode))

@@ -96,6 +96,27 @@ TEST_F(FitcorrCli, FirstBlocksBeyondTheFileIsSaid) {
   EXPECT_EQ((fewer.out + fewer.err).find("--first-blocks"), std::string::npos) << fewer.out;
 }
 
+// The analysis's warnings reach the user of table and plot too (on standard error, the table
+// on standard output unchanged): they printed a Table I column or figures without them, as here
+// a lambda_yy asked at a strain beyond every lag ("-" without a word)
+TEST_F(FitcorrCli, TableAndPlotSayTheAnalysisWarnings) {
+  const std::string beyond = "the requested strain (--epsilon 1000) lies more than one lag";
+  Result quiet = run("table " + file + " --bootstrap 10");
+  ASSERT_EQ(quiet.code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find(beyond), std::string::npos) << quiet.err;
+  Result t = run("table " + file + " --bootstrap 10 --epsilon 1000");
+  ASSERT_EQ(t.code, 0) << t.err;
+  EXPECT_NE(t.err.find("fitcorr: " + file + ": warning: " + beyond), std::string::npos) << t.err;
+  EXPECT_EQ(t.out.find("warning"), std::string::npos) << t.out;
+  Result first = run("table " + file + " --bootstrap 10 --first-blocks 1000 --format json");
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_NE(first.err.find("--first-blocks 1000: the file holds"), std::string::npos) << first.err;
+  EXPECT_NO_THROW((void)nlohmann::json::parse(first.out));
+  Result p = run("plot " + file + " -o " + dir + "/warned --bootstrap 10 --epsilon 1000");
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_NE(p.err.find(beyond), std::string::npos) << p.err;
+}
+
 TEST_F(FitcorrCli, TableInEveryFormat) {
   Result md = run("table " + file + " " + file + " --bootstrap 10");
   ASSERT_EQ(md.code, 0) << md.err;

@@ -7,11 +7,17 @@
 # printed nan/inf with exit 0; and the options whose value was taken (exit 0), with the figures
 # it gave, to be read: should the value have been taken? OUT/results.json holds every run.
 # Not in ctest (minutes).
-#   cli_mutations.py RUNFILE CORR.txt PROF.txt FITCORR OUT
+#   cli_mutations.py RUNFILE CORR.txt PROF.txt FITCORR OUT [REPLICA_A REPLICA_B]
+# REPLICA_A and REPLICA_B, two replicas of one measurement that fitcorr can fit (a column's
+# repK.h5 and repK+1.h5), let the --replicas cases reach the analysis; without them RUNFILE is
+# given twice, and refused as a copy before any option is used. PROBE_ONLY=replicas (or fit,
+# table, plot, import) runs one base's cases alone.
 import json, os, shutil, subprocess, sys
 
 run_file, corr, prof, fitcorr, out = sys.argv[1:6]
 run_file, corr, prof, fitcorr = (os.path.abspath(p) for p in (run_file, corr, prof, fitcorr))
+pair = [os.path.abspath(p) for p in sys.argv[6:8]] if len(sys.argv) > 7 else [run_file, run_file]
+only = os.environ.get('PROBE_ONLY')
 os.makedirs(out, exist_ok=True)
 values = ['nan', 'inf', '-inf', '-1', '0', '1e-300', '1e300', '2147483648', '1e6', '', 'abc',
           '0x10', '1e3', '0.25', '3', '-0', '1,2']
@@ -22,7 +28,7 @@ fast = ['--bootstrap', '20']  # a quick bootstrap unless the option under test i
 bases = {
     'fit': ['fit', run_file, '--format', 'json'],
     'table': ['table', run_file, '--format', 'json'],
-    'replicas': ['table', run_file, run_file, '--replicas', '--format', 'json'],
+    'replicas': ['table'] + pair + ['--replicas', '--format', 'json'],
     'plot': ['plot', run_file, '-o', 'figs'],
 }
 imports = ['import', corr, '--lags', '10,30', '--dt', '0.01', '--theta', '25', '--z-layer', '5',
@@ -50,6 +56,8 @@ def cases():
         for opt in ['--format'] + (['-o'] if name != 'fit' else []):
             for v in ['', 'xml', '/', '/nonexistent/dir/f', '.', 'a\nb']:
                 yield name, opt + '=' + repr(v), with_option(base, opt, v)
+    for v in values + ['0.2', '0.2000000001']:  # 0.2 tau0: a lag of the columns' replicas
+        yield 'replicas', '--lambda-at=' + v, with_option(bases['replicas'], '--lambda-at', v)
     for opt in import_options:
         for v in values + ['10,10', '30,10', '10,-1', '10,1e300', '10', 'xx,yy', '/nonexistent']:
             yield 'import', opt + '=' + v, with_option(imports, opt, v)
@@ -83,7 +91,7 @@ def judge(args, folder):
 
 
 results = []
-for i, (name, what, args) in enumerate(cases()):
+for i, (name, what, args) in enumerate(c for c in cases() if only in (None, c[0])):
     folder = os.path.join(out, str(i))
     shutil.rmtree(folder, ignore_errors=True)
     os.makedirs(folder)
