@@ -11,14 +11,13 @@ the function's first zero. Fluctuations slower than the window are only partly s
   correlation_time.py [--window STEPS] [--json OUT] LOG [LOG ...]
 """
 import argparse
-import json
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stationarity import COLUMNS, thermo_rows  # noqa: E402
+from stationarity import COLUMNS, print_json, run_main, thermo_rows  # noqa: E402
 
 
 def autocorrelation(x):
@@ -67,17 +66,9 @@ def main():
     a = ap.parse_args()
     if not a.window > 0:
         ap.error("--window must be positive")
-    text = json.dumps(correlation_times(a.logs, a.window), indent=1)
-    if a.json:
-        with open(a.json, "w") as f:
-            f.write(text + "\n")
-    print(text)
+    print_json(correlation_times(a.logs, a.window), a.json)
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except OSError as e:  # a log that is missing or unreadable: said, not a traceback
-        print(f"correlation_time.py: cannot read {e.filename}: {e.strerror}", file=sys.stderr)
-        sys.exit(2)
+    run_main(main, "correlation_time.py")

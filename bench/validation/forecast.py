@@ -14,7 +14,6 @@ verdict, and a relaxation slower than the fit window can see is not in it.
               [--json OUT] LOG [LOG ...]
 """
 import argparse
-import json
 import math
 import os
 import sys
@@ -22,7 +21,8 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from stationarity import BLOCKS, COLUMNS, LIMIT, drift, thermo_rows  # noqa: E402
+from stationarity import (BLOCKS, COLUMNS, LIMIT, drift, print_json, run_main,  # noqa: E402
+                          thermo_rows)
 
 SAMPLE = 10000  # fix chute/base's thermo interval in the columns' logs
 
@@ -100,17 +100,9 @@ def main():
         fits = out["fits"]
         out.setdefault("drifts_at", {})[str(int(at))] = judged_drifts(
             fits, rows[0][0], at, rows[-1][0], a.span)
-    text = json.dumps(out, indent=1)
-    if a.json:
-        with open(a.json, "w") as f:
-            f.write(text + "\n")
-    print(text)
+    print_json(out, a.json)
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except OSError as e:  # a log that is missing or unreadable: said, not a traceback
-        print(f"forecast.py: cannot read {e.filename}: {e.strerror}", file=sys.stderr)
-        sys.exit(2)
+    run_main(main, "forecast.py")

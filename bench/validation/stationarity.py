@@ -95,6 +95,24 @@ def verdict_of_rows(rows, span=0):
     return out
 
 
+def print_json(obj, path=None):
+    """Prints OBJ as JSON, and writes it to PATH too if one is given."""
+    text = json.dumps(obj, indent=1)
+    if path:
+        with open(path, "w") as f:
+            f.write(text + "\n")
+    print(text)
+
+
+def run_main(main, prog):
+    """sys.exit(main()); a log that is missing or unreadable is said, not a traceback."""
+    try:
+        sys.exit(main())
+    except OSError as e:
+        print(f"{prog}: cannot read {e.filename}: {e.strerror}", file=sys.stderr)
+        sys.exit(2)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--span", type=float, default=0)
@@ -107,18 +125,9 @@ def main():
         first = first_stationary(a.logs, span=a.span)
         print(first if first is not None else "none")
         return 0
-    v = verdict(a.logs, a.span)
-    text = json.dumps(v, indent=1)
-    if a.json:
-        with open(a.json, "w") as f:
-            f.write(text + "\n")
-    print(text)
+    print_json(verdict(a.logs, a.span), a.json)
     return 0
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except OSError as e:  # a log that is missing or unreadable: said, not a traceback
-        print(f"stationarity.py: cannot read {e.filename}: {e.strerror}", file=sys.stderr)
-        sys.exit(2)
+    run_main(main, "stationarity.py")
