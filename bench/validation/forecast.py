@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from stationarity import (BLOCKS, COLUMNS, LIMIT, drift, print_json, run_main,  # noqa: E402
-                          thermo_rows)
+                          thermo_rows, window_steps)
 
 SAMPLE = 10000  # fix chute/base's thermo interval in the columns' logs
 
@@ -50,13 +50,12 @@ def curve(fit, steps, t_last):
 
 def judged_drifts(fits, first, end, t_last, span):
     """stationarity.py's drifts of the fitted curves over the window that ends at END."""
-    window = max(2e6, 0.2 * (end - first), span)
-    start = end - window
+    start = end - window_steps(first, end, span)
     steps = list(range(int(math.ceil(start / SAMPLE)) * SAMPLE, int(end) + 1, SAMPLE))
     return {name: drift(steps, curve(f, steps, t_last))[0] for name, f in fits.items()}
 
 
-def forecast(paths, fit_steps=3e6, span=3e6, until=3e7, every=1e5, upto=None):
+def forecast(paths, fit_steps=3e6, span=3e6, until=3e7, every=1e5, upto=None, at=()):
     rows = [r for r in thermo_rows(paths) if upto is None or r[0] <= upto]
     if len(rows) < 2 * BLOCKS:
         raise SystemExit("forecast.py: too few thermo rows")
@@ -75,6 +74,8 @@ def forecast(paths, fit_steps=3e6, span=3e6, until=3e7, every=1e5, upto=None):
             break
         end += every
     out["drifts_now"] = judged_drifts(fits, first, last, last, span)
+    for end in at:
+        out.setdefault("drifts_at", {})[str(int(end))] = judged_drifts(fits, first, end, last, span)
     return out
 
 
@@ -94,12 +95,7 @@ def main():
     a = ap.parse_args()
     if not (a.fit > 0 and a.until > 0 and a.span >= 0):
         ap.error("--fit and --until must be positive, --span not negative")
-    out = forecast(a.logs, a.fit, a.span, a.until, upto=a.upto)
-    rows = [r for r in thermo_rows(a.logs) if a.upto is None or r[0] <= a.upto]
-    for at in a.at:
-        fits = out["fits"]
-        out.setdefault("drifts_at", {})[str(int(at))] = judged_drifts(
-            fits, rows[0][0], at, rows[-1][0], a.span)
+    out = forecast(a.logs, a.fit, a.span, a.until, upto=a.upto, at=a.at)
     print_json(out, a.json)
     return 0
 

@@ -75,11 +75,16 @@ def first_stationary(paths, every=100000, span=0):
     return None
 
 
+def window_steps(first, last, span=0):
+    """The registered window ending at LAST: max(2e6 steps, 20 % of the run, the replicas' span)."""
+    return max(2e6, 0.2 * (last - first), span)
+
+
 def verdict_of_rows(rows, span=0):
     if len(rows) < 2 * BLOCKS:
         return {"verdict": "unknown", "reason": "too few thermo rows"}
     first, last = rows[0][0], rows[-1][0]
-    window = max(2e6, 0.2 * (last - first), span)
+    window = window_steps(first, last, span)
     if last - first < window:
         return {"verdict": "unknown", "reason": f"{last - first:.0f} steps, window {window:.0f}",
                 "steps": last - first}
