@@ -124,6 +124,10 @@ add_test(NAME ChuteInRheologyDefaultsAreTheFit
 add_test(NAME ColumnWithoutAStationaryVerdictIsAMiss
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_miss.sh ${PROJECT_SOURCE_DIR})
 
+# archive_column.sh keeps a column's ended and resumed logs, not the running chunk's
+add_test(NAME ArchiveLeavesOutTheRunningChunksLog
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/archive_column.sh ${PROJECT_SOURCE_DIR})
+
 # the forecast of when a relaxing column passes the registered rule (bench/validation/forecast.py)
 add_test(NAME ForecastFindsTheRelaxationAndWhenTheRuleIsMet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/forecast.sh ${PROJECT_SOURCE_DIR})

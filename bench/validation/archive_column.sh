@@ -24,8 +24,23 @@ mkdir -p "$out"
 scrub() { sed -e "s|${CHUTECORR_RUNS:-$HOME/chutecorr-runs}|\$CHUTECORR_RUNS|g" \
   -e "s|${CHUTECORR_CACHE:-$HOME/.cache/chutecorr}|\$CHUTECORR_CACHE|g" -e "s|$here/|\$CHUTECORR_SOURCE/|g" \
   -e "s|$HOME|\$HOME|g" "$1"; }
+# A log LAMMPS has not ended ("Total wall time") with no resume log after it is the chunk's or
+# replica's that runs now (or was cut short and has not gone on yet): it is left out, since the
+# state kept is that of the last finished chunk, and column_from_git.sh runs that chunk again. A
+# cut log that a log.NAME.resumeN follows is the record of the steps before the cut, and is kept.
+running_log() {
+  grep -q "Total wall time" "$1" && return 1
+  local next=$1.resume0
+  [[ $1 == *.resume* ]] && next=${1%.resume*}.resume$(( ${1##*.resume} + 1 ))
+  [ ! -e "$next" ]
+}
 for f in "$runs"/log.* "$runs"/progress.log "$runs"/verdict.json; do
-  [ -f "$f" ] && scrub "$f" > "$out/$(basename "$f")"
+  [ -f "$f" ] || continue
+  if [[ ${f##*/} == log.* ]] && running_log "$f"; then
+    echo "archive_column.sh: $name: ${f##*/} left out (running, or cut short without a resume log)"
+    continue
+  fi
+  scrub "$f" > "$out/$(basename "$f")"
 done
 if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
   last=$(( done_chunks - 1 ))

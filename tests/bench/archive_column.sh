@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# bench/validation/archive_column.sh keeps a column's logs but not the one of the chunk or replica
+# running now: in a tree of its own, a made-up column "x" with two finished chunks (chunk 0 killed
+# once and resumed), replica 2 ended and chunk 2 running. The logs LAMMPS ended and the killed one
+# a resume log follows are archived (paths scrubbed); chunk 2's is left out, with a message; the
+# state is filed at 2e6 steps.
+#   archive_column.sh REPO
+set -euo pipefail
+repo=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+tree=$tmp/tree
+mkdir -p "$tree/bench/validation" "$tree/inputs/states"
+cp "$repo/bench/lib.sh" "$repo/bench/resume.sh" "$tree/bench/"
+cp "$repo/bench/validation/archive_column.sh" "$tree/bench/validation/"
+export CHUTECORR_RUNS=$tmp/runs
+runs=$CHUTECORR_RUNS/columns/x
+mkdir -p "$runs"
+ended() { printf 'LAMMPS (29 Sep 2021)\nread from %s/columns/x\nTotal wall time: 0:01:00\n' "$CHUTECORR_RUNS" > "$runs/$1"; }
+cut() { printf 'LAMMPS (29 Sep 2021)\nStep Atoms\n 1200000 9089\n' > "$runs/$1"; }
+ended log.rep0; cut log.chunk0; ended log.chunk0.resume0
+ended log.rep1; cut log.chunk1; cut log.chunk1.resume0; ended log.chunk1.resume1
+ended log.rep2; cut log.chunk2
+echo gz > "$runs/state.data.gz"
+touch "$runs/chunk0.done" "$runs/chunk1.done"
+echo "column x theta 25 h 20" > "$runs/progress.log"
+bash "$tree/bench/validation/archive_column.sh" x > "$tmp/out" 2>&1 || fail "archive: $(cat "$tmp/out")"
+out=$tree/bench/validation/logs/columns/x
+for f in log.rep0 log.chunk0 log.chunk0.resume0 log.rep1 log.chunk1 log.chunk1.resume0 log.chunk1.resume1 \
+  log.rep2 progress.log; do
+  [ -f "$out/$f" ] || fail "$f not archived"
+done
+[ -e "$out/log.chunk2" ] && fail "the running chunk's log was archived"
+grep -q "log.chunk2 left out" "$tmp/out" || fail "no word of the log left out: $(cat "$tmp/out")"
+[ "$(grep -c "left out" "$tmp/out")" = 1 ] || fail "more than one log left out: $(cat "$tmp/out")"
+grep -q "$tmp" "$out/log.rep0" && fail "a machine path was archived"
+[ "$(cat "$tree/inputs/states/x.steps")" = 2000000 ] || fail "steps $(cat "$tree/inputs/states/x.steps")"
+echo "archive_column.sh: the ended and the resumed logs kept, the running chunk's left out"
