@@ -128,6 +128,10 @@ add_test(NAME ColumnWithoutAStationaryVerdictIsAMiss
 add_test(NAME ArchiveLeavesOutTheRunningChunksLog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/archive_column.sh ${PROJECT_SOURCE_DIR})
 
+# the pile's block means each session reports (bench/validation/stationarity.py --means)
+add_test(NAME BlockMeansCountEachStepOnce
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/block_means.sh ${PROJECT_SOURCE_DIR})
+
 # the forecast of when a relaxing column passes the registered rule (bench/validation/forecast.py)
 add_test(NAME ForecastFindsTheRelaxationAndWhenTheRuleIsMet
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/forecast.sh ${PROJECT_SOURCE_DIR})

@@ -12,6 +12,9 @@ standard errors; else "unknown".
 
   stationarity.py [--span STEPS] [--json OUT] LOG [LOG ...]
   stationarity.py --first-stationary LOG [LOG ...]   the first end step it would have said so
+  stationarity.py --means EVERY [--since STEP] LOG [LOG ...]
+      the pile's means over blocks of EVERY steps (end - EVERY, end], end a multiple of EVERY
+      after STEP, with the number of thermo rows in each (a block part-logged has fewer)
 """
 import argparse
 import json
@@ -100,6 +103,24 @@ def verdict_of_rows(rows, span=0):
     return out
 
 
+def block_means(rows, every, since=0):
+    """The means of each pile quantity over the rows in (end - EVERY, end], for each end that is a
+    multiple of EVERY above SINCE and at most the last row's step; "rows" is how many rows each
+    mean is of, so that a block the logs hold only a part of shows itself."""
+    blocks = {}
+    for r in rows:
+        end = -(-int(r[0]) // every) * every  # the multiple of EVERY at or above the row's step
+        if end > since and end <= rows[-1][0]:
+            blocks.setdefault(end, []).append(r)
+    out = []
+    for end in sorted(blocks):
+        block = {"end": end, "rows": len(blocks[end])}
+        for name, col in COLUMNS.items():
+            block[name] = sum(r[col] for r in blocks[end]) / len(blocks[end])
+        out.append(block)
+    return out
+
+
 def print_json(obj, path=None):
     """Prints OBJ as JSON, and writes it to PATH too if one is given."""
     text = json.dumps(obj, indent=1)
@@ -124,8 +145,18 @@ def main():
     ap.add_argument("--json")
     ap.add_argument("--first-stationary", action="store_true",
                     help="print the first end step (every 1e5 from 2e6) with a stationary verdict")
+    ap.add_argument("--means", type=float, metavar="EVERY",
+                    help="print the pile's block means over EVERY steps instead of the verdict")
+    ap.add_argument("--since", type=float, default=0, help="with --means: blocks ending after STEP")
     ap.add_argument("logs", nargs="+")
     a = ap.parse_args()
+    if a.means is not None:
+        if not (math.isfinite(a.means) and a.means >= 1 and a.means == int(a.means)):
+            ap.error("--means: EVERY must be a whole, positive number of steps")
+        if not math.isfinite(a.since):
+            ap.error("--since: STEP must be a finite number")
+        print_json(block_means(thermo_rows(a.logs), int(a.means), a.since))
+        return 0
     if a.first_stationary:
         first = first_stationary(a.logs, span=a.span)
         print(first if first is not None else "none")
