@@ -147,10 +147,18 @@ def main():
                     help="print the first end step (every 1e5 from 2e6) with a stationary verdict")
     ap.add_argument("--means", type=float, metavar="EVERY",
                     help="print the pile's block means over EVERY steps instead of the verdict")
-    ap.add_argument("--since", type=float, default=0, help="with --means: blocks ending after STEP")
+    ap.add_argument("--since", type=float, help="with --means: blocks ending after STEP")
     ap.add_argument("logs", nargs="+")
     a = ap.parse_args()
+    # an option the chosen output does not use is a usage error, not ignored without a word
+    if a.means is None and a.since is not None:
+        ap.error("--since: only with --means")
+    if a.means is not None and (a.span or a.json or a.first_stationary):
+        ap.error("--means: not with --span, --json or --first-stationary")
+    if a.first_stationary and a.json:
+        ap.error("--json: not with --first-stationary")
     if a.means is not None:
+        a.since = 0 if a.since is None else a.since
         if not (math.isfinite(a.means) and a.means >= 1 and a.means == int(a.means)):
             ap.error("--means: EVERY must be a whole, positive number of steps")
         if not math.isfinite(a.since):

@@ -2,7 +2,8 @@
 # stationarity.py --means: the pile's means over blocks of 2.5e5 steps, on made-up logs whose
 # <v_x> at step s is s/1e4 (so a full block ending at E has the mean E/1e4 - 12, of 25 rows), read
 # as column.sh passes them: a chunk cut at 6e5 and its resume log repeating 5e5-6e5 (each step
-# counted once), and a gap (7.1e5-7.5e5 never logged) that the block's row count shows.
+# counted once), and a gap (7.1e5-7.5e5 never logged) that the block's row count shows; options
+# the chosen output does not use (--since without --means, ...) are refused by name.
 #   block_means.sh REPO
 set -euo pipefail
 repo=$1
@@ -20,6 +21,18 @@ log "$tmp/log.chunk0" 0 600000
 log "$tmp/log.chunk0.resume0" 500000 1000000 710000 750000
 /usr/bin/python3 "$repo/bench/validation/stationarity.py" --means 2.5e5 --since 2.5e5 \
   "$tmp/log.chunk0" "$tmp/log.chunk0.resume0" > "$tmp/means.json"
+# an option the chosen output does not use is a usage error naming it, not ignored
+refuse() {  # refuse WORD ARGS...: exit 2 and a message naming WORD
+  local word=$1; shift
+  if /usr/bin/python3 "$repo/bench/validation/stationarity.py" "$@" "$tmp/log.chunk0" 2> "$tmp/err" > /dev/null; then
+    echo "stationarity.py $* was not refused" >&2; exit 1; fi
+  grep -q -- "$word" "$tmp/err" || { echo "stationarity.py $*: no $word in: $(cat "$tmp/err")" >&2; exit 1; }
+}
+refuse --since --since 2.5e5
+refuse --means --means 2.5e5 --span 3e6
+refuse --means --means 2.5e5 --json "$tmp/v.json"
+refuse --means --means 2.5e5 --first-stationary
+refuse --json --first-stationary --json "$tmp/v.json"
 /usr/bin/python3 - "$tmp/means.json" << 'PY'
 import json, sys
 got = json.load(open(sys.argv[1]))
