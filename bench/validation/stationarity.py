@@ -155,6 +155,8 @@ def main():
         ap.error("--since: only with --means")
     if a.means is not None and (a.span or a.json or a.first_stationary):
         ap.error("--means: not with --span, --json or --first-stationary")
+    if not (math.isfinite(a.span) and a.span >= 0):
+        ap.error("--span: STEPS must be a finite number >= 0")  # max() would drop a nan unseen
     if a.first_stationary and a.json:
         ap.error("--json: not with --first-stationary")
     if a.means is not None:

@@ -33,6 +33,9 @@ refuse --means --means 2.5e5 --span 3e6
 refuse --means --means 2.5e5 --json "$tmp/v.json"
 refuse --means --means 2.5e5 --first-stationary
 refuse --json --first-stationary --json "$tmp/v.json"
+refuse --span --span nan
+refuse --span --span -1
+refuse --span --span inf
 /usr/bin/python3 - "$tmp/means.json" << 'PY'
 import json, sys
 got = json.load(open(sys.argv[1]))
