@@ -25,6 +25,7 @@ from stationarity import (BLOCKS, COLUMNS, LIMIT, drift, print_json, run_main,  
                           thermo_rows, window_steps)
 
 SAMPLE = 10000  # fix chute/base's thermo interval in the columns' logs
+MAX_STEP = 1e8  # the furthest end step looked at: 8x a column's 12 chunks
 
 
 def fit_exponential(t, q, t_last):
@@ -61,6 +62,9 @@ def forecast(paths, fit_steps=3e6, span=3e6, until=3e7, every=1e5, upto=None, at
         raise SystemExit("forecast.py: too few thermo rows")
     first, last = rows[0][0], rows[-1][0]
     sel = [r for r in rows if r[0] >= last - fit_steps]
+    if len(sel) < 2 * BLOCKS:
+        raise SystemExit(f"forecast.py: --fit {fit_steps:g} holds {len(sel)} thermo rows, "
+                         f"fewer than {2 * BLOCKS}")
     fits = {name: fit_exponential([r[0] for r in sel], [r[col] for r in sel], last)
             for name, col in COLUMNS.items()}
     out = {"first_step": int(first), "last_step": int(last), "fit_steps": int(last - sel[0][0]),
@@ -75,6 +79,8 @@ def forecast(paths, fit_steps=3e6, span=3e6, until=3e7, every=1e5, upto=None, at
         end += every
     out["drifts_now"] = judged_drifts(fits, first, last, last, span)
     for end in at:
+        if end <= first:
+            raise SystemExit(f"forecast.py: --at {end:g} is not after the logs' first step {first:g}")
         out.setdefault("drifts_at", {})[str(int(end))] = judged_drifts(fits, first, end, last, span)
     return out
 
@@ -93,8 +99,19 @@ def main():
     ap.add_argument("--json")
     ap.add_argument("logs", nargs="+")
     a = ap.parse_args()
-    if not (a.fit > 0 and a.until > 0 and a.span >= 0):
-        ap.error("--fit and --until must be positive, --span not negative")
+    # bounded before use: each end step looked at builds its window's steps (a span or an until
+    # of 1e30 was a hang or a MemoryError, a nan or inf --at a traceback)
+    if not 0 < a.until <= MAX_STEP:
+        ap.error(f"--until: STEPS must be in (0, {MAX_STEP:.0e}]")
+    if not 0 <= a.span <= a.until:
+        ap.error("--span: STEPS must be from 0 to --until")
+    if not a.fit > 0:
+        ap.error("--fit: STEPS must be positive")
+    if a.upto is not None and not 0 <= a.upto <= MAX_STEP:
+        ap.error(f"--upto: STEPS must be in [0, {MAX_STEP:.0e}]")
+    for end in a.at:
+        if not 0 < end <= a.until:
+            ap.error(f"--at: {end:g} is not a step in (0, --until]")
     out = forecast(a.logs, a.fit, a.span, a.until, upto=a.upto, at=a.at)
     print_json(out, a.json)
     return 0

@@ -4,7 +4,7 @@
 # steps: the fit finds the time scale and the level, and the forecast is the first end step at
 # which the registered rule, applied here by a separate computation of the noise-free curves
 # (numpy's polyfit through 10 block means of each window), gives every |drift| below 1 %.
-# A flat pile is forecast stationary at its last step.
+# A flat pile is forecast stationary at its last step. Out-of-bounds options are refused by name.
 #   forecast.sh REPO
 set -euo pipefail
 repo=$1
@@ -58,6 +58,14 @@ assert abs(at["8000000"]["vx"] - rule(vx, 8e6)) < 2e-4, (at, rule(vx, 8e6))
 flat = json.loads(subprocess.run([sys.executable, tool, f"{tmp}/flat.log"], check=True,
                                  capture_output=True, text=True).stdout)
 assert flat["stationary_at"] == 5000000, flat
+# a step option out of its bounds is refused by name, before any window is built (a --span or
+# --until of 1e30 was a hang, a nan --at a traceback)
+for bad, word in [(["--until", "1e30"], "--until"), (["--span", "inf"], "--span"),
+                  (["--at", "nan"], "--at"), (["--at", "-1"], "--at"), (["--upto", "nan"], "--upto"),
+                  (["--fit", "nan"], "--fit"), (["--fit", "1"], "--fit")]:
+    r = subprocess.run([sys.executable, tool, *bad, f"{tmp}/relax.log"], capture_output=True,
+                       text=True, timeout=60)
+    assert r.returncode != 0 and word in r.stderr and "Traceback" not in r.stderr, (bad, r)
 print(f"PASS: tau {fit['tau']:.3g} (2e6), level {fit['level']:.4f} (10), "
       f"stationary at {out['stationary_at']} (the rule apart: {expect:.0f})")
 EOF
