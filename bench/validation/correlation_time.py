@@ -19,6 +19,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from stationarity import COLUMNS, print_json, run_main, thermo_rows  # noqa: E402
 
+MIN_ROWS = 40  # thermo rows in the window: Sokal's sum runs to a quarter of them
+
 
 def autocorrelation(x):
     x = np.asarray(x, float)
@@ -41,15 +43,21 @@ def integrated_time(acf):
 
 def correlation_times(paths, window=3e6):
     rows = thermo_rows(paths)
-    if len(rows) < 40:
+    if not rows:
         raise SystemExit("correlation_time.py: too few thermo rows")
     last = rows[-1][0]
     sel = [r for r in rows if r[0] >= last - window]
+    if len(sel) < MIN_ROWS:  # fewer gave a time from a handful of samples, or numpy's SVD error
+        raise SystemExit(f"correlation_time.py: --window {window:g} holds {len(sel)} thermo rows, "
+                         f"fewer than {MIN_ROWS}")
     steps = np.array([r[0] for r in sel])
     dt = float(np.median(np.diff(steps)))
     out = {"last_step": int(last), "window_steps": int(steps[-1] - steps[0]), "sample_steps": dt}
     for name in ("vx", "ke"):
-        acf = autocorrelation([r[COLUMNS[name]] for r in sel])
+        values = [r[COLUMNS[name]] for r in sel]
+        if np.ptp(values) == 0:
+            raise SystemExit(f"correlation_time.py: the pile's {name} does not change in the window")
+        acf = autocorrelation(values)
         tau, m = integrated_time(acf)
         negative = np.nonzero(acf < 0)[0]
         out[name] = {"tau_int_steps": tau * dt, "summed_to_steps": m * dt,

@@ -72,6 +72,8 @@ def first_stationary(paths, every=100000, span=0):
     """The first end step (on a grid of EVERY steps from 2e6) at which the verdict over the rows
     up to it would have said stationary, or None."""
     rows = thermo_rows(paths)
+    if len(rows) < 2 * BLOCKS:
+        raise SystemExit("stationarity.py: too few thermo rows")
     for end in range(2000000, int(rows[-1][0]) + 1, every):
         if verdict_of_rows([r for r in rows if r[0] <= end], span)["verdict"] == "stationary":
             return end

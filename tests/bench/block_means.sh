@@ -34,6 +34,10 @@ refuse --means --means 2.5e5 --json "$tmp/v.json"
 refuse --means --means 2.5e5 --first-stationary
 refuse --json --first-stationary --json "$tmp/v.json"
 refuse --span --span nan
+: > "$tmp/empty.log"
+if /usr/bin/python3 "$repo/bench/validation/stationarity.py" --first-stationary "$tmp/empty.log" 2> "$tmp/err"; then
+  echo "--first-stationary of an empty log was not refused" >&2; exit 1; fi
+grep -q "too few thermo rows" "$tmp/err" || { echo "empty log: $(cat "$tmp/err")" >&2; exit 1; }
 refuse --span --span -1
 refuse --span --span inf
 /usr/bin/python3 - "$tmp/means.json" << 'PY'
