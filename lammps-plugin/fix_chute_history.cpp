@@ -64,7 +64,7 @@ FixChuteHistory::FixChuteHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   FixChuteHistory::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+  for (int i = 0; i < atom->nlocal; ++i) FixChuteHistory::set_arrays(i);  // no dispatch yet
   positions_step_ = update->ntimestep;
 }
 

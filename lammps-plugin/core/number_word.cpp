@@ -16,7 +16,7 @@ std::string why_not_arithmetic(const std::string &text) {
   bool any_number = false;
   for (const char *p = text.c_str(); *p != '\0';) {
     const unsigned char c = static_cast<unsigned char>(*p);
-    if (std::isspace(c)) {
+    if (std::isspace(c) || std::strchr(kOperators, c) != nullptr) {
       ++p;
     } else if (std::isdigit(c) || c == '.') {
       char *end = nullptr;
@@ -27,8 +27,6 @@ std::string why_not_arithmetic(const std::string &text) {
       if (!std::isfinite(v)) return token + " is beyond the range of a double";
       any_number = true;
       p = end;
-    } else if (std::strchr(kOperators, c) != nullptr) {
-      ++p;
     } else {
       return kNotANumber;
     }
