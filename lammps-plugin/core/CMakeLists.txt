@@ -14,7 +14,9 @@ add_library(chutecorr_core STATIC
   correlation.cpp
   correlation_kernels.cpp
   block.cpp
+  hdf5_io.cpp
   runfile.cpp
+  runfile_writer.cpp
   memory_budget.cpp
   run_description.cpp
   profile.cpp
