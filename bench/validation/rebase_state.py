@@ -7,8 +7,12 @@ data file without a base. fix chute/base ... bfile then lays the new base under 
 spins are kept, so the flow goes on from where it was.
 
   rebase_state.py STATE.data[.gz] BASE.data N_FLOW OUT.data
+
+OUT is written under OUT.part and renamed when complete (a killed run leaves no half state under
+its name, which column.sh would take as made); an OUT that is STATE or BASE is refused.
 """
 import gzip
+import os
 import sys
 
 
@@ -36,22 +40,30 @@ def sections(lines):
 
 def main(state, base, n_flow, out):
     head, body = sections(lines_of(state))
+    if "Atoms" not in body:
+        sys.exit(f"rebase_state.py: {state} has no Atoms section")
     flowing = [a for a in body["Atoms"] if a[1] == "1"]
     if len(flowing) < n_flow:
         sys.exit(f"rebase_state.py: {state} has {len(flowing)} flowing grains, fewer than {n_flow}")
     flowing.sort(key=lambda a: float(a[6]))
     kept = flowing[:n_flow]
     _, bbody = sections(lines_of(base))
-    base_top = max(float(a[6]) for a in bbody["Atoms"] if a[1] == "2")
+    base_z = [float(a[6]) for a in bbody.get("Atoms", []) if a[1] == "2"]
+    if not base_z:
+        sys.exit(f"rebase_state.py: {base} has no base grains (type 2)")
+    base_top = max(base_z)
     shift = base_top + 1.0 - float(kept[0][6])
     ids = {a[0] for a in kept}
     zlo = zhi = None
     for line in head:
         if line.endswith("zlo zhi"):
             zlo, zhi = (float(v) for v in line.split()[:2])
+    if zhi is None:
+        sys.exit(f"rebase_state.py: {state} has no 'zlo zhi' line")
     top = max(float(a[6]) for a in kept) + shift
     zhi = max(zhi, top + 2.0)
-    with open(out, "w") as f:
+    part = out + ".part"
+    with open(part, "w") as f:
         f.write(f"rebase_state.py: {n_flow} flowing grains of {state} shifted by {shift:.6f} "
                 f"for the base of {base}\n\n{n_flow} atoms\n2 atom types\n\n")
         for line in head:
@@ -66,11 +78,30 @@ def main(state, base, n_flow, out):
         for v in body.get("Velocities", []):
             if v[0] in ids:
                 f.write(" ".join(v) + "\n")
+    os.replace(part, out)
     print(f"rebase_state.py: {out}: {n_flow} of {len(flowing)} flowing grains, "
           f"z shifted by {shift:+.4f} (new base top {base_top:.4f})")
+
+
+def same_file(a, b):
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return os.path.realpath(a) == os.path.realpath(b)
 
 
 if __name__ == "__main__":
     if len(sys.argv) != 5:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4])
+    state, base, n_flow, out = sys.argv[1:]
+    if not (n_flow.isdigit() and int(n_flow) > 0):
+        sys.exit(f"rebase_state.py: N_FLOW must be a whole number > 0, got '{n_flow}'")
+    for given in (state, base):
+        if same_file(out, given):  # the state was replaced by its own rebased part
+            sys.exit(f"rebase_state.py: OUT {out} is the input {given}; it would be replaced")
+    try:
+        main(state, base, int(n_flow), out)
+    except OSError as e:
+        sys.exit(f"rebase_state.py: cannot read or write {e.filename}: {e.strerror}")
+    except (IndexError, ValueError, EOFError) as e:  # a line of the wrong form, a cut gzip
+        sys.exit(f"rebase_state.py: {state} or {base} is not a data file of atom_style sphere ({e})")
