@@ -132,6 +132,10 @@ add_test(NAME ArchiveLeavesOutTheRunningChunksLog
 add_test(NAME BlockMeansCountEachStepOnce
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/block_means.sh ${PROJECT_SOURCE_DIR})
 
+# the authors' base tile cut from LAMMPS's bench/data.chute (bench/authors_tile.sh), never over it
+add_test(NAME AuthorsTileCutsTheBaseAndNeverReplacesItsSource
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/authors_tile.sh ${PROJECT_SOURCE_DIR})
+
 # moving a state onto the authors' base (bench/validation/rebase_state.py), never over its input
 add_test(NAME RebaseStateKeepsTheLowestGrainsAndNeverReplacesItsInput
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/rebase_state.sh ${PROJECT_SOURCE_DIR})
