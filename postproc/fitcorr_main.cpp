@@ -39,6 +39,12 @@ struct Failure {
   std::string message;
 };
 
+// std::stod reads hexadecimal too ("0x10" is 16, "0x1p-1" 0.5), which no LAMMPS input takes
+// (chute/numbers refuses it as well): a number here is decimal.
+bool looks_hexadecimal(const std::string &s) {
+  return s.find_first_of("xX") != std::string::npos;
+}
+
 // CLI11's number checks let NaN through (every comparison with it is false): these refuse it.
 CLI::Validator finite_number(double lo, double hi, bool lo_open, const std::string &what) {
   return CLI::Validator(
@@ -47,7 +53,7 @@ CLI::Validator finite_number(double lo, double hi, bool lo_open, const std::stri
         try {
           size_t used = 0;
           v = std::stod(s, &used);
-          if (used != s.size()) return "not a number: " + s;
+          if (used != s.size() || looks_hexadecimal(s)) return "not a number: " + s;
         } catch (const std::exception &) {
           return "not a number: " + s;
         }
@@ -60,6 +66,17 @@ CLI::Validator finite_number(double lo, double hi, bool lo_open, const std::stri
 const CLI::Validator kFinite = finite_number(-1e300, 1e300, false, "a finite number");
 const CLI::Validator kPositive = finite_number(0, 1e300, true, "a finite number > 0");
 const CLI::Validator kNonNegative = finite_number(0, 1e300, false, "a finite number >= 0");
+// CLI11 2.1 reads a whole number as C's strtoll with base 0 does: --points 012 was 10 points
+// (octal), 0x10 16, and 08 "not in range 2 to 1000". A whole number is its decimal digits; this
+// transform (run before the options' range checks) drops leading zeros so that 012 is 12.
+const CLI::Validator kDecimal(
+    [](std::string &s) {
+      if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
+        return "needs a whole number in decimal digits, got '" + s + "'";
+      s.erase(0, std::min(s.find_first_not_of('0'), s.size() - 1));
+      return std::string();
+    },
+    "DIGITS");
 // -o '' was taken for no -o (table: the standard output, exit 0) or for a folder named ""
 const CLI::Validator kNamed(
     [](std::string &s) { return s.empty() ? std::string("needs a name, got an empty one") : ""; },
@@ -67,6 +84,7 @@ const CLI::Validator kNamed(
 
 void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
   cmd->add_option("--points", opt.fit_points, "points of the log-linear fit (paper: 4)")
+      ->transform(kDecimal)
       ->check(CLI::Range(2, 1000));
   cmd->add_option("--spacing", opt.fit_spacing,
                   "r spacing of the fit's points, a multiple of the file's dr (0: dr); default 0.5")
@@ -76,19 +94,15 @@ void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
   cmd->add_option("--epsilon", opt.epsilon, "strain at which lambda_yy is reported")
       ->check(kPositive);
   cmd->add_option("--bootstrap", opt.bootstrap, "block-bootstrap resamples (0: none)")
+      ->transform(kDecimal)
       ->check(CLI::Range(0, 1000000));
-  // a seed is its digits: CLI11 took "-1" (as 2^64 - 1) and an empty word (as the default)
+  // a seed is its digits: CLI11 took "-1" (as 2^64 - 1), an empty word (as the default) and 012
+  // (as 10)
   cmd->add_option("--seed", opt.seed, "seed of the bootstrap (a whole number >= 0)")
-      ->check(CLI::Validator(
-          [](std::string &s) {
-            return !s.empty() && s.size() <= 19 &&
-                           s.find_first_not_of("0123456789") == std::string::npos
-                       ? std::string()
-                       : "needs a whole number of at most 19 digits, got '" + s + "'";
-          },
-          "DIGITS"));
+      ->transform(kDecimal);
   cmd->add_option("--bootstrap-block", opt.bootstrap_block,
                   "file blocks per resampled block (0: from a blocking analysis; default 0)")
+      ->transform(kDecimal)
       ->check(CLI::Range(0, 1000000));
   cmd->add_option("--gdot-window", opt.gdot_window, "half-width of the local fit of v_x(z)")
       ->check(kPositive);
@@ -103,7 +117,7 @@ void add_analysis_options(CLI::App *cmd, chutecorr::AnalysisOptions &opt) {
       ->check(CLI::IsMember({"instant", "time"}));
   cmd->add_option("--first-blocks", opt.first_blocks,
                   "use only the first N blocks (what a shorter run would have given; 0: all)")
-      ->check(CLI::NonNegativeNumber);
+      ->transform(kDecimal);
 }
 
 chutecorr::RunAnalysis load(const std::string &path, const chutecorr::AnalysisOptions &opt,
@@ -394,6 +408,7 @@ int main(int argc, char **argv) {
       ->check(kNamed);
   imp->add_option("--vx-column", text.profile_vx_column,
                   "1-based column of v_x in the chunk rows (after Chunk, Coord1, Ncount)")
+      ->transform(kDecimal)
       ->check(CLI::Range(4, 1000));
   imp->add_option(
          "--bin", text.profile_bin,
@@ -444,7 +459,8 @@ int main(int argc, char **argv) {
           v = std::stod(item, &used);
         } catch (const std::exception &) {
         }
-        if (used != item.size() || !std::isfinite(v) || v < 1 || v > 1e12 || v != std::floor(v))
+        if (used != item.size() || looks_hexadecimal(item) || !std::isfinite(v) || v < 1 ||
+            v > 1e12 || v != std::floor(v))
           throw Failure{kUsage, "--lags: '" + item +
                                     "' is not a lag in steps (a whole number "
                                     "from 1 to 1e12)"};

@@ -96,6 +96,22 @@ TEST_F(FitcorrCli, FirstBlocksBeyondTheFileIsSaid) {
   EXPECT_EQ((fewer.out + fewer.err).find("--first-blocks"), std::string::npos) << fewer.out;
 }
 
+// A whole number is read in decimal: CLI11 2.1 read 010 as octal (8) and 0x10 as 16, so that
+// --first-blocks 010 used 8 of the file's 20 blocks, exit 0; and a seed 012 was the seed 10
+TEST_F(FitcorrCli, AWholeNumberWithLeadingZerosIsDecimal) {
+  for (const char *given : {"010", "0010"}) {
+    Result r = run("fit " + file + " --first-blocks " + given + " --bootstrap 0 --format json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["blocks"], 10) << given;
+  }
+  Result leading = run("fit " + file + " --seed 012 --bootstrap 20 --format json");
+  Result twelve = run("fit " + file + " --seed 12 --bootstrap 20 --format json");
+  Result ten = run("fit " + file + " --seed 10 --bootstrap 20 --format json");
+  ASSERT_EQ(leading.code, 0) << leading.err;
+  EXPECT_EQ(leading.out, twelve.out);
+  EXPECT_NE(leading.out, ten.out);  // the seed matters, so the comparison above could fail
+}
+
 // The analysis's warnings reach the user of table and plot too (on standard error, the table
 // on standard output unchanged): they printed a Table I column or figures without them, as here
 // a lambda_yy asked at a strain beyond every lag ("-" without a word)
@@ -111,7 +127,10 @@ TEST_F(FitcorrCli, TableAndPlotSayTheAnalysisWarnings) {
   Result first = run("table " + file + " --bootstrap 10 --first-blocks 1000 --format json");
   ASSERT_EQ(first.code, 0) << first.err;
   EXPECT_NE(first.err.find("--first-blocks 1000: the file holds"), std::string::npos) << first.err;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(first.out));
+  EXPECT_NO_THROW({
+    const auto parsed = nlohmann::json::parse(first.out);  // gcc warns of a (void) cast
+    (void)parsed;
+  });
   Result p = run("plot " + file + " -o " + dir + "/warned --bootstrap 10 --epsilon 1000");
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_NE(p.err.find(beyond), std::string::npos) << p.err;
@@ -1118,7 +1137,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"ImportBinNaN", "import FILE --lags 200 --bin nan -o x.h5", "--bin"},
         BadOption{"SeedNegative", "fit FILE --seed -1", "--seed"},
         BadOption{"SeedEmpty", "fit FILE --seed ''", "--seed"},
-        BadOption{"SeedFraction", "table FILE --seed 2.5", "--seed"}),
+        BadOption{"SeedFraction", "table FILE --seed 2.5", "--seed"},
+        // hexadecimal was read (std::stod and CLI11 both take it), which no LAMMPS input does
+        BadOption{"PointsHex", "fit FILE --points 0x4", "--points"},
+        BadOption{"FirstBlocksHex", "fit FILE --first-blocks 0x10", "--first-blocks"},
+        BadOption{"SpacingHex", "fit FILE --spacing 0x1p-1", "--spacing"},
+        BadOption{"EpsilonHex", "fit FILE --epsilon 0X1", "--epsilon"},
+        BadOption{"ImportLagHex", "import FILE --lags 0x10 -o x.h5", "--lags"},
+        BadOption{"ImportVxColumnHex", "import FILE --lags 200 --vx-column 0x5 -o x.h5",
+                  "--vx-column"}),
     [](const ::testing::TestParamInfo<BadOption> &info) { return std::string(info.param.name); });
 
 // L / lambda (issue #16): an exactly exponential C(r) gives ln(1/0.07) = 2.66, and the fit's own
