@@ -13,6 +13,7 @@ add_library(chutecorr_core STATIC
   layer.cpp
   correlation.cpp
   correlation_kernels.cpp
+  correlation_fft.cpp
   block.cpp
   hdf5_io.cpp
   runfile.cpp
