@@ -11,6 +11,7 @@
 #   bench/validation/archive_column.sh NAME
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
+[ $# -eq 1 ] || { echo "usage: bench/validation/archive_column.sh NAME" >&2; exit 1; }
 name=$1
 runs=$runs_root/columns/$name
 [ -f "$runs/state.data.gz" ] || { echo "archive_column.sh: $name has no finished chunk yet" >&2; exit 1; }

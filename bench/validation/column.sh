@@ -24,6 +24,8 @@
 # whose tree differs from those copies stops, naming them (COPIES=keep: go on with the column's
 # own; COPIES=tree: take the tree's).
 set -euo pipefail
+[ $# -ge 4 ] && [ $# -le 5 ] ||
+  { echo "usage: bench/validation/column.sh NAME THETA H PARENT [NP]" >&2; exit 1; }
 name=$1 theta=$2 h=$3 parent=$4 np=${5:-1}
 here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
 build=${CHUTECORR_BUILD:-$here/build}  # lmp, chuteplugin.so, data.chute (another build: set it)

@@ -10,6 +10,7 @@
 #
 #   bench/validation/replica_again.sh NAME LABEL STEP STATE
 set -euo pipefail
+[ $# -eq 4 ] || { echo "usage: bench/validation/replica_again.sh NAME LABEL STEP STATE" >&2; exit 1; }
 name=$1 label=$2 step=$3 state=$4
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 measure=${MEASURE:-200000}
