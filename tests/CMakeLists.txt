@@ -152,6 +152,10 @@ add_test(NAME CorrelationTimeOfAnAr1PileSpeed
 add_test(NAME SameStateTestHasTheRegisteredBound
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/same_state.sh ${PROJECT_SOURCE_DIR})
 
+# collect.sh writes its OUT whole or not at all, and never over one of its inputs
+add_test(NAME CollectWritesItsOutputWholeOrNotAtAll
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/collect.sh ${PROJECT_SOURCE_DIR})
+
 # bench/validation/results.json is generated: it must be what collect.sh makes of the committed
 # fits and column logs (fails if either changed without the other).
 add_test(NAME ValidationResultsAreRegenerated

@@ -13,6 +13,14 @@
 set -euo pipefail
 out=$(realpath -m "${1:-$(dirname "$0")/results.json}")
 val=$(cd "$(dirname "$0")" && pwd)
+# the files beside results.json are what it is made of (paper.json, the rows' fits, the columns'
+# logs): an OUT among them would replace one of its own inputs
+case $out in
+  "$val/results.json") ;;
+  "$val"/*) echo "collect.sh: OUT $1 is one of the files results.json is made of; give results.json or a file elsewhere" >&2
+    exit 2 ;;
+esac
+[ ! -d "$out" ] || { echo "collect.sh: OUT $1 is a folder" >&2; exit 2; }
 cd "$val"
 rows=()
 for run in *.run.json; do
@@ -117,7 +125,11 @@ for row in $(jq -r '.rows | to_entries[] | select(.value.h == 20 or .value.h == 
     {name: $name, reading: "pre-registered (docs/validation.md, Pre-registration)", status: "not started",
      theta: $paper.theta, h: $paper.h, z_layer: $paper.z_layer, paper: $paper}')")
 done
-printf '%s\n' "${rows[@]}" | jq -s . > "$out"
+# written whole or not at all: under OUT.part, renamed (a full disk or a kill while jq wrote cut the
+# previous results.json short)
+trap 'rm -f "$out.part"' EXIT
+printf '%s\n' "${rows[@]}" | jq -s . > "$out.part"
+mv "$out.part" "$out"
 [ -n "${1:-}" ] || jq -r '.[] | select(.paper | type == "object") | select(.vx != null) |
   [.name, (.phi_bulk | .value? // .), .paper.phi_bulk, (.vx | .value? // .), .paper.vx,
    (.lambda_yy | .value? // .), .paper.lambda_yy] | @tsv' "$out"
