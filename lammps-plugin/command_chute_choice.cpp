@@ -3,11 +3,13 @@
 #include <string>
 
 #include "error.h"
+#include "lammps_compat.h"
 #include "script_variable.h"
 
 using namespace LAMMPS_NS;
 
 void CommandChuteChoice::command(int narg, char **arg) {
+  chutecorr::compat::keep_last_words(lmp);  // as chute/numbers does: LAMMPS's later error->one said
   if (narg < 2)
     error->all(FLERR, "Illegal chute/choice command: expected a variable name and its words");
   const char *text = chutecorr::script_variable_text(input, error, "chute/choice", arg[0]);

@@ -1106,6 +1106,50 @@ TEST(InputScript, LammpsOwnErrorOnOneRankIsSaidThroughAPipeAndTheLog) {
   EXPECT_NE(text.find("Non-numeric atom coords"), std::string::npos) << text;
 }
 
+// The same before fix chute/base exists: LAMMPS's read_restart of a missing file is an
+// error->one, and through a pipe (and in the log) only Open MPI's "MPI_ABORT was invoked"
+// remained of it; chute/numbers, chute.in's first plugin command, keeps the lines (session 27).
+TEST(InputScript, AMissingRestartFileIsSaidThroughAPipeAndTheLog) {
+  LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                     tiny_chute_vars("t", "-var restart no_such.restart -var measure 0", "10"));
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("Cannot open restart file no_such.restart"), std::string::npos)
+      << r.output;
+  std::ifstream log(r.dir + "/log.lammps");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Cannot open restart file no_such.restart"), std::string::npos) << text;
+}
+
+// -var replicate is size-like: N x N copies of the state, bounded (10^8 grains, fix chute/base's
+// bound on a fill) before LAMMPS's replicate allocates them. replicate 1000 of this 150-grain
+// state is 1.5e8 grains: it ended in "Failed to reallocate" (here, under a 2 GB address-space
+// limit that keeps a failing test from taking the machine's memory), its message lost in a pipe.
+TEST(InputScript, AReplicateBeyondTheGrainBoundIsRefusedBeforeItIsMade) {
+  LmpRun first = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                         tiny_chute_vars("first", "-var measure 0", "10"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string start = "-var start " + first.dir + "/first.data ";
+  LmpRun big =
+      run_lmp("include SOURCE/inputs/chute.in\n", 1,
+              start + "-var replicate 1000 " + tiny_chute_vars("big", "-var measure 0", "10"),
+              // (not under AddressSanitizer, whose shadow memory alone is beyond it)
+              std::string(CHUTECORR_ASAN_RUNTIME).empty() ? "prlimit --as=2000000000" : "");
+  EXPECT_NE(big.exit_code, 0);
+  EXPECT_NE(big.output.find("ERROR: chute.in: replicate 1000 tiles"), std::string::npos)
+      << big.output;
+  EXPECT_NE(big.output.find("more than 10^8"), std::string::npos) << big.output;
+  EXPECT_EQ(big.output.find("Replicating atoms"), std::string::npos) << big.output;
+  // within the bound it tiles: 2 x 2 copies, four times the grains (on four times the area)
+  LmpRun two = run_lmp("include SOURCE/inputs/chute.in\n", 1,
+                       start + "-var replicate 2 " + tiny_chute_vars("two", "-var measure 0", "0"));
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  std::smatch read, tiled;
+  ASSERT_TRUE(std::regex_search(first.output, read, std::regex("with (\\d+) atoms")))
+      << first.output;
+  ASSERT_TRUE(std::regex_search(two.output, tiled, std::regex("with (\\d+) atoms"))) << two.output;
+  EXPECT_EQ(std::stol(tiled[1]), 4 * std::stol(read[1]));
+}
+
 // A prefix that looks like an option (-var out -1) was read by mv as one: the end state stayed
 // as -1.data.part with a warning, exit 0 (the chute.in mutation probe, session 19).
 TEST(InputScript, AnOutputPrefixLikeAnOptionStillGetsItsEndState) {
