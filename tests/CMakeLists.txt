@@ -93,6 +93,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME BenchStudiesLockTheirFolderAndKeepTheirCopiesApart
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/study_lock.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(BenchStudiesLockTheirFolderAndKeepTheirCopiesApart PROPERTIES TIMEOUT 600)
+  # replicate_state.sh makes a new state of inputs/states, whole or not at all, never over one
+  add_test(NAME ReplicateStateNeverReplacesAState
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/replicate_state.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(ReplicateStateNeverReplacesAState PROPERTIES TIMEOUT 600)
   # CONTINUE=undecided continues the undecided piles only
   add_test(NAME HstopDriverContinuesOnlyTheUndecidedPiles
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_continues.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})

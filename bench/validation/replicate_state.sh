@@ -5,16 +5,42 @@
 # and commit the result as inputs/states/DST.data.gz with the step count SRC's + RELAX. The base
 # of the tiled state repeats with the small base's period (a difference to a new 40 x 40 base).
 #   bench/validation/replicate_state.sh SRC DST THETA [N] [RELAX]
+# The pile's h (for chute.in's -var h, checked against the state's grains) is read from SRC's name
+# (t23h10: h 10), or given as H=... .
+# DST must be a new name: a state of inputs/states is never replaced (remove it first to make it
+# anew); it is written under .part names and renamed once whole, so a failed or killed run
+# leaves no half state.
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
+[ $# -ge 3 ] && [ $# -le 5 ] ||
+  { echo "usage: bench/validation/replicate_state.sh SRC DST THETA [N] [RELAX]" >&2; exit 1; }
 src=$1 dst=$2 theta=$3 n=${4:-2} relax=${5:-100000}
-runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$dst
+states=$here/inputs/states
+[[ $dst =~ ^[A-Za-z0-9][A-Za-z0-9._-]*$ ]] ||
+  { echo "replicate_state.sh: DST must be a state's name (letters, digits, . _ -), got '$dst'" >&2; exit 2; }
+for f in "$states/$src.data.gz" "$states/$src.steps"; do
+  [ -f "$f" ] || { echo "replicate_state.sh: SRC $src has no $f" >&2; exit 2; }
+done
+for f in "$states/$dst.data.gz" "$states/$dst.steps"; do
+  [ ! -e "$f" ] || { echo "replicate_state.sh: $f exists: DST must be a new state (remove it first to make it anew)" >&2; exit 2; }
+done
+h=${H:-}
+if [ -z "$h" ]; then
+  [[ $src =~ h([0-9]+)$ ]] && h=${BASH_REMATCH[1]} ||
+    { echo "replicate_state.sh: SRC $src's name does not end in its h (as t23h10): give H=..." >&2; exit 2; }
+fi
+[[ $relax =~ ^[0-9]+$ ]] || { echo "replicate_state.sh: RELAX must be a whole number of steps, got '$relax'" >&2; exit 2; }
+runs=$runs_root/$dst
 mkdir -p "$runs"
 cd "$runs"
 private_copies
-"$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$here/inputs/states/$src.data.gz" \
-  -var replicate "$n" -var theta "$theta" -var run "$relax" -var thermo 10000 -var out relax \
+# N, THETA, H and RELAX are checked by chute.in itself (replicate a whole number, at most 10^8 grains)
+"$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$states/$src.data.gz" \
+  -var replicate "$n" -var theta "$theta" -var h "$h" -var run "$relax" -var thermo 10000 -var out relax \
   -log log.relax -screen none
-gzip -c relax.data > "$here/inputs/states/$dst.data.gz"
-echo $(( $(cat "$here/inputs/states/$src.steps") + relax )) > "$here/inputs/states/$dst.steps"
+trap 'rm -f "$states/$dst.data.gz.part" "$states/$dst.steps.part"' EXIT
+gzip -c relax.data > "$states/$dst.data.gz.part"
+echo $(( $(cat "$states/$src.steps") + relax )) > "$states/$dst.steps.part"
+mv "$states/$dst.data.gz.part" "$states/$dst.data.gz"
+mv "$states/$dst.steps.part" "$states/$dst.steps"
 echo "replicate_state.sh: $dst from $src x $n x $n, $relax relaxation steps"
