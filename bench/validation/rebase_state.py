@@ -63,6 +63,19 @@ def main(state, base, n_flow, out):
     top = max(float(a[6]) for a in kept) + shift
     zhi = max(zhi, top + 2.0)
     part = out + ".part"
+    try:
+        write_state(part, state, base, n_flow, shift, head, kept, ids, body, zlo, zhi)
+    except BaseException:
+        # a failed write (a full disk) or an interrupt leaves no part file behind
+        if os.path.exists(part):
+            os.remove(part)
+        raise
+    os.replace(part, out)
+    print(f"rebase_state.py: {out}: {n_flow} of {len(flowing)} flowing grains, "
+          f"z shifted by {shift:+.4f} (new base top {base_top:.4f})")
+
+
+def write_state(part, state, base, n_flow, shift, head, kept, ids, body, zlo, zhi):
     with open(part, "w") as f:
         f.write(f"rebase_state.py: {n_flow} flowing grains of {state} shifted by {shift:.6f} "
                 f"for the base of {base}\n\n{n_flow} atoms\n2 atom types\n\n")
@@ -78,9 +91,6 @@ def main(state, base, n_flow, out):
         for v in body.get("Velocities", []):
             if v[0] in ids:
                 f.write(" ".join(v) + "\n")
-    os.replace(part, out)
-    print(f"rebase_state.py: {out}: {n_flow} of {len(flowing)} flowing grains, "
-          f"z shifted by {shift:+.4f} (new base top {base_top:.4f})")
 
 
 def same_file(a, b):

@@ -3,7 +3,8 @@
 # their velocities) and base (type-2 tops at z 1.2): the 3 lowest flowing grains are kept, shifted
 # so that the lowest sits at 2.2 (one diameter above the base top), with their velocities alone;
 # an OUT that is the state or the base (also through a link) is refused and the input left as it
-# was; N_FLOW must be a whole number > 0; an unreadable input is a message, not a traceback.
+# was; N_FLOW must be a whole number > 0; an unreadable input is a message, not a traceback; a
+# write that fails leaves neither OUT nor OUT.part.
 #   rebase_state.sh REPO
 set -euo pipefail
 repo=$1
@@ -87,4 +88,12 @@ sed 's/^\([0-9]*\) 2 /\1 1 /' "$tmp/base.data" > "$tmp/nobase.data"
 refuse "no base grains" "$tmp/state.data" "$tmp/nobase.data" 3 "$tmp/o.data"
 refuse "cannot read" "$tmp/missing.data" "$tmp/base.data" 3 "$tmp/o.data"
 [ ! -e "$tmp/o.data" ] || { echo "a refused run wrote OUT" >&2; exit 1; }
+# a write that fails (a file size limit of 0 plays a full disk: with SIGXFSZ ignored, a write
+# beyond it fails as one to a full disk does): a message, no OUT, no OUT.part; the message comes
+# through a pipe, which the limit does not cut
+if err=$( (ulimit -f 0; trap '' XFSZ; /usr/bin/python3 "$tool" "$tmp/state.data" "$tmp/base.data" 3 "$tmp/o.data") 2>&1 > /dev/null); then
+  echo "a failed write ended with exit 0" >&2; exit 1; fi
+[[ $err == *"cannot read or write"* ]] || { echo "no message for a failed write: $err" >&2; exit 1; }
+[ ! -e "$tmp/o.data" ] && [ ! -e "$tmp/o.data.part" ] ||
+  { echo "a failed write left $(ls "$tmp" | grep '^o\.')" >&2; exit 1; }
 echo "rebase_state.sh: the 3 lowest grains kept at 2.2, 4.2, 6.2; its inputs never replaced"
