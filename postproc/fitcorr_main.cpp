@@ -68,12 +68,17 @@ const CLI::Validator kPositive = finite_number(0, 1e300, true, "a finite number 
 const CLI::Validator kNonNegative = finite_number(0, 1e300, false, "a finite number >= 0");
 // CLI11 2.1 reads a whole number as C's strtoll with base 0 does: --points 012 was 10 points
 // (octal), 0x10 16, and 08 "not in range 2 to 1000". A whole number is its decimal digits; this
-// transform (run before the options' range checks) drops leading zeros so that 012 is 12.
+// transform (run before the options' range checks) drops leading zeros so that 012 is 12. Its
+// length is checked after that (000…05 is 5), and a number of more digits than a 64-bit integer
+// surely holds is said as such (it was "needs a whole number in decimal digits").
 const CLI::Validator kDecimal(
     [](std::string &s) {
-      if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
+      if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
         return "needs a whole number in decimal digits, got '" + s + "'";
+      const std::string given = s;
       s.erase(0, std::min(s.find_first_not_of('0'), s.size() - 1));
+      if (s.size() > 18)
+        return "got '" + given + "': more than 18 digits, beyond any of its ranges";
       return std::string();
     },
     "DIGITS");

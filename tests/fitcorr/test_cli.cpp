@@ -99,7 +99,8 @@ TEST_F(FitcorrCli, FirstBlocksBeyondTheFileIsSaid) {
 // A whole number is read in decimal: CLI11 2.1 read 010 as octal (8) and 0x10 as 16, so that
 // --first-blocks 010 used 8 of the file's 20 blocks, exit 0; and a seed 012 was the seed 10
 TEST_F(FitcorrCli, AWholeNumberWithLeadingZerosIsDecimal) {
-  for (const char *given : {"010", "0010"}) {
+  // (the zeros dropped before the length is judged: 25 digits of which 23 are leading zeros)
+  for (const char *given : {"010", "0010", "0000000000000000000000010"}) {
     Result r = run("fit " + file + " --first-blocks " + given + " --bootstrap 0 --format json");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["blocks"], 10) << given;
@@ -1145,7 +1146,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadOption{"EpsilonHex", "fit FILE --epsilon 0X1", "--epsilon"},
         BadOption{"ImportLagHex", "import FILE --lags 0x10 -o x.h5", "--lags"},
         BadOption{"ImportVxColumnHex", "import FILE --lags 200 --vx-column 0x5 -o x.h5",
-                  "--vx-column"}),
+                  "--vx-column"},
+        // more digits than a 64-bit integer holds: said as such (it was "needs a whole number
+        // in decimal digits", as for a word)
+        BadOption{"SeedOfTwentyDigits", "fit FILE --seed 99999999999999999999",
+                  "more than 18 digits"}),
     [](const ::testing::TestParamInfo<BadOption> &info) { return std::string(info.param.name); });
 
 // L / lambda (issue #16): an exactly exponential C(r) gives ln(1/0.07) = 2.66, and the fit's own
