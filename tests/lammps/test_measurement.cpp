@@ -1096,14 +1096,21 @@ TEST(InputScript, TheEndStateReplacesItsFileWholeNeverInPlace) {
 // LAMMPS's own error->one ends in MPI_Abort without flushing (29 Sep 2021 built with exceptions):
 // a blown-up run (-var dt 1e300) printed only Open MPI's "MPI_ABORT was invoked" to a pipe (and
 // nothing to its log file). Its message now comes through both.
+namespace {
+// a failed run whose message reached both its output (a pipe) and its log file
+void expect_said_through_pipe_and_log(const LmpRun &r, const std::string &message) {
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  std::ifstream log(r.dir + "/log.lammps");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(message), std::string::npos) << text;
+}
+}  // namespace
+
 TEST(InputScript, LammpsOwnErrorOnOneRankIsSaidThroughAPipeAndTheLog) {
   LmpRun r =
       run_lmp("include SOURCE/inputs/chute.in\n", 1, tiny_chute_vars("t", "-var dt 1e300", "300"));
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("Non-numeric atom coords"), std::string::npos) << r.output;
-  std::ifstream log(r.dir + "/log.lammps");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("Non-numeric atom coords"), std::string::npos) << text;
+  expect_said_through_pipe_and_log(r, "Non-numeric atom coords");
 }
 
 // The same before fix chute/base exists: LAMMPS's read_restart of a missing file is an
@@ -1112,12 +1119,7 @@ TEST(InputScript, LammpsOwnErrorOnOneRankIsSaidThroughAPipeAndTheLog) {
 TEST(InputScript, AMissingRestartFileIsSaidThroughAPipeAndTheLog) {
   LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
                      tiny_chute_vars("t", "-var restart no_such.restart -var measure 0", "10"));
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("Cannot open restart file no_such.restart"), std::string::npos)
-      << r.output;
-  std::ifstream log(r.dir + "/log.lammps");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("Cannot open restart file no_such.restart"), std::string::npos) << text;
+  expect_said_through_pipe_and_log(r, "Cannot open restart file no_such.restart");
 }
 
 // -var replicate is size-like: N x N copies of the state, bounded (10^8 grains, fix chute/base's
