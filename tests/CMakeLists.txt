@@ -156,6 +156,12 @@ add_test(NAME CorrelationTimeOfAnAr1PileSpeed
 add_test(NAME SameStateTestHasTheRegisteredBound
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/same_state.sh ${PROJECT_SOURCE_DIR})
 
+# the figures of Table I's columns (issue #11, item 5) and their table are generated too: redrawn
+# from the committed column archives, they must be the committed files (a finished column drawn
+# without them, or a run that is no Table I column drawn as one, fails)
+add_test(NAME ColumnsFiguresAreRegenerated
+  COMMAND bash -c "out=$(mktemp -d) && CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/validation/columns_figures.sh' \"$out\" > /dev/null && cmp \"$out/columns_lambda_yy.tsv\" '${PROJECT_SOURCE_DIR}/bench/results/columns_lambda_yy.tsv' && cmp \"$out/columns_lambda_yy_vs_I.svg\" '${PROJECT_SOURCE_DIR}/docs/figures/columns_lambda_yy_vs_I.svg' && cmp \"$out/columns_lambda_yy_vs_h_stop.svg\" '${PROJECT_SOURCE_DIR}/docs/figures/columns_lambda_yy_vs_h_stop.svg'; s=$?; rm -rf \"$out\"; exit $s")
+
 # collect.sh writes its OUT whole or not at all, and never over one of its inputs
 add_test(NAME CollectWritesItsOutputWholeOrNotAtAll
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/collect.sh ${PROJECT_SOURCE_DIR})

@@ -4,16 +4,24 @@
 # is stationary (logs/columns/NAME/replicas.json: the replica mean and its standard error
 # s/sqrt(3)), with I under the registered convention (I_bulk). docs/figures/columns_lambda_yy_vs_{I,hstop}.svg and
 # bench/results/columns_lambda_yy.tsv.
-#   bench/validation/columns_figures.sh
+#   bench/validation/columns_figures.sh [OUT]
+# OUT, a folder: the three files go there instead (ctest redraws them so and compares them with
+# the committed ones).
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
 val=$here/bench/validation
-tsv=$res/columns_lambda_yy.tsv
+tsv=$res/columns_lambda_yy.tsv figures=$here/docs/figures
+if [ $# -gt 0 ]; then
+  [ -d "$1" ] || { echo "columns_figures.sh: OUT $1 is not a folder" >&2; exit 2; }
+  tsv=$1/columns_lambda_yy.tsv figures=$1
+fi
 {
   printf 'source\ttheta\th\tI\th_stop\tlambda_yy\tlambda_yy_err\n'
   jq -r '.rows[] | select(.I != null) | ["Table_I", .theta, .h, .I, .h_stop, .lambda_yy, 0] | @tsv' \
     "$val/paper.json"
-  for f in "$val"/logs/columns/*/replicas.json; do
+  # the Table I columns are aNAME (collect.sh): another run kept the same way (issue #12's
+  # protocol row p23h40) is none, and drawn as one it was a second 23 deg h 40 point
+  for f in "$val"/logs/columns/a*/replicas.json; do
     [ -f "$f" ] || continue
     # a column ended without a stationary verdict is a miss, no result (collect.sh)
     [ "$(jq -r .verdict "$(dirname "$f")/verdict.json")" = stationary ] || continue
@@ -24,7 +32,7 @@ tsv=$res/columns_lambda_yy.tsv
   done
 } > "$tsv"
 for x in I h_stop; do
-  "$build/bench/plot_table" "$tsv" "$here/docs/figures/columns_lambda_yy_vs_$x.svg" --x "$x" \
+  "$build/bench/plot_table" "$tsv" "$figures/columns_lambda_yy_vs_$x.svg" --x "$x" \
     --y lambda_yy --err lambda_yy_err --group source \
     --title "lambda_yy (strain 0.1) against $x: Table I and the pre-registered columns" \
     --xlabel "$x" --ylabel "lambda_yy / d"
