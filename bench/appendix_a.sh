@@ -17,8 +17,12 @@ tsv=$res/sigma2_vs_I.tsv
   jq -r '.[] | select(.I != null and .u2 != null) |
     ["ours_earlier_rows", .theta, .h, .I, (.u2[1] / (.gammadot * .gammadot))] | @tsv' \
     "$val/results.json"
-  for f in "$val"/logs/columns/*/replicas.json; do
+  # the finished Table I columns (aNAME, stationary), as collect.sh and columns_figures.sh count
+  # them: a miss (not stationary) is no result, nor is issue #12's protocol row p23h40 a column
+  # (this script last ran when a25h20 was the one such column: bench/results/sigma2_vs_I.tsv)
+  for f in "$val"/logs/columns/a*/replicas.json; do
     [ -f "$f" ] || continue
+    [ "$(jq -r .verdict "$(dirname "$f")/verdict.json")" = stationary ] || continue
     jq -r '.quantities as $q | ["ours_registered", $q.theta.mean, $q.h.mean, $q.I_bulk.mean,
       ($q.u2iy.mean / ($q.gammadot.mean * $q.gammadot.mean))] | @tsv' "$f"
   done
