@@ -3,7 +3,8 @@
 # running now: in a tree of its own, a made-up column "x" with two finished chunks (chunk 0 killed
 # once and resumed), replica 2 ended and chunk 2 running. The logs LAMMPS ended and the killed one
 # a resume log follows are archived (paths scrubbed); chunk 2's is left out, with a message; the
-# state is filed at 2e6 steps.
+# state is filed at 2e6 steps. Then the column finished: a replica table that fitcorr fails to
+# make leaves the archive's previous one as it was; one it makes is filed.
 #   archive_column.sh REPO
 set -euo pipefail
 repo=$1
@@ -36,4 +37,25 @@ grep -q "log.chunk2 left out" "$tmp/out" || fail "no word of the log left out: $
 [ "$(grep -c "left out" "$tmp/out")" = 1 ] || fail "more than one log left out: $(cat "$tmp/out")"
 grep -q "$tmp" "$out/log.rep0" && fail "a machine path was archived"
 [ "$(cat "$tree/inputs/states/x.steps")" = 2000000 ] || fail "steps $(cat "$tree/inputs/states/x.steps")"
-echo "archive_column.sh: the ended and the resumed logs kept, the running chunk's left out"
+
+# a finished column whose replica table fitcorr cannot make (a damaged replica: a made-up fitcorr
+# that prints half a table and fails): the archive's previous replicas.md and .json stay as they
+# were, no .part is left, and the run says so by its exit status; then one it can make is filed
+echo "column x finished" >> "$runs/progress.log"
+touch "$runs/chunk2.done" "$runs/rep0.h5" "$runs/rep1.h5" "$runs/rep2.h5"
+ended log.chunk2
+mkdir -p "$tree/build"
+printf '#!/bin/sh\necho "| half a table"\nexit 2\n' > "$tree/build/fitcorr"
+chmod +x "$tree/build/fitcorr"
+echo previous > "$out/replicas.md"; echo '{"previous": true}' > "$out/replicas.json"
+if bash "$tree/bench/validation/archive_column.sh" x > "$tmp/out" 2>&1; then fail "a failed fitcorr ended with exit 0"; fi
+[ "$(cat "$out/replicas.md")" = previous ] || fail "replicas.md replaced by a failed table: $(cat "$out/replicas.md")"
+[ "$(cat "$out/replicas.json")" = '{"previous": true}' ] || fail "replicas.json replaced"
+ls "$out" "$tree/inputs/states" | grep -q '\.part$' && fail ".part left: $(ls "$out" "$tree/inputs/states")"
+printf '#!/bin/sh\necho "| the table $*"\n' > "$tree/build/fitcorr"
+bash "$tree/bench/validation/archive_column.sh" x > "$tmp/out" 2>&1 || fail "archive: $(cat "$tmp/out")"
+grep -q "the table table rep0.h5 rep1.h5 rep2.h5 --replicas --format json" "$out/replicas.json" ||
+  fail "replicas.json: $(cat "$out/replicas.json")"
+grep -q "the table table rep0.h5 rep1.h5 rep2.h5 --replicas$" "$out/replicas.md" || fail "replicas.md: $(cat "$out/replicas.md")"
+[ "$(cat "$tree/inputs/states/x.steps")" = 3000000 ] || fail "steps $(cat "$tree/inputs/states/x.steps")"
+echo "archive_column.sh: the ended and the resumed logs kept, the running chunk's left out; a failed table replaces nothing"
