@@ -43,3 +43,15 @@ lammps_command() {
 private_copies() {
   own_copies "${COPIES:-tree}" "${1:-.}" "$here/inputs/chute.in" "$build/chuteplugin.so"
 }
+
+# write_whole DEST CMD...: CMD's standard output becomes DEST, written under DEST.part and renamed
+# once CMD has ended well; a CMD that fails part way (a full disk, a damaged input) leaves DEST as
+# it was (the shell's `> DEST` had cut it to what CMD printed), removes DEST.part and returns
+# CMD's status (under set -e the script stops)
+write_whole() {
+  local dest=$1 status=0
+  shift
+  "$@" > "$dest.part" || status=$?
+  if [ "$status" = 0 ]; then mv "$dest.part" "$dest"; else rm -f "$dest.part"; fi
+  return "$status"
+}

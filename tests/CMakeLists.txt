@@ -132,6 +132,10 @@ add_test(NAME ColumnWithoutAStationaryVerdictIsAMiss
 add_test(NAME ArchiveLeavesOutTheRunningChunksLog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/archive_column.sh ${PROJECT_SOURCE_DIR})
 
+# refit.sh rewrites the committed fits: one that fails part way cuts none of them
+add_test(NAME RefitNeverCutsACommittedFit
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/refit.sh ${PROJECT_SOURCE_DIR})
+
 # the pile's block means each session reports (bench/validation/stationarity.py --means)
 add_test(NAME BlockMeansCountEachStepOnce
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/block_means.sh ${PROJECT_SOURCE_DIR})

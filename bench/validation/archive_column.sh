@@ -17,18 +17,10 @@ runs=$runs_root/columns/$name
 [ -f "$runs/state.data.gz" ] || { echo "archive_column.sh: $name has no finished chunk yet" >&2; exit 1; }
 done_chunks=$(ls "$runs"/chunk*.done 2>/dev/null | wc -l)
 chunk=${CHUNK:-1000000}
-# every file is written under NAME.part and renamed once whole: a copy or a fitcorr that fails
-# part way (a full disk, a damaged replica) leaves the archive's previous file as it was
-parts=()
-trap 'rm -f "${parts[@]}"' EXIT
-whole() {  # whole DEST CMD...: CMD's standard output becomes DEST, or DEST stays as it was
-  local dest=$1; shift
-  parts+=("$dest.part")
-  "$@" > "$dest.part"
-  mv "$dest.part" "$dest"
-}
-whole "$here/inputs/states/$name.data.gz" cat "$runs/state.data.gz"
-whole "$here/inputs/states/$name.steps" echo $(( done_chunks * chunk ))
+# every file is written whole or not at all (write_whole, bench/lib.sh): a copy or a fitcorr that
+# fails part way (a full disk, a damaged replica) leaves the archive's previous file as it was
+write_whole "$here/inputs/states/$name.data.gz" cat "$runs/state.data.gz"
+write_whole "$here/inputs/states/$name.steps" echo $(( done_chunks * chunk ))
 out=$here/bench/validation/logs/columns/$name
 mkdir -p "$out"
 # (LAMMPS's warnings name the plugin's source files by the path it was built from)
@@ -51,7 +43,7 @@ for f in "$runs"/log.* "$runs"/progress.log "$runs"/verdict.json; do
     echo "archive_column.sh: $name: ${f##*/} left out (running, or cut short without a resume log)"
     continue
   fi
-  whole "$out/$(basename "$f")" scrub "$f"
+  write_whole "$out/$(basename "$f")" scrub "$f"
 done
 if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
   last=$(( done_chunks - 1 ))
@@ -66,7 +58,7 @@ if grep -q "column $name finished" "$runs/progress.log" 2>/dev/null; then
     [ -f "$r" ] || { echo "archive_column.sh: no replica run file $r (lost? replica_again.sh, REPLICAS)" >&2; exit 1; }
   done
   table() { (cd "$runs" && "$build/fitcorr" table "${reps[@]##*/}" --replicas "$@"); }
-  whole "$out/replicas.md" table
-  whole "$out/replicas.json" table --format json
+  write_whole "$out/replicas.md" table
+  write_whole "$out/replicas.json" table --format json
 fi
 echo "archive_column.sh: $name: $done_chunks chunks ($(cat "$here/inputs/states/$name.steps") steps)"

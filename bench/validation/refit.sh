@@ -12,7 +12,8 @@ fit=("$build/fitcorr" fit --format json --bootstrap 200 --seed 1)
 for row in "$@"; do
   dir=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/production/$row
   [ -f "$dir/prod.h5" ] || { echo "refit.sh: no $dir/prod.h5" >&2; exit 2; }
-  "${fit[@]}" "$dir/prod.h5" > "$out/$row.fit.json"
+  # (a fit that fails leaves the committed one as it was: write_whole)
+  write_whole "$out/$row.fit.json" "${fit[@]}" "$dir/prod.h5"
   surface=$(awk -v r="$row" '$1 == r { print $9 }' "$val/rows.txt")
-  if [ "$surface" = 1 ]; then "${fit[@]}" "$dir/prod.surface.h5" > "$out/$row.surface.fit.json"; fi
+  if [ "$surface" = 1 ]; then write_whole "$out/$row.surface.fit.json" "${fit[@]}" "$dir/prod.surface.h5"; fi
 done
