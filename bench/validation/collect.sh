@@ -11,6 +11,7 @@
 # I is gdot d / sqrt(P / (phi_bulk rho_g)), the convention that reproduces the paper's column
 # (docs/validation.md); I_rho_g uses P / rho_g. u2 is <(u^inst)^2> from the grains' velocities.
 set -euo pipefail
+source "$(dirname "$0")/../lib.sh"  # write_whole
 out=$(realpath -m "${1:-$(dirname "$0")/results.json}")
 val=$(cd "$(dirname "$0")" && pwd)
 # the files beside results.json are what it is made of (paper.json, the rows' fits, the columns'
@@ -125,11 +126,10 @@ for row in $(jq -r '.rows | to_entries[] | select(.value.h == 20 or .value.h == 
     {name: $name, reading: "pre-registered (docs/validation.md, Pre-registration)", status: "not started",
      theta: $paper.theta, h: $paper.h, z_layer: $paper.z_layer, paper: $paper}')")
 done
-# written whole or not at all: under OUT.part, renamed (a full disk or a kill while jq wrote cut the
+# written whole or not at all (write_whole, bench/lib.sh: a full disk while jq wrote cut the
 # previous results.json short)
-trap 'rm -f "$out.part"' EXIT
-printf '%s\n' "${rows[@]}" | jq -s . > "$out.part"
-mv "$out.part" "$out"
+rows_as_json() { printf '%s\n' "${rows[@]}" | jq -s .; }
+write_whole "$out" rows_as_json
 [ -n "${1:-}" ] || jq -r '.[] | select(.paper | type == "object") | select(.vx != null) |
   [.name, (.phi_bulk | .value? // .), .paper.phi_bulk, (.vx | .value? // .), .paper.vx,
    (.lambda_yy | .value? // .), .paper.lambda_yy] | @tsv' "$out"
