@@ -12,6 +12,7 @@ set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 name=$1 theta=$2 n=$3 bagnold=$4 total=${5:-10000000} np=${6:-1}
 chunk=${CHUNK:-500000}
+step_count chunk CHUNK 1  # (bench/resume.sh: 1e6 would be an arithmetic error below)
 lx=${LX:-20} ly=${LY:-20}
 h=$(awk -v n="$n" -v a="$lx" -v b="$ly" 'BEGIN { h = n / (a * b * 1.136); print (h > 30 ? 40 : (h > 15 ? 20 : 10)) }')
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$name

@@ -59,6 +59,7 @@ if [ -n "${WINDOW_TAU:-}" ]; then
   window=(-var base "stationary $(awk -v t="$WINDOW_TAU" 'BEGIN { printf "%d", t / 1e-4 }') 0.01")
 fi
 restart_every=${RESTART_EVERY:-200000}
+step_count restart_every RESTART_EVERY 0  # (bench/resume.sh)
 min_steps=$(awk -v t="$min_tau" 'BEGIN { printf "%d", t / 1e-4 }')
 cat > "$own/halt.inc" <<HALT
 # stop the run once the pile has stopped, or flows steadily (after the minimum time)

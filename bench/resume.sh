@@ -80,3 +80,18 @@ newest_restart() {
   done
   printf '%s' "$newest"
 }
+
+# step_count VAR LABEL MIN [MAX]: the variable VAR (given by the user as LABEL, an environment
+# variable such as CHUNK) must be a whole number in decimal digits from MIN to MAX (default
+# 2147483647, the most steps one LAMMPS run takes, as inputs/chute.in checks), else the script
+# stops naming LABEL. VAR is rewritten without leading zeros (bash's arithmetic reads 010 as 8).
+# Bash's own arithmetic took CHUNK=1e6 for an error inside one command and went on with the next:
+# column.sh ran replica 0 alone, wrote "column finished" and ended with exit 0.
+step_count() {
+  local var=$1 label=$2 min=$3 max=${4:-2147483647} value=${!1}
+  if ! [[ $value =~ ^[0-9]{1,10}$ ]] || (( 10#$value < min || 10#$value > max )); then
+    echo "${0##*/}: $label must be a whole number from $min to $max, in digits (1000000, not 1e6): got '$value'" >&2
+    exit 2
+  fi
+  printf -v "$var" '%d' "$(( 10#$value ))"
+}

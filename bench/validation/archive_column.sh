@@ -17,6 +17,7 @@ runs=$runs_root/columns/$name
 [ -f "$runs/state.data.gz" ] || { echo "archive_column.sh: $name has no finished chunk yet" >&2; exit 1; }
 done_chunks=$(ls "$runs"/chunk*.done 2>/dev/null | wc -l)
 chunk=${CHUNK:-1000000}
+step_count chunk CHUNK 1  # (bench/resume.sh: 1e6 would be an arithmetic error below)
 # every file is written whole or not at all (write_whole, bench/lib.sh): a copy or a fitcorr that
 # fails part way (a full disk, a damaged replica) leaves the archive's previous file as it was
 write_whole "$here/inputs/states/$name.data.gz" cat "$runs/state.data.gz"

@@ -32,6 +32,14 @@ build=${CHUTECORR_BUILD:-$here/build}  # lmp, chuteplugin.so, data.chute (anothe
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 chunk=${CHUNK:-1000000} measure=${MEASURE:-200000} maxchunks=${MAXCHUNKS:-12}
 restart_every=${RESTART_EVERY:-200000}  # restart files inside a chunk, to resume a stopped one
+# resume.sh: step_count, one_run_at_a_time, own_copies, restart_complete, newest_restart (the
+# private copy's own, beside it, once the column runs from its copies)
+if [ "${CHUTECORR_PRIVATE:-}" = 1 ]; then source "$(dirname "$0")/resume.sh"; else source "$here/bench/resume.sh"; fi
+# the sizes, checked before the run folder is made
+step_count chunk CHUNK 2
+step_count measure MEASURE 1 $(( chunk - 1 ))  # the replica, then the rest of its chunk
+step_count maxchunks MAXCHUNKS 1 $(( 2147483647 / chunk ))  # the last chunk ends at a LAMMPS step count
+step_count restart_every RESTART_EVERY 0
 # the totals per 20 d x 20 d count the base (registration item 2); h = 10's from that item's
 # N = 289 + 440 h, its layer at mid-pile (Appendix B's registration); checked before the run
 # folder is made
@@ -54,7 +62,6 @@ mkdir -p "$runs"
 if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   # one run per column, taken before the private copies below are replaced (the private copy
   # inherits the lock across exec)
-  source "$here/bench/resume.sh"
   one_run_at_a_time "$runs/column.lock" "column $name is already running"
   # private copies, then run the copy. A column runs on the copies it started with: resumed
   # after the tree changed, it took the tree's input and plugin mid-column without a word (one
@@ -69,7 +76,6 @@ if [ "${CHUTECORR_PRIVATE:-}" != 1 ]; then
   CHUTECORR_PRIVATE=1 CHUTECORR_HERE="$here" exec bash "$runs/column.sh" "$name" "$theta" "$h" "$parent" "$np"
 fi
 cd "$runs"
-source ./resume.sh  # restart_complete, newest_restart
 [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 squares=$(( (side / 20) * (side / 20) ))
 # the authors' base is a 20 d x 10 d tile (pre-registration item 1): side/20 x side/10 of them

@@ -18,6 +18,8 @@ here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
 build=${CHUTECORR_BUILD:-$here/build}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 chunk=${CHUNK:-1000000}
+source "$here/bench/resume.sh"  # step_count
+step_count chunk CHUNK 1  # (1e6 would be an arithmetic error below)
 logs=$here/bench/validation/logs/columns/$name
 state=$here/inputs/states/$name.data.gz
 die() { echo "column_from_git.sh: $*" >&2; exit 1; }

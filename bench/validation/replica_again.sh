@@ -14,6 +14,8 @@ set -euo pipefail
 name=$1 label=$2 step=$3 state=$4
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 measure=${MEASURE:-200000}
+source "$(dirname "$0")/../resume.sh"  # step_count
+step_count measure MEASURE 1
 die() { echo "replica_again.sh: $*" >&2; exit 1; }
 [ -f "$runs/chute.in" ] && [ -f "$runs/chuteplugin.so" ] && [ -f "$runs/lmp.path" ] ||
   die "$runs holds no column's own copies (chute.in, chuteplugin.so, lmp.path)"

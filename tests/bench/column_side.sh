@@ -3,7 +3,8 @@
 # docs/validation.md): SIDE=40 H=10 makes a 40 d x 40 d fill of 4 x 4689 grains (registration
 # item 2's N = 289 + 440 h per 20 d x 20 d, the base counted) on 2 x 4 tiles of the authors'
 # 20 d x 10 d base, and measures the layer at z = 6 with the lags asked for. A SIDE that is no
-# whole number of 20 d squares, and an H without a registered count, are refused before the run
+# whole number of 20 d squares, an H without a registered count, and chunk sizes that are no whole
+# numbers of steps (CHUNK=1e6) or do not fit (MEASURE not below CHUNK) are refused before the run
 # folder is made.
 #   column_side.sh REPO BUILD
 set -euo pipefail
@@ -16,6 +17,13 @@ column() { bash "$repo/bench/validation/column.sh" "$@"; }
 for bad in 30 0 abc 40.0 -40 020; do
   if SIDE=$bad column tbad 23 10 rheology > "$tmp/bad.out" 2>&1; then fail "SIDE '$bad' was taken"; fi
   grep -q "SIDE must be a multiple of 20" "$tmp/bad.out" || fail "SIDE '$bad': $(cat "$tmp/bad.out")"
+done
+# sizes of the chunks: CHUNK=1e6 was bash's arithmetic error inside one command, after which
+# column.sh ran replica 0 alone, wrote "column tbad finished" and ended with exit 0
+for bad in CHUNK=1e6 CHUNK=0 MEASURE=400 MEASURE=0 MAXCHUNKS=0 MAXCHUNKS=12x RESTART_EVERY=-1; do
+  if env "$bad" bash "$repo/bench/validation/column.sh" tbad 23 10 rheology > "$tmp/bad.out" 2>&1; then
+    fail "$bad was taken"; fi
+  grep -q "${bad%%=*} must be a whole number" "$tmp/bad.out" || fail "$bad: $(cat "$tmp/bad.out")"
 done
 if column tbad 23 30 rheology > "$tmp/bad.out" 2>&1; then fail "H 30 was taken"; fi
 grep -q "H must be 10, 20 or 40" "$tmp/bad.out" || fail "H 30: $(cat "$tmp/bad.out")"
