@@ -13,6 +13,8 @@ source "$(dirname "$0")/lib.sh"
 name=$1 theta=$2 n=$3 bagnold=$4 total=${5:-10000000} np=${6:-1}
 chunk=${CHUNK:-500000}
 step_count chunk CHUNK 1  # (bench/resume.sh: 1e6 would be an arithmetic error below)
+# (a TOTAL_STEPS of 1e7 made the test of the loop below an error, which never ended the loop)
+step_count total TOTAL_STEPS 1 9999999999
 lx=${LX:-20} ly=${LY:-20}
 h=$(awk -v n="$n" -v a="$lx" -v b="$ly" 'BEGIN { h = n / (a * b * 1.136); print (h > 30 ? 40 : (h > 15 ? 20 : 10)) }')
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/$name
@@ -41,8 +43,8 @@ while :; do
     -var restartevery "$chunk"
   # chute.in wrote chunk$k.data and chunk$k.restart (the end state, contact history included)
   mv "chunk$k.restart" last.restart
-  gzip -c "chunk$k.data" > "$states/$name.data.gz"
+  write_whole "$states/$name.data.gz" gzip -c "chunk$k.data"
   rm -f "chunk$k.data" chunk$k.restart.*
   echo $(( done_steps + chunk )) > steps
-  cp steps "$states/$name.steps"
+  write_whole "$states/$name.steps" cat steps
 done

@@ -93,6 +93,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_test(NAME BenchStudiesLockTheirFolderAndKeepTheirCopiesApart
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/study_lock.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(BenchStudiesLockTheirFolderAndKeepTheirCopiesApart PROPERTIES TIMEOUT 600)
+  # bench/equilibrate.sh: chunks filed and resumed; a step count that is no whole number refused
+  add_test(NAME EquilibrateFilesItsChunksAndRefusesBadStepCounts
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/equilibrate.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(EquilibrateFilesItsChunksAndRefusesBadStepCounts PROPERTIES TIMEOUT 600)
   # replicate_state.sh makes a new state of inputs/states, whole or not at all, never over one
   add_test(NAME ReplicateStateNeverReplacesAState
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/replicate_state.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
