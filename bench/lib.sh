@@ -32,8 +32,10 @@ scratch_folder() {
 
 # lammps_command NP: the array lmp, LAMMPS on NP ranks (mpirun only for NP > 1)
 lammps_command() {
+  local np=${1:-1}
+  step_count np NP 1 4096  # (a word was a failed test: one rank, unsaid)
   lmp=("$build/lmp")
-  if [ "${1:-1}" -gt 1 ]; then lmp=(mpirun -np "$1" "$build/lmp"); fi
+  if [ "$np" -gt 1 ]; then lmp=(mpirun -np "$np" "$build/lmp"); fi
 }
 
 # private_copies [DIR]: chute.in and chuteplugin.so of the tree, copied into DIR (default: the

@@ -40,6 +40,7 @@ step_count chunk CHUNK 2
 step_count measure MEASURE 1 $(( chunk - 1 ))  # the replica, then the rest of its chunk
 step_count maxchunks MAXCHUNKS 1 $(( 2147483647 / chunk ))  # the last chunk ends at a LAMMPS step count
 step_count restart_every RESTART_EVERY 0
+step_count np NP 1 4096  # (a word was a failed test below: the column ran on one rank, unsaid)
 # the totals per 20 d x 20 d count the base (registration item 2); h = 10's from that item's
 # N = 289 + 440 h, its layer at mid-pile (Appendix B's registration); checked before the run
 # folder is made

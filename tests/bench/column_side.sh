@@ -25,6 +25,9 @@ for bad in CHUNK=1e6 CHUNK=0 MEASURE=400 MEASURE=0 MAXCHUNKS=0 MAXCHUNKS=12x RES
     fail "$bad was taken"; fi
   grep -q "${bad%%=*} must be a whole number" "$tmp/bad.out" || fail "$bad: $(cat "$tmp/bad.out")"
 done
+# NP, a word: the test of it failed, and the column ran on one rank without a word
+if column tbad 23 10 rheology two > "$tmp/bad.out" 2>&1; then fail "NP 'two' was taken"; fi
+grep -q "NP must be a whole number" "$tmp/bad.out" || fail "NP two: $(cat "$tmp/bad.out")"
 if column tbad 23 30 rheology > "$tmp/bad.out" 2>&1; then fail "H 30 was taken"; fi
 grep -q "H must be 10, 20 or 40" "$tmp/bad.out" || fail "H 30: $(cat "$tmp/bad.out")"
 [ -e "$tmp/columns/tbad" ] && fail "a refused column left a run folder"
