@@ -63,6 +63,14 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE AND EXISTS "${LAMMPS_SOURCE_DIR}
   set_tests_properties(QuickStartSnippetRuns PROPERTIES TIMEOUT 600)
 endif()
 
+# bench_script_test(NAME SCRIPT [ARGS...]): tests/bench/SCRIPT REPO BUILD [ARGS...], a bench script
+# run on this build's LAMMPS and plugin (each in a folder of its own; 10 minutes at most)
+function(bench_script_test name script)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/${script} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600)
+endfunction()
+
 # The bench scripts' shared preamble (bench/lib.sh): every script parses, and one that uses all
 # of it (scratch folder, LAMMPS on 1 and on 2 ranks) runs to its summary line.
 if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
@@ -70,41 +78,23 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
     COMMAND bash -c "set -e; for f in '${PROJECT_SOURCE_DIR}'/bench/*.sh '${PROJECT_SOURCE_DIR}'/bench/validation/*.sh; do bash -n \"$f\"; done; for np in 1 2; do PREP=200 CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/overhead_ratio.sh' $np 1 200 | grep -q \"NP $np: median ratio\"; done")
   set_tests_properties(BenchScriptsRunOnTheSharedPreamble PROPERTIES TIMEOUT 300)
   # bench/hstop_driver.sh killed part way through a pile goes on from its newest restart file
-  add_test(NAME HstopDriverResumesAPileFromItsRestartFile
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(HstopDriverResumesAPileFromItsRestartFile PROPERTIES TIMEOUT 600)
+  bench_script_test(HstopDriverResumesAPileFromItsRestartFile hstop_driver_resumes.sh)
   # ... and from the older one when a kill cut the newest short (LAMMPS could not read it)
-  add_test(NAME HstopDriverSkipsARestartFileCutShort
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} cut)
-  set_tests_properties(HstopDriverSkipsARestartFileCutShort PROPERTIES TIMEOUT 600)
+  bench_script_test(HstopDriverSkipsARestartFileCutShort hstop_driver_resumes.sh cut)
   # bench/validation/column.sh killed inside a chunk: on from its newest whole restart file
-  add_test(NAME ColumnResumesFromTheNewestWholeRestartFile
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_resumes.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(ColumnResumesFromTheNewestWholeRestartFile PROPERTIES TIMEOUT 600)
+  bench_script_test(ColumnResumesFromTheNewestWholeRestartFile column_resumes.sh)
   # a column's run folder made anew from the repository (a new machine): column.sh goes on
-  add_test(NAME ColumnFolderIsMadeAnewFromTheRepository
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_from_git.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(ColumnFolderIsMadeAnewFromTheRepository PROPERTIES TIMEOUT 600)
+  bench_script_test(ColumnFolderIsMadeAnewFromTheRepository column_from_git.sh)
   # Appendix B's size test: column.sh on a 40 d x 40 d base at h = 10 (SIDE, LAGS)
-  add_test(NAME ColumnTakesALargerBaseAndAThinnerPile
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_side.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(ColumnTakesALargerBaseAndAThinnerPile PROPERTIES TIMEOUT 600)
+  bench_script_test(ColumnTakesALargerBaseAndAThinnerPile column_side.sh)
   # a study started twice stops at once; private copies never change under a running job
-  add_test(NAME BenchStudiesLockTheirFolderAndKeepTheirCopiesApart
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/study_lock.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(BenchStudiesLockTheirFolderAndKeepTheirCopiesApart PROPERTIES TIMEOUT 600)
+  bench_script_test(BenchStudiesLockTheirFolderAndKeepTheirCopiesApart study_lock.sh)
   # bench/equilibrate.sh: chunks filed and resumed; a step count that is no whole number refused
-  add_test(NAME EquilibrateFilesItsChunksAndRefusesBadStepCounts
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/equilibrate.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(EquilibrateFilesItsChunksAndRefusesBadStepCounts PROPERTIES TIMEOUT 600)
+  bench_script_test(EquilibrateFilesItsChunksAndRefusesBadStepCounts equilibrate.sh)
   # replicate_state.sh makes a new state of inputs/states, whole or not at all, never over one
-  add_test(NAME ReplicateStateNeverReplacesAState
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/replicate_state.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(ReplicateStateNeverReplacesAState PROPERTIES TIMEOUT 600)
+  bench_script_test(ReplicateStateNeverReplacesAState replicate_state.sh)
   # CONTINUE=undecided continues the undecided piles only
-  add_test(NAME HstopDriverContinuesOnlyTheUndecidedPiles
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/hstop_driver_continues.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-  set_tests_properties(HstopDriverContinuesOnlyTheUndecidedPiles PROPERTIES TIMEOUT 600)
+  bench_script_test(HstopDriverContinuesOnlyTheUndecidedPiles hstop_driver_continues.sh)
 endif()
 
 # docs/validation.md's h_stop brackets are fitcorr hstop's output on the committed 25-, 21- and 23-degree

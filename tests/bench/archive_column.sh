@@ -8,13 +8,8 @@
 #   archive_column.sh REPO
 set -euo pipefail
 repo=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-tree=$tmp/tree
-mkdir -p "$tree/bench/validation" "$tree/inputs/states"
-cp "$repo/bench/lib.sh" "$repo/bench/resume.sh" "$tree/bench/"
-cp "$repo/bench/validation/archive_column.sh" "$tree/bench/validation/"
+source "$(dirname "$0")/tree.sh"  # tmp, fail, bench_tree
+bench_tree validation/archive_column.sh
 export CHUTECORR_RUNS=$tmp/runs
 runs=$CHUTECORR_RUNS/columns/x
 mkdir -p "$runs"
@@ -44,7 +39,6 @@ grep -q "$tmp" "$out/log.rep0" && fail "a machine path was archived"
 echo "column x finished" >> "$runs/progress.log"
 touch "$runs/chunk2.done" "$runs/rep0.h5" "$runs/rep1.h5" "$runs/rep2.h5"
 ended log.chunk2
-mkdir -p "$tree/build"
 printf '#!/bin/sh\necho "| half a table"\nexit 2\n' > "$tree/build/fitcorr"
 chmod +x "$tree/build/fitcorr"
 echo previous > "$out/replicas.md"; echo '{"previous": true}' > "$out/replicas.json"

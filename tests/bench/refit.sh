@@ -6,13 +6,8 @@
 #   refit.sh REPO
 set -euo pipefail
 repo=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-tree=$tmp/tree
-mkdir -p "$tree/bench/validation" "$tree/build"
-cp "$repo/bench/lib.sh" "$repo/bench/resume.sh" "$tree/bench/"
-cp "$repo/bench/validation/refit.sh" "$tree/bench/validation/"
+source "$(dirname "$0")/tree.sh"  # tmp, fail, bench_tree
+bench_tree validation/refit.sh
 val=$tree/bench/validation
 # rows.txt's column 9 says whether the row measures the surface layer
 printf '# row theta h lx ly n vx zlayer surface\nr1 25 20 20 20 9089 9.2 11.5 1\n' > "$val/rows.txt"

@@ -7,13 +7,8 @@
 #   replicate_state.sh REPO BUILD
 set -euo pipefail
 repo=$1 build=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-tree=$tmp/tree
-mkdir -p "$tree/bench/validation" "$tree/inputs/states"
-cp "$repo/bench/lib.sh" "$repo/bench/resume.sh" "$tree/bench/"
-cp "$repo/bench/validation/replicate_state.sh" "$tree/bench/validation/"
+source "$(dirname "$0")/tree.sh"  # tmp, fail, bench_tree
+bench_tree validation/replicate_state.sh
 cp "$repo/inputs/chute.in" "$tree/inputs/"
 cp "$repo/inputs/states/t23h10.data.gz" "$repo/inputs/states/t23h10.steps" "$tree/inputs/states/"
 echo "an earlier state" > "$tree/inputs/states/old.data.gz"
