@@ -150,6 +150,10 @@ add_test(NAME ForecastFindsTheRelaxationAndWhenTheRuleIsMet
 add_test(NAME CorrelationTimeOfAnAr1PileSpeed
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/correlation_time.sh ${PROJECT_SOURCE_DIR})
 
+# what a session reports of a column (bench/validation/column_status.py), on a committed archive
+add_test(NAME ColumnStatusReportsTheVerdictMeansAndForecast
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/column_status.sh ${PROJECT_SOURCE_DIR})
+
 # issue #12's registered same-state test (bench/validation/same_state.py) on made-up replicas
 add_test(NAME SameStateTestHasTheRegisteredBound
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/same_state.sh ${PROJECT_SOURCE_DIR})
