@@ -90,7 +90,9 @@ newest_restart() {
 step_count() {
   local var=$1 label=$2 min=$3 max=${4:-2147483647} value=${!1}
   if ! [[ $value =~ ^[0-9]{1,10}$ ]] || (( 10#$value < min || 10#$value > max )); then
-    echo "${0##*/}: $label must be a whole number from $min to $max, in digits (1000000, not 1e6): got '$value'" >&2
+    local hint=""
+    [[ $value =~ ^[0-9.]+[eE][+-]?[0-9]+$ ]] && hint=" (in digits: 1e6 is 1000000)"
+    echo "${0##*/}: $label must be a whole number from $min to $max$hint, got '$value'" >&2
     exit 2
   fi
   printf -v "$var" '%d' "$(( 10#$value ))"
