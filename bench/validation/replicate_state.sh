@@ -29,7 +29,7 @@ if [ -z "$h" ]; then
   [[ $src =~ h([0-9]+)$ ]] && h=${BASH_REMATCH[1]} ||
     { echo "replicate_state.sh: SRC $src's name does not end in its h (as t23h10): give H=..." >&2; exit 2; }
 fi
-[[ $relax =~ ^[0-9]+$ ]] || { echo "replicate_state.sh: RELAX must be a whole number of steps, got '$relax'" >&2; exit 2; }
+step_count relax RELAX 0  # (bench/resume.sh)
 runs=$runs_root/$dst
 mkdir -p "$runs"
 cd "$runs"
@@ -38,9 +38,6 @@ private_copies
 "$build/lmp" -in chute.in -var plugin "$runs/chuteplugin.so" -var start "$states/$src.data.gz" \
   -var replicate "$n" -var theta "$theta" -var h "$h" -var run "$relax" -var thermo 10000 -var out relax \
   -log log.relax -screen none
-trap 'rm -f "$states/$dst.data.gz.part" "$states/$dst.steps.part"' EXIT
-gzip -c relax.data > "$states/$dst.data.gz.part"
-echo $(( $(cat "$states/$src.steps") + relax )) > "$states/$dst.steps.part"
-mv "$states/$dst.data.gz.part" "$states/$dst.data.gz"
-mv "$states/$dst.steps.part" "$states/$dst.steps"
+write_whole "$states/$dst.data.gz" gzip -c relax.data  # (bench/lib.sh: whole or not at all)
+write_whole "$states/$dst.steps" echo $(( $(cat "$states/$src.steps") + relax ))
 echo "replicate_state.sh: $dst from $src x $n x $n, $relax relaxation steps"
