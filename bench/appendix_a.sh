@@ -10,6 +10,7 @@ set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 val=$here/bench/validation
 tsv=$res/sigma2_vs_I.tsv
+mapfile -t columns < <(table_columns)
 {
   printf 'source\ttheta\th\tI\tsigma2y0\n'
   jq -r '.rows[] | select(.I != null) |
@@ -17,12 +18,9 @@ tsv=$res/sigma2_vs_I.tsv
   jq -r '.[] | select(.I != null and .u2 != null) |
     ["ours_earlier_rows", .theta, .h, .I, (.u2[1] / (.gammadot * .gammadot))] | @tsv' \
     "$val/results.json"
-  # the finished Table I columns (aNAME, stationary), as collect.sh and columns_figures.sh count
-  # them: a miss (not stationary) is no result, nor is issue #12's protocol row p23h40 a column
+  # the finished Table I columns that are results (table_columns, bench/lib.sh)
   # (this script last ran when a25h20 was the one such column: bench/results/sigma2_vs_I.tsv)
-  for f in "$val"/logs/columns/a*/replicas.json; do
-    [ -f "$f" ] || continue
-    [ "$(jq -r .verdict "$(dirname "$f")/verdict.json")" = stationary ] || continue
+  for f in "${columns[@]}"; do
     jq -r '.quantities as $q | ["ours_registered", $q.theta.mean, $q.h.mean, $q.I_bulk.mean,
       ($q.u2iy.mean / ($q.gammadot.mean * $q.gammadot.mean))] | @tsv' "$f"
   done

@@ -57,3 +57,16 @@ write_whole() {
   if [ "$status" = 0 ]; then mv "$dest.part" "$dest"; else rm -f "$dest.part"; fi
   return "$status"
 }
+
+# table_columns: the replicas.json of each finished Table I column that counts as a result, one
+# per line: the columns are aNAME (collect.sh: another run kept the same way, issue #12's protocol
+# row p23h40, is none), and a column ended without a stationary verdict is a miss, no result
+# (registration item 7). The one choice columns_figures.sh and appendix_a.sh draw from.
+table_columns() {
+  local f
+  for f in "$here"/bench/validation/logs/columns/a*/replicas.json; do
+    [ -f "$f" ] || continue
+    [ "$(jq -r .verdict "$(dirname "$f")/verdict.json")" = stationary ] || continue
+    printf '%s\n' "$f"
+  done
+}

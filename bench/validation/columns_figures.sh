@@ -15,16 +15,14 @@ if [ $# -gt 0 ]; then
   [ -d "$1" ] || { echo "columns_figures.sh: OUT $1 is not a folder" >&2; exit 2; }
   tsv=$1/columns_lambda_yy.tsv figures=$1
 fi
+mapfile -t columns < <(table_columns)
 {
   printf 'source\ttheta\th\tI\th_stop\tlambda_yy\tlambda_yy_err\n'
   jq -r '.rows[] | select(.I != null) | ["Table_I", .theta, .h, .I, .h_stop, .lambda_yy, 0] | @tsv' \
     "$val/paper.json"
-  # the Table I columns are aNAME (collect.sh): another run kept the same way (issue #12's
-  # protocol row p23h40) is none, and drawn as one it was a second 23 deg h 40 point
-  for f in "$val"/logs/columns/a*/replicas.json; do
-    [ -f "$f" ] || continue
-    # a column ended without a stationary verdict is a miss, no result (collect.sh)
-    [ "$(jq -r .verdict "$(dirname "$f")/verdict.json")" = stationary ] || continue
+  # the Table I columns that are results (bench/lib.sh): issue #12's protocol row p23h40,
+  # drawn as one, was a second 23 deg h 40 point
+  for f in "${columns[@]}"; do
     jq -r --slurpfile p "$val/paper.json" '.quantities as $q |
       ($p[0].rows[] | select(.theta == $q.theta.mean and .h == $q.h.mean) | .h_stop) as $hs |
       ["columns_h\($q.h.mean)", $q.theta.mean, $q.h.mean, $q.I_bulk.mean, $hs,
