@@ -19,7 +19,6 @@ mapfile -t columns < <(table_columns)
     ["ours_earlier_rows", .theta, .h, .I, (.u2[1] / (.gammadot * .gammadot))] | @tsv' \
     "$val/results.json"
   # the finished Table I columns that are results (table_columns, bench/lib.sh)
-  # (this script last ran when a25h20 was the one such column: bench/results/sigma2_vs_I.tsv)
   for f in "${columns[@]}"; do
     jq -r '.quantities as $q | ["ours_registered", $q.theta.mean, $q.h.mean, $q.I_bulk.mean,
       ($q.u2iy.mean / ($q.gammadot.mean * $q.gammadot.mean))] | @tsv' "$f"
@@ -33,11 +32,12 @@ slope() {  # source max_I: least-squares slope of ln sigma2 against ln I
 constant_plus_inverse() {  # source: least squares of sigma2 = a + b / I, and its largest misfit
   awk -F'\t' -v s="$1" 'NR > 1 && $1 == s { x = 1 / $4; y = $5; n++; sx += x; sy += y; sxx += x * x
       sxy += x * y; X[n] = x; Y[n] = y }
-    END { b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = (sy - b * sx) / n
+    END { if (n < 2) { print "–"; exit }
+      b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = (sy - b * sx) / n
       for (i = 1; i <= n; i++) { d = (a + b * X[i] - Y[i]) / Y[i]; if (d < 0) d = -d; if (d > m) m = d }
       printf "%.3f + %.4f / I (largest misfit %.1f %%)", a, b, 100 * m }' "$tsv"
 }
-for s in Table_I ours_earlier_rows; do
+for s in Table_I ours_earlier_rows ours_registered; do
   echo "$s: slope $(slope $s 1) over all I, $(slope $s 0.1) for I <= 0.1; sigma_y^2(0) = $(constant_plus_inverse $s)"
 done
 "$build/bench/plot_table" "$tsv" "$here/docs/figures/sigma2_vs_I.svg" --x I --y sigma2y0 \
