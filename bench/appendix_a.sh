@@ -5,11 +5,17 @@
 # replicas.json), with the least-squares slope of ln sigma_y^2(0) against ln I per source, over
 # all I and over I <= 0.1 (the paper's "sigma^2(0) ~ I^-1 in the limit I -> 0"), and the fit
 # sigma_y^2(0) = a + b / I.
-#   bench/appendix_a.sh    bench/results/sigma2_vs_I.tsv, docs/figures/sigma2_vs_I.svg, slopes
+#   bench/appendix_a.sh [OUT]   bench/results/sigma2_vs_I.tsv, docs/figures/sigma2_vs_I.svg, slopes
+# OUT, a folder: the two files go there instead (ctest redraws them so and compares them with the
+# committed ones: a column finished since, or a row of results.json changed, fails it).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 val=$here/bench/validation
-tsv=$res/sigma2_vs_I.tsv
+tsv=$res/sigma2_vs_I.tsv figure=$here/docs/figures/sigma2_vs_I.svg
+if [ $# -gt 0 ]; then
+  [ -d "$1" ] || { echo "appendix_a.sh: OUT $1 is not a folder" >&2; exit 2; }
+  tsv=$1/sigma2_vs_I.tsv figure=$1/sigma2_vs_I.svg
+fi
 mapfile -t columns < <(table_columns)
 {
   printf 'source\ttheta\th\tI\tsigma2y0\n'
@@ -40,6 +46,6 @@ constant_plus_inverse() {  # source: least squares of sigma2 = a + b / I, and it
 for s in Table_I ours_earlier_rows ours_registered; do
   echo "$s: slope $(slope $s 1) over all I, $(slope $s 0.1) for I <= 0.1; sigma_y^2(0) = $(constant_plus_inverse $s)"
 done
-"$build/bench/plot_table" "$tsv" "$here/docs/figures/sigma2_vs_I.svg" --x I --y sigma2y0 \
+"$build/bench/plot_table" "$tsv" "$figure" --x I --y sigma2y0 \
   --group source --logx --logy --title "sigma_y^2(0) = <(u_y^inst)^2>/(gdot d)^2 against I" \
   --xlabel "I" --ylabel "sigma_y^2(0)"

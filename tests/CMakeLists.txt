@@ -164,6 +164,11 @@ add_test(NAME SameStateTestHasTheRegisteredBound
 add_test(NAME ColumnsFiguresAreRegenerated
   COMMAND bash -c "out=$(mktemp -d) && CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/validation/columns_figures.sh' \"$out\" > /dev/null && cmp \"$out/columns_lambda_yy.tsv\" '${PROJECT_SOURCE_DIR}/bench/results/columns_lambda_yy.tsv' && cmp \"$out/columns_lambda_yy_vs_I.svg\" '${PROJECT_SOURCE_DIR}/docs/figures/columns_lambda_yy_vs_I.svg' && cmp \"$out/columns_lambda_yy_vs_h_stop.svg\" '${PROJECT_SOURCE_DIR}/docs/figures/columns_lambda_yy_vs_h_stop.svg'; s=$?; rm -rf \"$out\"; exit $s")
 
+# and Appendix A's sigma_y^2(0) against I (bench/appendix_a.sh), drawn from results.json and the
+# same columns
+add_test(NAME AppendixAFigureIsRegenerated
+  COMMAND bash -c "out=$(mktemp -d) && CHUTECORR_BUILD='${CMAKE_BINARY_DIR}' bash '${PROJECT_SOURCE_DIR}/bench/appendix_a.sh' \"$out\" > /dev/null && cmp \"$out/sigma2_vs_I.tsv\" '${PROJECT_SOURCE_DIR}/bench/results/sigma2_vs_I.tsv' && cmp \"$out/sigma2_vs_I.svg\" '${PROJECT_SOURCE_DIR}/docs/figures/sigma2_vs_I.svg'; s=$?; rm -rf \"$out\"; exit $s")
+
 # collect.sh writes its OUT whole or not at all, and never over one of its inputs
 add_test(NAME CollectWritesItsOutputWholeOrNotAtAll
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/collect.sh ${PROJECT_SOURCE_DIR})
