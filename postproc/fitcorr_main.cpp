@@ -353,9 +353,8 @@ void refuse_to_replace_a_run_file(const std::string &output,
                   "-o " + output + " is an HDF5 file (a run file?); the table would replace it"};
 }
 
-}  // namespace
-
-int main(int argc, char **argv) {
+// the command line and its subcommands; main below only keeps what they throw from escaping
+int run(int argc, char **argv) {
   CLI::App app{"fitcorr: correlation lengths, strain and Table I from chutecorr run files"};
   app.set_version_flag("--version", std::string("fitcorr ") + CHUTECORR_VERSION);
   app.require_subcommand(1);
@@ -597,4 +596,19 @@ int main(int argc, char **argv) {
     return kBadFile;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  // run catches every failure of the analysis; what is left (the options' set-up running out of
+  // memory, CLI11's own printing) is said here, not by std::terminate's abort
+  try {
+    return run(argc, argv);
+  } catch (const std::exception &e) {
+    std::cerr << "fitcorr: error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "fitcorr: error: an unknown failure\n";
+  }
+  return kBadFile;
 }
