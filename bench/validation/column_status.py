@@ -12,6 +12,7 @@ fitcorr is $CHUTECORR_BUILD/fitcorr (default: the tree's build/).
 """
 import glob
 import json
+import math
 import os
 import subprocess
 import sys
@@ -31,23 +32,43 @@ def column_logs(folder):
     return logs
 
 
+def output(command, folder=None):
+    """A tool's standard output; its failure is said with its own message (no traceback)."""
+    name = os.path.basename(command[1] if command[0] == sys.executable else command[0])
+    try:
+        done = subprocess.run(command, cwd=folder, capture_output=True, text=True)
+    except OSError as e:  # fitcorr not built, or not where CHUTECORR_BUILD says
+        sys.exit(f"column_status.py: cannot run {command[0]}: {e.strerror}")
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["(no message)"])[-1]
+        sys.exit(f"column_status.py: {name} failed (exit {done.returncode}): {last}")
+    return done.stdout
+
+
 def tool(script, *args, folder):
-    out = subprocess.run([sys.executable, os.path.join(HERE, script), *args], cwd=folder,
-                         check=True, capture_output=True, text=True).stdout
-    return json.loads(out)
+    return json.loads(output([sys.executable, os.path.join(HERE, script), *args], folder))
 
 
 def main(folder, since, replicas):
     if not os.path.isfile(os.path.join(folder, "verdict.json")):
         sys.exit(f"column_status.py: {folder} has no verdict.json (no finished chunk)")
-    with open(os.path.join(folder, "verdict.json")) as f:
-        v = json.load(f)
-    drifts = ", ".join(f"{k} {100 * v[k]['drift']:+.2f} ± {100 * v[k]['drift_se']:.2f} %"
-                       for k in ("vx", "ke", "h"))
+    try:
+        with open(os.path.join(folder, "verdict.json")) as f:
+            v = json.load(f)
+        drifts = ", ".join(f"{k} {100 * v[k]['drift']:+.2f} ± {100 * v[k]['drift_se']:.2f} %"
+                           for k in ("vx", "ke", "h"))
+        float(v["last_step"]), v["verdict"], v["window_steps"]
+    except (OSError, ValueError, KeyError, TypeError) as e:  # cut, or not stationarity.py's
+        sys.exit(f"column_status.py: {folder}/verdict.json is not a verdict of stationarity.py: "
+                 f"{type(e).__name__} {e}")
     print(f"verdict at {v['last_step']:.3g}: {v['verdict']} over the last "
           f"{v['window_steps']:.3g} steps: {drifts}")
     logs = column_logs(folder)
     means = tool("stationarity.py", "--means", "2.5e5", "--since", since, *logs, folder=folder)
+    if not means:  # a SINCE at or beyond the column's last step: nothing to show is said
+        sys.exit(f"column_status.py: no 2.5e5-step mean of the logs ends after SINCE {since} "
+                 f"(verdict.json's last step: {v['last_step']:.6g}; a SINCE beyond it, or logs "
+                 f"that end before it)")
     shown = ", ".join(f"{m['vx']:.2f}" + ("" if m["rows"] == 25 else f" ({m['rows']} rows)")
                       for m in means)
     print(f"<v_x> in 2.5e5-step means since {since}: {shown}"
@@ -60,14 +81,14 @@ def main(folder, since, replicas):
           f"{fc['stationary_at']}; at 1.2e7 the fitted drifts: <v_x> {100 * at['vx']:+.2f} %, "
           f"KE {100 * at['ke']:+.2f} %")
     build = os.environ.get("CHUTECORR_BUILD", os.path.join(HERE, "..", "..", "build"))
+    missing = []
     for rep in replicas:
         run = os.path.join(folder, rep + ".h5")
         if not os.path.isfile(run):
-            print(f"{rep}: no run file {run}")
+            missing.append(f"{rep}: no run file {run}")
             continue
-        out = subprocess.run([os.path.join(build, "fitcorr"), "table", run, "--format", "json"],
-                             check=True, capture_output=True, text=True).stdout
-        column = json.loads(out)
+        column = json.loads(output([os.path.join(build, "fitcorr"), "table", run, "--format",
+                                    "json"]))
         column = column[0] if isinstance(column, list) else column
 
         def value(key):
@@ -78,13 +99,19 @@ def main(folder, since, replicas):
                           ("vx", "gammadot", "lambda_yy", "u2_inst", "phi_bulk")
                           if value(k) is not None)
         print(f"{rep} (for information): {shown}")
+    # a replica asked for and not there is an error, said after what could be shown
+    if missing:
+        sys.exit("column_status.py: " + "; ".join(missing))
 
 
 if __name__ == "__main__":
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     try:
-        float(sys.argv[2])
+        step = float(sys.argv[2])
     except ValueError:
-        sys.exit(f"column_status.py: SINCE must be a step, got '{sys.argv[2]}'")
+        step = math.nan
+    # a step: finite and not negative (nan and inf were stationarity.py's traceback)
+    if not (math.isfinite(step) and step >= 0):
+        sys.exit(f"column_status.py: SINCE must be a step (a number >= 0), got '{sys.argv[2]}'")
     main(sys.argv[1], sys.argv[2], sys.argv[3:])
