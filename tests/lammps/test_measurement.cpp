@@ -1002,6 +1002,10 @@ TEST(InputScript, ChuteInRefusesItsBadNumbersNamingThem) {
         {"-var run 0.5", "run, warm and thermo must be whole numbers of steps"},
         {"-var thermo -1", "run, warm and thermo must be whole numbers of steps"},
         {"-var warm 1e300", "run, warm and thermo must be whole numbers of steps"},
+        // fast is a time at 4 dt: LAMMPS's "Invalid run command N value" (1e9) and "Expected
+        // integer parameter" (1e300), after the scene was made, named neither
+        {"-var fast 1e9", "fast 1e9 (tau0, run at 4 dt, dt 1.0e-4) is more than 2147483647 steps"},
+        {"-var fast 1e300", "fast 1e300 (tau0, run at 4 dt, dt 1.0e-4) is more than"},
         {"-var restartevery 1e10",
          "restartevery must be a whole number from 0 (no restart files) to 2147483647"}}) {
     LmpRun r = run_lmp("include SOURCE/inputs/chute.in\n", 1,
@@ -1022,6 +1026,19 @@ TEST(InputScript, StepCountsWrittenAsFloatingPointNumbersRun) {
   // thermo every 100 steps of the 300-step run: its last line at step 310 (after warm's 10)
   // (the column's width differs between LAMMPS versions)
   EXPECT_TRUE(std::regex_search(r.output, std::regex("\n +310 +150 "))) << r.output;
+}
+
+// -var fast T runs the first T tau0 at 4 dt, then the run at dt: 0.04 tau0 at 4e-4 is 100 steps
+// before the run's 10 (the count written out as a whole number, as run and warm are), and
+// the timestep is dt again after it.
+TEST(InputScript, TheFastStartRunsItsTimeAtFourTimesTheTimestep) {
+  LmpRun r = run_lmp(
+      "include SOURCE/inputs/chute.in\nprint \"RESULT step $(step)\"\nprint \"RESULT dt $(dt)\"\n", 1,
+      "-var fast 0.04 " + tiny_chute_vars("t", "-var measure 0", "10"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_DOUBLE_EQ(r.result("step"), 110.0);
+  EXPECT_DOUBLE_EQ(r.result("dt"), 1.0e-4);
+  EXPECT_NE(r.output.find(" for 100 steps with "), std::string::npos) << r.output;
 }
 
 // A continued state keeps its grains, so -var h is then only the run file's attribute h, from
