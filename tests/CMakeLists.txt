@@ -177,3 +177,10 @@ add_test(NAME CollectWritesItsOutputWholeOrNotAtAll
 # fits and column logs (fails if either changed without the other).
 add_test(NAME ValidationResultsAreRegenerated
   COMMAND bash -c "out=$(mktemp) && bash '${PROJECT_SOURCE_DIR}/bench/validation/collect.sh' \"$out\" && cmp \"$out\" '${PROJECT_SOURCE_DIR}/bench/validation/results.json'; s=$?; rm -f \"$out\"; exit $s")
+
+# the README's and docs/reliability.md's counts of this suite are ctest's own: of the whole suite,
+# so only where every part of it is built (a build without the plugin or LAMMPS counts fewer)
+if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE AND EXISTS "${LAMMPS_SOURCE_DIR}/bench/in.chute")
+  add_test(NAME DocsCountTheSuiteAsCtestDoes
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup/doc_counts.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+endif()
