@@ -6,7 +6,15 @@
 set -euo pipefail
 src=$1 build=$2
 fail() { echo "FAIL: $*" >&2; exit 1; }
-count() { (cd "$build" && ctest -N "$@" | sed -n 's/^Total Tests: //p'); }
+# ctest -N rewrites its build's Testing/Temporary/LastTest.log, which the ctest running this test
+# is writing: it lists a copy of the build's CTestTestfile.cmake files instead (their includes of
+# the discovered gtest cases are absolute paths)
+listing=$(mktemp -d)
+trap 'rm -rf "$listing"' EXIT
+(cd "$build" && find . -name CTestTestfile.cmake) | while read -r f; do
+  mkdir -p "$listing/$(dirname "$f")" && cp "$build/$f" "$listing/$f"
+done
+count() { (cd "$listing" && ctest -N "$@" | sed -n 's/^Total Tests: //p'); }
 total=$(count)
 # the subset .ci/run gives the AddressSanitizer build, read from .ci/run itself
 asan_re=$(sed -n 's/^(cd build-asan && ctest .* -R "\([^"]*\)").*/\1/p' "$src/.ci/run")
