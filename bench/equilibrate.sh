@@ -10,8 +10,11 @@
 # inputs/states/NAME.data.gz and its step count inputs/states/NAME.steps (another machine).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
+[ $# -ge 4 ] && [ $# -le 6 ] ||
+  { echo "usage: bench/equilibrate.sh NAME THETA N BAGNOLD [TOTAL_STEPS] [NP]" >&2; exit 1; }
 name=$1 theta=$2 n=$3 bagnold=$4 total=${5:-10000000} np=${6:-1}
 chunk=${CHUNK:-500000}
+plain_name name NAME  # (bench/resume.sh: its run folder and inputs/states/NAME.data.gz)
 step_count chunk CHUNK 1  # (bench/resume.sh: 1e6 would be an arithmetic error below)
 # (a TOTAL_STEPS of 1e7 made the test of the loop below an error, which never ended the loop)
 step_count total TOTAL_STEPS 1 9999999999

@@ -81,6 +81,17 @@ newest_restart() {
   printf '%s' "$newest"
 }
 
+# plain_name VAR LABEL: the variable VAR (given by the user as LABEL, e.g. NAME) must be a plain
+# name, since the script makes paths of it (a run folder, inputs/states/NAME.data.gz, an archive):
+# letters, digits, . _ -, not starting with . or -. A NAME of ../x (or a/b) put a column's run
+# folder, its state or its archive outside the folders meant for them.
+plain_name() {
+  local value=${!1}
+  [[ $value =~ ^[A-Za-z0-9][A-Za-z0-9._-]*$ ]] && return 0
+  echo "${0##*/}: $2 must be a plain name (letters, digits, . _ -; not starting with . or -), got '$value'" >&2
+  exit 2
+}
+
 # step_count VAR LABEL MIN [MAX]: the variable VAR (given by the user as LABEL, an environment
 # variable such as CHUNK) must be a whole number in decimal digits from MIN to MAX (default
 # 2147483647, the most steps one LAMMPS run takes, as inputs/chute.in checks), else the script

@@ -13,6 +13,7 @@ set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
 [ $# -eq 1 ] || { echo "usage: bench/validation/archive_column.sh NAME" >&2; exit 1; }
 name=$1
+plain_name name NAME  # (bench/resume.sh: ../x filed its state and logs outside inputs/states)
 runs=$runs_root/columns/$name
 [ -f "$runs/state.data.gz" ] || { echo "archive_column.sh: $name has no finished chunk yet" >&2; exit 1; }
 done_chunks=$(ls "$runs"/chunk*.done 2>/dev/null | wc -l)

@@ -35,7 +35,8 @@ restart_every=${RESTART_EVERY:-200000}  # restart files inside a chunk, to resum
 # resume.sh: step_count, one_run_at_a_time, own_copies, restart_complete, newest_restart (the
 # private copy's own, beside it, once the column runs from its copies)
 if [ "${CHUTECORR_PRIVATE:-}" = 1 ]; then source "$(dirname "$0")/resume.sh"; else source "$here/bench/resume.sh"; fi
-# the sizes, checked before the run folder is made
+# the name and the sizes, checked before the run folder is made
+plain_name name NAME
 step_count chunk CHUNK 2
 step_count measure MEASURE 1 $(( chunk - 1 ))  # the replica, then the rest of its chunk
 step_count maxchunks MAXCHUNKS 1 $(( 2147483647 / chunk ))  # the last chunk ends at a LAMMPS step count

@@ -13,12 +13,14 @@
 # Run it from the tree whose column.sh, chute.in and plugin (CHUTECORR_BUILD) the column goes on
 # with; CHUNK as the column's (default 1e6).
 set -euo pipefail
+[ $# -eq 3 ] || { echo "usage: bench/validation/column_from_git.sh NAME THETA H" >&2; exit 1; }
 name=$1 theta=$2 h=$3
 here=${CHUTECORR_HERE:-$(cd "$(dirname "$0")/../.." && pwd)}
 build=${CHUTECORR_BUILD:-$here/build}
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 chunk=${CHUNK:-1000000}
-source "$here/bench/resume.sh"  # step_count
+source "$here/bench/resume.sh"  # plain_name, step_count
+plain_name name NAME
 step_count chunk CHUNK 1  # (1e6 would be an arithmetic error below)
 logs=$here/bench/validation/logs/columns/$name
 state=$here/inputs/states/$name.data.gz

@@ -14,7 +14,8 @@ set -euo pipefail
 name=$1 label=$2 step=$3 state=$4
 runs=${CHUTECORR_RUNS:-$HOME/chutecorr-runs}/columns/$name
 measure=${MEASURE:-200000}
-source "$(dirname "$0")/../resume.sh"  # step_count
+source "$(dirname "$0")/../resume.sh"  # plain_name, step_count
+plain_name name NAME
 step_count measure MEASURE 1
 die() { echo "replica_again.sh: $*" >&2; exit 1; }
 [ -f "$runs/chute.in" ] && [ -f "$runs/chuteplugin.so" ] && [ -f "$runs/lmp.path" ] ||

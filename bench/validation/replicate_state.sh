@@ -16,8 +16,8 @@ source "$(dirname "$0")/../lib.sh"
   { echo "usage: bench/validation/replicate_state.sh SRC DST THETA [N] [RELAX]" >&2; exit 1; }
 src=$1 dst=$2 theta=$3 n=${4:-2} relax=${5:-100000}
 states=$here/inputs/states
-[[ $dst =~ ^[A-Za-z0-9][A-Za-z0-9._-]*$ ]] ||
-  { echo "replicate_state.sh: DST must be a state's name (letters, digits, . _ -), got '$dst'" >&2; exit 2; }
+plain_name src SRC  # (bench/resume.sh: a state's name in inputs/states)
+plain_name dst DST
 for f in "$states/$src.data.gz" "$states/$src.steps"; do
   [ -f "$f" ] || { echo "replicate_state.sh: SRC $src has no $f" >&2; exit 2; }
 done

@@ -21,6 +21,11 @@ ended log.rep2; cut log.chunk2
 echo gz > "$runs/state.data.gz"
 touch "$runs/chunk0.done" "$runs/chunk1.done"
 echo "column x theta 25 h 20" > "$runs/progress.log"
+# a NAME of ../x filed its state as inputs/x.data.gz and its logs beside logs/columns/
+mkdir -p "$CHUTECORR_RUNS/x" && echo gz > "$CHUTECORR_RUNS/x/state.data.gz"
+if bash "$tree/bench/validation/archive_column.sh" ../x > "$tmp/out" 2>&1; then fail "NAME ../x taken"; fi
+grep -q "NAME must be a plain name" "$tmp/out" || fail "NAME ../x: $(cat "$tmp/out")"
+[ -e "$tree/inputs/x.data.gz" ] && fail "NAME ../x filed a state outside inputs/states"
 bash "$tree/bench/validation/archive_column.sh" x > "$tmp/out" 2>&1 || fail "archive: $(cat "$tmp/out")"
 out=$tree/bench/validation/logs/columns/x
 for f in log.rep0 log.chunk0 log.chunk0.resume0 log.rep1 log.chunk1 log.chunk1.resume0 log.chunk1.resume1 \

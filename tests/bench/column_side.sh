@@ -28,6 +28,12 @@ done
 # NP, a word: the test of it failed, and the column ran on one rank without a word
 if column tbad 23 10 rheology two > "$tmp/bad.out" 2>&1; then fail "NP 'two' was taken"; fi
 grep -q "NP must be a whole number" "$tmp/bad.out" || fail "NP two: $(cat "$tmp/bad.out")"
+# a NAME the run folder is made of: ../x made it outside $CHUTECORR_RUNS/columns
+for bad in ../tbad a/b .x ''; do
+  if column "$bad" 23 10 rheology > "$tmp/bad.out" 2>&1; then fail "NAME '$bad' was taken"; fi
+  grep -q "NAME must be a plain name" "$tmp/bad.out" || fail "NAME '$bad': $(cat "$tmp/bad.out")"
+done
+[ -e "$tmp/tbad" ] && fail "NAME ../tbad made a run folder beside columns/"
 if column tbad 23 30 rheology > "$tmp/bad.out" 2>&1; then fail "H 30 was taken"; fi
 grep -q "H must be 10, 20 or 40" "$tmp/bad.out" || fail "H 30: $(cat "$tmp/bad.out")"
 [ -e "$tmp/columns/tbad" ] && fail "a refused column left a run folder"

@@ -16,6 +16,10 @@ for bad in 1e7 0 -5 100x; do
   if timeout 60 bash "$repo/bench/equilibrate.sh" x 25 409 0 "$bad" > "$tmp/out" 2>&1; then fail "TOTAL_STEPS $bad taken"; fi
   grep -q "TOTAL_STEPS must be a whole number" "$tmp/out" || fail "TOTAL_STEPS $bad: $(cat "$tmp/out")"
 done
+if bash "$repo/bench/equilibrate.sh" ../x 25 409 0 200 > "$tmp/out" 2>&1; then fail "NAME ../x taken"; fi
+grep -q "NAME must be a plain name" "$tmp/out" || fail "NAME ../x: $(cat "$tmp/out")"
+if bash "$repo/bench/equilibrate.sh" x 25 > "$tmp/out" 2>&1; then fail "two arguments taken"; fi
+grep -q "^usage: bench/equilibrate.sh NAME THETA N BAGNOLD" "$tmp/out" || fail "two arguments: $(cat "$tmp/out")"
 if CHUNK=5e2 eq 200 > "$tmp/out" 2>&1; then fail "CHUNK 5e2 taken"; fi
 grep -q "CHUNK must be a whole number" "$tmp/out" || fail "CHUNK 5e2: $(cat "$tmp/out")"
 [ ! -e "$tmp/runs" ] || fail "a refused run made its run folder"

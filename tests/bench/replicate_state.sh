@@ -26,7 +26,8 @@ refused "exists: DST must be a new state" t23h10 old 23 2 10
 [ "$(cat "$tree/inputs/states/old.data.gz")" = "an earlier state" ] || fail "the existing DST was replaced"
 [ "$(cat "$tree/inputs/states/old.steps")" = 7 ] || fail "the existing DST's steps were replaced"
 refused "exists: DST must be a new state" t23h10 t23h10 23 2 10
-refused "DST must be a state's name" t23h10 ../w 23 2 10
+refused "DST must be a plain name" t23h10 ../w 23 2 10
+refused "SRC must be a plain name" ../states/t23h10 w 23 2 10
 refused "RELAX must be a whole number" t23h10 w 23 2 1e5x
 refused "SRC nothere has no" nothere w 23 2 10
 refused "does not end in its h" old w 23 2 10
