@@ -31,6 +31,14 @@ source "$(dirname "$0")/lib.sh"
 theta=${1:?usage: hstop_driver.sh THETA "H1 H2 ..." [LIMIT_TAU] [MIN_TAU]}
 heights=${2:?heights}
 limit_tau=${3:-200} min_tau=${4:-20}
+# (bench/resume.sh) each becomes a file name or a number of steps (tau / 1e-4 <= 2^31 - 1)
+decimal_number theta THETA 0 90
+for h in $heights; do decimal_number h H 0 1000; done
+[ -n "${heights// /}" ] || { echo "hstop_driver.sh: no heights given" >&2; exit 2; }
+decimal_number limit_tau LIMIT_TAU 0 214748
+decimal_number min_tau MIN_TAU 0 214748
+awk -v a="$min_tau" -v b="$limit_tau" 'BEGIN { exit !(a + 0 <= b + 0) }' ||
+  { echo "hstop_driver.sh: MIN_TAU $min_tau must not exceed LIMIT_TAU $limit_tau" >&2; exit 2; }
 lx=${LX:-20} ly=${LY:-10}  # the authors' tile is 20 d x 10 d
 run_folder bench/hstop_driver shared
 tag="" suffix="" contact=()

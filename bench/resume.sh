@@ -92,6 +92,20 @@ plain_name() {
   exit 2
 }
 
+# decimal_number VAR LABEL LOW HIGH: the variable VAR (LABEL to the user) must be a number written
+# in decimals (25, 20.5, .5: no sign, exponent or word) above LOW and below HIGH, else the script
+# stops naming LABEL. hstop_driver.sh's LIMIT_TAU abc ran its piles 0 steps and filed them as
+# undecided, exit 0; THETA abc and LIMIT_TAU -1 ended in exit 1 with the cause only in a log.
+decimal_number() {
+  local value=${!1}
+  if [[ $value =~ ^([0-9]{1,9}([.][0-9]{0,9})?|[.][0-9]{1,9})$ ]] &&
+    awk -v v="$value" -v lo="$3" -v hi="$4" 'BEGIN { exit !(v + 0 > lo + 0 && v + 0 < hi + 0) }'; then
+    return 0
+  fi
+  echo "${0##*/}: $2 must be a number in decimals above $3 and below $4, got '$value'" >&2
+  exit 2
+}
+
 # step_count VAR LABEL MIN [MAX]: the variable VAR (given by the user as LABEL, an environment
 # variable such as CHUNK) must be a whole number in decimal digits from MIN to MAX (default
 # 2147483647, the most steps one LAMMPS run takes, as inputs/chute.in checks), else the script
