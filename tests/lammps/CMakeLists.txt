@@ -7,6 +7,7 @@ add_executable(lammps_tests
   test_plugin.cpp
   test_chute_base.cpp
   test_measurement.cpp
+  test_input_script.cpp
   test_hostile.cpp
   test_restart_records.cpp
 )
