@@ -28,8 +28,10 @@ if(CHUTECORR_BUILD_PLUGIN AND LAMMPS_EXECUTABLE)
   add_subdirectory(lammps)
 endif()
 
-add_executable(fitcorr_cli_tests fitcorr/test_cli.cpp)
-target_include_directories(fitcorr_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+add_executable(fitcorr_cli_tests fitcorr/cli_runner.cpp fitcorr/test_cli.cpp fitcorr/test_cli_damaged.cpp
+  fitcorr/test_cli_analyses.cpp)
+target_include_directories(fitcorr_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit
+  ${CMAKE_CURRENT_SOURCE_DIR}/fitcorr)
 target_compile_definitions(fitcorr_cli_tests PRIVATE FITCORR="${CMAKE_BINARY_DIR}/fitcorr")
 target_link_libraries(fitcorr_cli_tests PRIVATE chutecorr_core fitcorr_analysis nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(fitcorr_cli_tests fitcorr)
